@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# gazecast_test(NAME SOURCES...): one GoogleTest binary, its tests registered with ctest.
+function(gazecast_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE gazecast_common GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GAZECAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    GAZECAST_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+gazecast_test(test_trial_io test_trial_io.cpp)
+gazecast_test(test_aria_csv test_aria_csv.cpp)
+gazecast_test(test_aria_eye_gaze test_aria_eye_gaze.cpp)
+gazecast_test(test_aria_hands test_aria_hands.cpp)
+gazecast_test(test_aria_trajectory test_aria_trajectory.cpp)
+gazecast_test(test_aria_import test_aria_import.cpp)
+gazecast_test(test_synth test_synth.cpp)
+gazecast_test(test_dataset_stats test_dataset_stats.cpp)
+gazecast_test(test_cli test_cli.cpp)
+add_dependencies(test_cli gazecast)

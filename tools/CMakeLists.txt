@@ -1,0 +1,8 @@
+add_executable(gazecast
+  gazecast/main.cpp
+  gazecast/args.cpp
+  gazecast/cmd_synth.cpp
+  gazecast/cmd_stats.cpp
+  gazecast/cmd_import_aria.cpp
+)
+target_link_libraries(gazecast PRIVATE gazecast_common)

@@ -1,0 +1,10 @@
+// The subcommands of the `gazecast` tool, one file each; argv[0] is the subcommand's name.
+#pragma once
+
+namespace gazecast::cli {
+
+int RunSynth(int argc, char** argv);
+int RunStats(int argc, char** argv);
+int RunImportAria(int argc, char** argv);
+
+}  // namespace gazecast::cli
