@@ -1,0 +1,94 @@
+// The `gazecast` tool as a user runs it: a real process, real files.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProcessResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+ProcessResult Gazecast(const std::string& args) {
+  const std::string command = std::string(GAZECAST_BIN_DIR) + "/gazecast " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("gazecast_cli_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(CliTest, SynthIsDeterministicAndStatsSummarisesIt) {
+  const std::string a = (dir_ / "a").string(), b = (dir_ / "b").string();
+  ASSERT_EQ(Gazecast("synth --out " + a + " --seed 5 --subjects 2 --quiet").exit_code, 0);
+  ASSERT_EQ(Gazecast("synth --out " + b + " --seed 5 --subjects 2 --quiet").exit_code, 0);
+  size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(a)) {
+    ++files;
+    EXPECT_EQ(ReadFile(entry.path()), ReadFile(fs::path(b) / entry.path().filename())) << entry.path();
+  }
+  EXPECT_EQ(files, 2u * 31u + 1u);  // trials plus dataset.json
+
+  const ProcessResult stats = Gazecast("stats " + a + " --json");
+  ASSERT_EQ(stats.exit_code, 0) << stats.output;
+  const auto summary = nlohmann::json::parse(stats.output);
+  EXPECT_EQ(summary["trials"], 62);
+  EXPECT_EQ(summary["subjects"], 2);
+  EXPECT_EQ(summary["trials_per_motion"]["write_on_paper"], 2);
+  EXPECT_EQ(summary["trials_per_motion"]["pick_bottle"], 10);
+  for (const char* key : {"reach_duration_s", "peak_wrist_speed_mps", "gaze_lead_s", "bone_length_spread_m"})
+    for (const char* field : {"median", "min", "max"}) EXPECT_TRUE(summary[key][field].is_number()) << key;
+}
+
+TEST_F(CliTest, StatsNamesTheBadFileAndField) {
+  const std::string d = (dir_ / "d").string();
+  ASSERT_EQ(Gazecast("synth --out " + d + " --seed 5 --subjects 1 --quiet").exit_code, 0);
+  const fs::path victim = fs::path(d) / "S01_pick_pen_02.trial.json";
+  std::string text = ReadFile(victim);
+  text.replace(text.find("\"contact_frame\""), 15, "\"contact_frome\"");
+  std::ofstream(victim, std::ios::binary) << text;
+  const ProcessResult stats = Gazecast("stats " + d);
+  EXPECT_EQ(stats.exit_code, 1);
+  EXPECT_NE(stats.output.find("S01_pick_pen_02.trial.json: contact_frame: missing field"), std::string::npos)
+      << stats.output;
+}
+
+TEST_F(CliTest, BadArgumentsAreExplained) {
+  EXPECT_EQ(Gazecast("").exit_code, 2);
+  const ProcessResult unknown = Gazecast("fly");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("unknown command 'fly'"), std::string::npos);
+  const ProcessResult bad_seed = Gazecast("synth --out " + dir_.string() + " --seed lots");
+  EXPECT_EQ(bad_seed.exit_code, 1);
+  EXPECT_NE(bad_seed.output.find("--seed expects an integer"), std::string::npos) << bad_seed.output;
+  EXPECT_EQ(Gazecast("synth --help").exit_code, 0);
+}
+
+}  // namespace
