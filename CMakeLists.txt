@@ -22,8 +22,11 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 
+add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(tools)
+add_subdirectory(server)
+add_subdirectory(client)
 
 if(GAZECAST_BUILD_TESTS)
   enable_testing()

@@ -1,8 +1,14 @@
 add_library(gazecast_common
   src/trial.cpp
+  src/cli_args.cpp
+  src/stop_signals.cpp
   src/trial_io.cpp
   src/kinematics.cpp
   src/dataset_stats.cpp
+  # predictors
+  src/predict/predictor.cpp
+  src/predict/constant_velocity.cpp
+  src/predict/predictor_factory.cpp
   # synthetic subjects
   src/synth/hand_model.cpp
   src/synth/grasp.cpp
@@ -24,3 +30,12 @@ add_library(gazecast_common
 )
 target_include_directories(gazecast_common PUBLIC include)
 target_link_libraries(gazecast_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# The DDS side: participants, typed endpoints, conversions to and from the wire types.
+add_library(gazecast_dds
+  src/dds/participant.cpp
+  src/dds/convert.cpp
+  src/dds/message_json.cpp
+)
+target_link_libraries(gazecast_dds PUBLIC gazecast_common gazecast_msgs)
+target_compile_definitions(gazecast_dds PRIVATE GAZECAST_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -1,6 +1,5 @@
 add_executable(gazecast
   gazecast/main.cpp
-  gazecast/args.cpp
   gazecast/cmd_synth.cpp
   gazecast/cmd_stats.cpp
   gazecast/cmd_import_aria.cpp

@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <string>
 
-#include "args.hpp"
+#include "gazecast/cli_args.hpp"
 #include "commands.hpp"
 #include "gazecast/aria/importer.hpp"
 #include "gazecast/trial_io.hpp"

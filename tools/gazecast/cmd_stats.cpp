@@ -1,6 +1,6 @@
 #include <cstdio>
 
-#include "args.hpp"
+#include "gazecast/cli_args.hpp"
 #include "commands.hpp"
 #include "gazecast/dataset_stats.hpp"
 #include "gazecast/trial_io.hpp"

@@ -5,7 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "args.hpp"
+#include "gazecast/cli_args.hpp"
 #include "commands.hpp"
 #include "gazecast/synth/generator.hpp"
 #include "gazecast/trial_io.hpp"

@@ -1,8 +1,8 @@
-#include "args.hpp"
+#include "gazecast/cli_args.hpp"
 
 #include <cstdlib>
 
-namespace gazecast::cli {
+namespace gazecast {
 
 Args::Args(int argc, char** argv, const std::set<std::string>& valued, const std::set<std::string>& flags) {
   for (int i = 1; i < argc; ++i) {
@@ -63,4 +63,4 @@ double Args::GetDouble(const std::string& name, double fallback) const {
   return v;
 }
 
-}  // namespace gazecast::cli
+}  // namespace gazecast

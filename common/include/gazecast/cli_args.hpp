@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace gazecast::cli {
+namespace gazecast {
 
 class Args {
  public:
@@ -27,4 +27,4 @@ class Args {
   std::vector<std::string> positional_;
 };
 
-}  // namespace gazecast::cli
+}  // namespace gazecast

@@ -1,0 +1,14 @@
+// Predictors by name: "constant-velocity", or the path of a model file.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gazecast/predict/predictor.hpp"
+
+namespace gazecast {
+
+// Throws std::invalid_argument (unknown name) or std::runtime_error (a model file that cannot be read).
+std::unique_ptr<Predictor> MakePredictor(const std::string& spec);
+
+}  // namespace gazecast

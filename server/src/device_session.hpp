@@ -1,0 +1,79 @@
+// Everything the server keeps for one device: its recent gaze, its scene, and the reach in progress,
+// found in the live hand stream by motion onset and ended by stillness after contact, staleness or length.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "gazecast/predict/predictor.hpp"
+#include "server_config.hpp"
+
+namespace gazecast::server {
+
+struct TopicCounters {
+  uint64_t accepted = 0;
+  uint64_t rejected = 0;
+};
+
+struct GazeSample {
+  double t = 0.0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  bool valid = false;
+};
+
+enum class StampCheck { kAccept, kBackwards, kJumpRestart };
+
+class DeviceSession {
+ public:
+  DeviceSession(std::string device_id, const ServerConfig& config) : id_(std::move(device_id)), config_(config) {}
+
+  // Time checks before a sample is accepted: backwards samples are rejected (until so many arrive in a row
+  // that the device's clock must have been reset), a forward jump restarts the reach.
+  StampCheck CheckHandsStamp(double t);
+  StampCheck CheckGazeStamp(double t);
+
+  // An accepted hand frame (t = its stamp). Returns true when a forecast is due.
+  bool AddHands(const Frame& frame, double received_at);
+  void AddGaze(const GazeSample& sample);
+  void SetObjects(std::vector<SceneObject> objects) { objects_ = std::move(objects); }
+
+  // The frames since onset, untracked hands holding their last tracked pose, gaze aligned to frame times.
+  PredictorInput BuildInput() const;
+  // Ends the reach when the device has been silent for stale_after_s.
+  void CheckStale(double now);
+
+  bool Reaching() const { return reaching_; }
+  bool Stale(double now) const { return last_received_ > 0 && now - last_received_ > config_.stale_after_s; }
+  int WindowFrames() const { return static_cast<int>(window_.size()); }
+  double NewestStamp() const { return window_.empty() ? 0.0 : window_.back().t; }
+  double NewestReceivedAt() const { return newest_received_at_; }
+  const std::string& Id() const { return id_; }
+  uint64_t Reaches() const { return reaches_; }
+
+  TopicCounters hands, gaze, objects;
+  uint64_t forecasts = 0;
+  uint64_t clock_jumps = 0;
+
+ private:
+  void EndReach();
+  double PalmSpeed(const Frame& previous, const Frame& current) const;
+
+  std::string id_;
+  const ServerConfig& config_;
+  std::deque<Frame> recent_;          // the last frames before onset, to find where the reach began
+  std::deque<double> recent_speeds_;  // smoothed palm speed of each frame in recent_
+  std::deque<Frame> window_;          // frames since onset, while reaching
+  std::deque<double> raw_speeds_;     // the last few unsmoothed speeds
+  std::deque<GazeSample> gaze_;
+  std::vector<SceneObject> objects_;
+  bool reaching_ = false;
+  int fast_run_ = 0, still_run_ = 0;
+  double last_hands_t_ = -1e300, last_gaze_t_ = -1e300;
+  int backwards_hands_ = 0, backwards_gaze_ = 0;
+  double newest_received_at_ = 0.0, last_received_ = 0.0;
+  uint64_t reaches_ = 0;
+};
+
+}  // namespace gazecast::server

@@ -1,0 +1,217 @@
+#include "prediction_server.hpp"
+
+#include <chrono>
+
+#include "gazecast/dds/convert.hpp"
+#include "gazecast/dds/topics.hpp"
+#include "sample_checks.hpp"
+
+namespace gazecast::server {
+
+PredictionServer::PredictionServer(const ServerConfig& config, std::unique_ptr<Predictor> predictor,
+                                   const dds::DdsOptions& dds)
+    : config_(config),
+      predictor_(std::move(predictor)),
+      participant_(dds),
+      forecast_writer_(participant_, topic::kForecast, "forecast_writer"),
+      status_writer_(participant_, topic::kStatus, "status_writer"),
+      log_(config.log_interval_s) {
+  hands_reader_ = std::make_unique<dds::TopicReader<gazecast_msgs::msg::HandsPubSubType>>(
+      participant_, topic::kHands, "hands_reader", [this](const auto& m, const auto&) { Enqueue(m); });
+  gaze_reader_ = std::make_unique<dds::TopicReader<gazecast_msgs::msg::GazePubSubType>>(
+      participant_, topic::kGaze, "gaze_reader", [this](const auto& m, const auto&) { Enqueue(m); });
+  objects_reader_ = std::make_unique<dds::TopicReader<gazecast_msgs::msg::ObjectsPubSubType>>(
+      participant_, topic::kObjects, "objects_reader", [this](const auto& m, const auto&) { Enqueue(m); });
+}
+
+PredictionServer::~PredictionServer() {
+  hands_reader_.reset();
+  gaze_reader_.reset();
+  objects_reader_.reset();
+}
+
+void PredictionServer::Enqueue(Sample sample) {
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    queue_.push_back({std::move(sample), dds::WallClockSeconds()});
+  }
+  queue_ready_.notify_one();
+}
+
+void PredictionServer::Run(const std::atomic<bool>& stop) {
+  double next_status = 0.0;
+  while (!stop) {
+    std::deque<Arrival> batch;
+    {
+      std::unique_lock<std::mutex> lock(queue_mutex_);
+      queue_ready_.wait_for(lock, std::chrono::milliseconds(50), [this] { return !queue_.empty(); });
+      batch.swap(queue_);
+    }
+    for (const auto& a : batch) Process(a);
+    const double now = dds::WallClockSeconds();
+    for (auto& [id, session] : sessions_) session->CheckStale(now);
+    if (now >= next_status) {
+      PublishStatus(now);
+      next_status = now + config_.status_period_s;
+    }
+  }
+  std::deque<Arrival> rest;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    rest.swap(queue_);
+  }
+  for (const auto& a : rest) Process(a);
+  PublishStatus(dds::WallClockSeconds());
+  status_writer_.WaitForAcknowledgments(1.0);
+  forecast_writer_.WaitForAcknowledgments(1.0);
+}
+
+void PredictionServer::Process(const Arrival& a) {
+  if (auto* hands = std::get_if<gazecast_msgs::msg::Hands>(&a.sample)) ProcessHands(*hands, a.received_at);
+  else if (auto* gaze = std::get_if<gazecast_msgs::msg::Gaze>(&a.sample)) ProcessGaze(*gaze);
+  else ProcessObjects(std::get<gazecast_msgs::msg::Objects>(a.sample));
+}
+
+void PredictionServer::Reject(const std::string& device, const char* topic_name, const std::string& reason) {
+  {
+    std::lock_guard<std::mutex> lock(totals_mutex_);
+    ++totals_.rejected;
+  }
+  log_.Report(std::string(topic_name) + "/" + device + "/" + reason.substr(0, reason.find_first_of("[0123456789'")),
+              "rejected " + std::string(topic_name) + " sample from '" + device + "': " + reason);
+}
+
+DeviceSession* PredictionServer::SessionFor(const std::string& device, const char* topic_name) {
+  auto it = sessions_.find(device);
+  if (it != sessions_.end()) return it->second.get();
+  if (static_cast<int>(sessions_.size()) >= config_.max_devices) {
+    Reject(device, topic_name, "too many devices (max_devices " + std::to_string(config_.max_devices) + ")");
+    return nullptr;
+  }
+  auto& slot = sessions_[device];
+  slot = std::make_unique<DeviceSession>(device, config_);
+  return slot.get();
+}
+
+void PredictionServer::ProcessHands(const gazecast_msgs::msg::Hands& m, double received_at) {
+  if (auto why = CheckHands(m, config_)) {
+    if (auto it = sessions_.find(m.device_id()); it != sessions_.end()) ++it->second->hands.rejected;
+    return Reject(m.device_id(), "hands", *why);
+  }
+  DeviceSession* session = SessionFor(m.device_id(), "hands");
+  if (!session) return;
+  const Frame frame = dds::FromHandsMessage(m);
+  const StampCheck stamp = session->CheckHandsStamp(frame.t);
+  if (stamp == StampCheck::kBackwards) {
+    ++session->hands.rejected;
+    return Reject(m.device_id(), "hands", "time went backwards (stamp " + std::to_string(frame.t) + ")");
+  }
+  if (stamp == StampCheck::kJumpRestart) {
+    std::lock_guard<std::mutex> lock(totals_mutex_);
+    ++totals_.clock_jumps;
+    log_.Report("jump/" + m.device_id(), "clock of '" + m.device_id() + "' jumped; its reach starts over");
+  }
+  ++session->hands.accepted;
+  {
+    std::lock_guard<std::mutex> lock(totals_mutex_);
+    ++totals_.accepted;
+  }
+  if (session->AddHands(frame, received_at)) PublishForecast(*session);
+}
+
+void PredictionServer::ProcessGaze(const gazecast_msgs::msg::Gaze& m) {
+  if (auto why = CheckGaze(m, config_)) {
+    if (auto it = sessions_.find(m.device_id()); it != sessions_.end()) ++it->second->gaze.rejected;
+    return Reject(m.device_id(), "gaze", *why);
+  }
+  DeviceSession* session = SessionFor(m.device_id(), "gaze");
+  if (!session) return;
+  const double t = dds::FromStamp(m.header().stamp());
+  if (session->CheckGazeStamp(t) == StampCheck::kBackwards) {
+    ++session->gaze.rejected;
+    return Reject(m.device_id(), "gaze", "time went backwards (stamp " + std::to_string(t) + ")");
+  }
+  session->AddGaze({t, Eigen::Vector3d(m.fixation()[0], m.fixation()[1], m.fixation()[2]), m.valid()});
+  ++session->gaze.accepted;
+  std::lock_guard<std::mutex> lock(totals_mutex_);
+  ++totals_.accepted;
+}
+
+void PredictionServer::ProcessObjects(const gazecast_msgs::msg::Objects& m) {
+  if (auto why = CheckObjects(m, config_)) {
+    if (auto it = sessions_.find(m.device_id()); it != sessions_.end()) ++it->second->objects.rejected;
+    return Reject(m.device_id(), "objects", *why);
+  }
+  DeviceSession* session = SessionFor(m.device_id(), "objects");
+  if (!session) return;
+  session->SetObjects(dds::FromObjectsMessage(m));
+  ++session->objects.accepted;
+  std::lock_guard<std::mutex> lock(totals_mutex_);
+  ++totals_.accepted;
+}
+
+void PredictionServer::PublishForecast(DeviceSession& session) {
+  const PredictorInput input = session.BuildInput();
+  if (static_cast<int>(input.frames.size()) < predictor_->MinInputFrames()) return;
+  Forecast forecast;
+  try {
+    forecast = predictor_->Predict(input);
+  } catch (const std::exception& e) {
+    return log_.Report("predict/" + session.Id(), "forecast for '" + session.Id() + "' failed: " + e.what());
+  }
+  gazecast_msgs::msg::Forecast m;
+  m.header(dds::MakeHeader(session.NewestStamp()));
+  m.device_id(session.Id());
+  m.frame_period(1.0 / config_.frame_rate);
+  m.input_frames(static_cast<uint32_t>(input.frames.size()));
+  for (const Pose& p : forecast.frames) m.frames().push_back(dds::ToHandPose(p));
+  m.end_pose(dds::ToHandPose(forecast.end_pose));
+  m.moving_hand(static_cast<uint8_t>(forecast.moving_hand));
+  m.target_object_id(forecast.target_object_id);
+  m.target_probability(static_cast<float>(forecast.target_probability));
+  m.time_to_contact(forecast.time_to_contact);
+  m.model_id(predictor_->ModelId());
+  m.variant(predictor_->Variant());
+  const double latency = dds::WallClockSeconds() - session.NewestReceivedAt();
+  m.server_latency(latency);
+  forecast_writer_.Write(m);
+  latency_.Add(latency);
+  ++session.forecasts;
+  std::lock_guard<std::mutex> lock(totals_mutex_);
+  ++totals_.forecasts;
+}
+
+void PredictionServer::PublishStatus(double now) {
+  gazecast_msgs::msg::Status m;
+  m.header(dds::MakeHeader(now));
+  m.server_id(config_.server_id);
+  m.model_id(predictor_->ModelId());
+  m.variant(predictor_->Variant());
+  for (const auto& [id, s] : sessions_) {
+    gazecast_msgs::msg::DeviceStatus d;
+    d.device_id(id);
+    d.state(s->Stale(now) ? "stale" : (s->Reaching() ? "active" : "idle"));
+    d.hands_accepted(s->hands.accepted);
+    d.hands_rejected(s->hands.rejected);
+    d.gaze_accepted(s->gaze.accepted);
+    d.gaze_rejected(s->gaze.rejected);
+    d.objects_accepted(s->objects.accepted);
+    d.objects_rejected(s->objects.rejected);
+    d.forecasts(s->forecasts);
+    m.devices().push_back(d);
+  }
+  const ServerTotals totals = Totals();
+  m.forecasts_published(totals.forecasts);
+  m.samples_rejected(totals.rejected);
+  m.latency_p50(latency_.Percentile(0.50));
+  m.latency_p90(latency_.Percentile(0.90));
+  m.latency_p99(latency_.Percentile(0.99));
+  status_writer_.Write(m);
+}
+
+ServerTotals PredictionServer::Totals() const {
+  std::lock_guard<std::mutex> lock(totals_mutex_);
+  return totals_;
+}
+
+}  // namespace gazecast::server

@@ -1,0 +1,80 @@
+// The prediction server: subscribes gaze, hands and objects, keeps a session per device, and publishes
+// forecasts and status. DDS callbacks only queue samples; one worker thread does everything else, so a
+// slow forecast never blocks reception and nothing accepted is dropped.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <variant>
+
+#include "device_session.hpp"
+#include "gazecast/dds/endpoints.hpp"
+#include "gazecast/predict/predictor.hpp"
+#include "gazecast_msgs/msg/ForecastPubSubTypes.h"
+#include "gazecast_msgs/msg/GazePubSubTypes.h"
+#include "gazecast_msgs/msg/HandsPubSubTypes.h"
+#include "gazecast_msgs/msg/ObjectsPubSubTypes.h"
+#include "gazecast_msgs/msg/StatusPubSubTypes.h"
+#include "latency_window.hpp"
+#include "rate_limited_log.hpp"
+#include "server_config.hpp"
+
+namespace gazecast::server {
+
+struct ServerTotals {
+  uint64_t accepted = 0, rejected = 0, forecasts = 0, clock_jumps = 0;
+};
+
+class PredictionServer {
+ public:
+  PredictionServer(const ServerConfig& config, std::unique_ptr<Predictor> predictor, const dds::DdsOptions& dds);
+  ~PredictionServer();
+
+  // Processes samples and publishes until `stop` becomes true; then publishes a last status.
+  void Run(const std::atomic<bool>& stop);
+  ServerTotals Totals() const;
+
+ private:
+  using Sample = std::variant<gazecast_msgs::msg::Hands, gazecast_msgs::msg::Gaze, gazecast_msgs::msg::Objects>;
+  struct Arrival {
+    Sample sample;
+    double received_at;
+  };
+
+  void Enqueue(Sample sample);
+  void Process(const Arrival& a);
+  void ProcessHands(const gazecast_msgs::msg::Hands& m, double received_at);
+  void ProcessGaze(const gazecast_msgs::msg::Gaze& m);
+  void ProcessObjects(const gazecast_msgs::msg::Objects& m);
+  void PublishForecast(DeviceSession& session);
+  void PublishStatus(double now);
+  DeviceSession* SessionFor(const std::string& device, const char* topic_name);
+  void Reject(const std::string& device, const char* topic_name, const std::string& reason);
+
+  ServerConfig config_;
+  std::unique_ptr<Predictor> predictor_;
+  dds::DdsParticipant participant_;
+  dds::TopicWriter<gazecast_msgs::msg::ForecastPubSubType> forecast_writer_;
+  dds::TopicWriter<gazecast_msgs::msg::StatusPubSubType> status_writer_;
+
+  std::mutex queue_mutex_;
+  std::condition_variable queue_ready_;
+  std::deque<Arrival> queue_;
+
+  std::map<std::string, std::unique_ptr<DeviceSession>> sessions_;
+  LatencyWindow latency_;
+  RateLimitedLog log_;
+  mutable std::mutex totals_mutex_;
+  ServerTotals totals_;
+
+  // Readers last: their callbacks may fire as soon as they exist.
+  std::unique_ptr<dds::TopicReader<gazecast_msgs::msg::HandsPubSubType>> hands_reader_;
+  std::unique_ptr<dds::TopicReader<gazecast_msgs::msg::GazePubSubType>> gaze_reader_;
+  std::unique_ptr<dds::TopicReader<gazecast_msgs::msg::ObjectsPubSubType>> objects_reader_;
+};
+
+}  // namespace gazecast::server
