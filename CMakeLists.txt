@@ -25,6 +25,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(tools)
+add_subdirectory(bench)
 add_subdirectory(server)
 add_subdirectory(client)
 

@@ -1,10 +1,12 @@
 # gazecast-player: trials as live sensor streams
-add_executable(gazecast-player
-  player/main.cpp
+add_library(gazecast_player_core
   player/schedule.cpp
   player/fault_injector.cpp
 )
-target_link_libraries(gazecast-player PRIVATE gazecast_dds)
+target_include_directories(gazecast_player_core PUBLIC player)
+target_link_libraries(gazecast_player_core PUBLIC gazecast_dds)
+add_executable(gazecast-player player/main.cpp)
+target_link_libraries(gazecast-player PRIVATE gazecast_player_core)
 
 # gazecast-robot: the assist decision
 add_executable(gazecast-robot

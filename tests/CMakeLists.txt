@@ -21,3 +21,13 @@ gazecast_test(test_synth test_synth.cpp)
 gazecast_test(test_dataset_stats test_dataset_stats.cpp)
 gazecast_test(test_cli test_cli.cpp)
 add_dependencies(test_cli gazecast)
+gazecast_test(test_msg_idl_agreement test_msg_idl_agreement.cpp)
+gazecast_test(test_server_core test_server_core.cpp)
+target_link_libraries(test_server_core PRIVATE gazecast_server_core)
+gazecast_test(test_dds_service test_dds_service.cpp)
+add_dependencies(test_dds_service gazecast-server gazecast-player gazecast-robot gazecast-logger)
+set_tests_properties(${test_dds_service_TESTS} PROPERTIES RUN_SERIAL TRUE)
+
+# Interop with a second DDS vendor (client/cyclone/): only when Cyclone DDS was found for the client.
+if(TARGET gazecast-cyclone-listener)
+endif()

@@ -28,6 +28,7 @@ constexpr const char* kUsage =
     "  --trials K            at most K trials per device\n"
     "  --speed X             1 = real time (default), 4 = four times faster, 0 = as fast as possible\n"
     "  --wait-for-server S   wait up to S s (default 10) for a subscriber before playing\n"
+    "  --linger S            stay S s after playing, keeping the scenes for late joiners\n"
     "  --qos FILE, --domain N\n"
     "faults (for tests): --drop P --nan P --jitter S --clock-jump-every K --bad-frame-id P --fault-seed N\n";
 
@@ -48,7 +49,7 @@ int RunPlayer(int argc, char** argv) {
   try {
     const Args args(argc, argv,
                     {"data", "synth-subjects", "seed", "recording", "devices", "trials", "speed", "qos", "domain",
-                     "wait-for-server", "drop", "nan", "jitter", "clock-jump-every", "bad-frame-id", "fault-seed"},
+                     "wait-for-server", "linger", "drop", "nan", "jitter", "clock-jump-every", "bad-frame-id", "fault-seed"},
                     {"help"});
     if (args.Has("help") || !(args.Has("data") || args.Has("synth-subjects") || args.Has("recording"))) {
       std::fputs(kUsage, args.Has("help") ? stdout : stderr);
@@ -112,6 +113,11 @@ int RunPlayer(int argc, char** argv) {
         static_cast<unsigned long long>(f.dropped), static_cast<unsigned long long>(f.nans),
         static_cast<unsigned long long>(f.jittered), static_cast<unsigned long long>(f.clock_jumps),
         static_cast<unsigned long long>(f.bad_frame_ids));
+    std::fflush(stdout);
+    const auto linger_until =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(args.GetDouble("linger", 0.0));
+    while (!stop && std::chrono::steady_clock::now() < linger_until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gazecast-player: %s\n", e.what());

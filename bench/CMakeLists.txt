@@ -1,0 +1,6 @@
+# Benchmarks: programs that print numbers, run by hand (README), not by ctest.
+add_executable(bench_latency bench_latency.cpp)
+target_include_directories(bench_latency PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_latency PRIVATE GAZECAST_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+target_link_libraries(bench_latency PRIVATE gazecast_player_core)
+add_dependencies(bench_latency gazecast-server)

@@ -1,0 +1,10 @@
+# What the server knows of one device.
+string device_id
+string state             # "active", "stale" or "idle"
+uint64 hands_accepted
+uint64 hands_rejected
+uint64 gaze_accepted
+uint64 gaze_rejected
+uint64 objects_accepted
+uint64 objects_rejected
+uint64 forecasts

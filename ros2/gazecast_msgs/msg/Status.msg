@@ -1,0 +1,11 @@
+# The prediction server's health, published periodically.
+std_msgs/Header header
+string server_id
+string model_id
+string variant
+DeviceStatus[] devices
+uint64 forecasts_published
+uint64 samples_rejected  # all devices, all topics, including unknown frame ids
+float64 latency_p50      # s, server latency over the recent forecasts
+float64 latency_p90
+float64 latency_p99

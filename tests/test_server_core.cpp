@@ -1,0 +1,165 @@
+// The server's logic without a bus: config validation, sample checks, reach segmentation, gaze alignment.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "device_session.hpp"
+#include "gazecast/dds/convert.hpp"
+#include "gazecast/kinematics.hpp"
+#include "gazecast/synth/generator.hpp"
+#include "sample_checks.hpp"
+#include "server_config.hpp"
+
+namespace gazecast::server {
+namespace {
+
+void ExpectConfigError(const std::string& json, const std::string& expected) {
+  try {
+    ParseServerConfig(json, "server.json");
+    FAIL() << "accepted " << json;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
+TEST(ServerConfig, DefaultsAndOverrides) {
+  const ServerConfig c = ParseServerConfig(R"({"min_input_frames": 12, "devices": ["a", "b"]})", "x");
+  EXPECT_EQ(c.min_input_frames, 12);
+  EXPECT_EQ(c.devices.size(), 2u);
+  EXPECT_EQ(c.model, "constant-velocity");
+}
+
+TEST(ServerConfig, BadValuesNameTheKeyAndWhatIsAllowed) {
+  ExpectConfigError(R"({"min_input_frames": "eight"})", "\"min_input_frames\" must be an integer in 2..1000");
+  ExpectConfigError(R"({"frame_rate": -30})", "\"frame_rate\" must be a number in (0, 1000]");
+  ExpectConfigError(R"({"domain_id": 400})", "\"domain_id\" must be an integer in 0..232");
+  ExpectConfigError(R"({"frame_rat": 30})", "unknown key \"frame_rat\"");
+  ExpectConfigError(R"({"rest_speed": 0.5, "onset_speed": 0.2})", "\"rest_speed\" must be below \"onset_speed\"");
+  ExpectConfigError(R"({"devices": [1]})", "\"devices\" must be a list of non-empty device id strings");
+  ExpectConfigError("{", "not valid JSON");
+}
+
+gazecast_msgs::msg::Hands GoodHands() {
+  Frame f;
+  f.tracked[0] = f.tracked[1] = true;
+  f.joints.setConstant(0.1);
+  return dds::ToHandsMessage(f, "glasses-01", 0, 100.0);
+}
+
+TEST(SampleChecks, RejectBadHands) {
+  const ServerConfig config;
+  EXPECT_FALSE(CheckHands(GoodHands(), config));
+  auto nan = GoodHands();
+  nan.right()[7] = NAN;
+  EXPECT_EQ(*CheckHands(nan, config), "non-finite right[7]");
+  nan.right_tracked(false);  // an untracked hand's numbers carry nothing
+  EXPECT_FALSE(CheckHands(nan, config));
+  auto far = GoodHands();
+  far.left()[0] = 12.0;
+  EXPECT_NE(CheckHands(far, config)->find("outside the workspace"), std::string::npos);
+  auto frame = GoodHands();
+  frame.header().frame_id("camera");
+  EXPECT_NE(CheckHands(frame, config)->find("unknown frame_id 'camera'"), std::string::npos);
+  auto nobody = GoodHands();
+  nobody.device_id("");
+  EXPECT_EQ(*CheckHands(nobody, config), "empty device_id");
+  ServerConfig allow;
+  allow.devices = {"glasses-02"};
+  EXPECT_NE(CheckHands(GoodHands(), allow)->find("unknown device 'glasses-01'"), std::string::npos);
+  auto confidence = GoodHands();
+  confidence.left_confidence(1.5f);
+  EXPECT_TRUE(CheckHands(confidence, config));
+}
+
+TEST(SampleChecks, RejectBadObjects) {
+  const ServerConfig config;
+  SceneObject pen{1, "pen", {{0, 0.3, 0}, {0.1, 0.3, 0}}};
+  auto m = dds::ToObjectsMessage({pen}, "glasses-01", 1.0);
+  EXPECT_FALSE(CheckObjects(m, config));
+  m.objects()[0].keypoint_count(5);
+  EXPECT_NE(CheckObjects(m, config)->find("keypoint_count 5 outside 1..4"), std::string::npos);
+  m.objects()[0].keypoint_count(0);
+  EXPECT_TRUE(CheckObjects(m, config));
+  auto twice = dds::ToObjectsMessage({pen, pen}, "glasses-01", 1.0);
+  EXPECT_NE(CheckObjects(twice, config)->find("duplicate object id 1"), std::string::npos);
+}
+
+Trial QuietTrial(const std::string& motion) {
+  synth::SynthOptions options;
+  synth::Subject subject = synth::MakeSubject(0, options.seed);
+  subject.joint_jitter = subject.hand_jitter = 0.0;
+  return synth::GenerateTrial(subject, 0, motion, 0, options);
+}
+
+TEST(DeviceSession, FindsTheReachInALiveStreamAndEndsItAfterContact) {
+  const ServerConfig config;
+  const Trial trial = QuietTrial("pick_bottle");
+  DeviceSession session("glasses-01", config);
+  int first_forecast = -1, onset_window = -1;
+  for (size_t i = 0; i < trial.frames.size(); ++i) {
+    ASSERT_EQ(session.CheckHandsStamp(trial.frames[i].t), StampCheck::kAccept);
+    if (session.AddHands(trial.frames[i], 0.0) && first_forecast < 0) {
+      first_forecast = static_cast<int>(i);
+      onset_window = static_cast<int>(i) + 1 - session.WindowFrames();
+    }
+  }
+  ASSERT_GE(first_forecast, 0) << "the reach was never found";
+  EXPECT_EQ(first_forecast - onset_window + 1, config.min_input_frames);
+  // The live onset agrees with the offline one the data set statistics use.
+  const auto speeds = Speeds(SmoothedTrack(trial, Side::kRight, joint::kWrist), trial.frame_rate);
+  const int offline = MotionOnsetFrame(speeds, ArgMax(speeds, 0, trial.contact_frame + 1));
+  EXPECT_NEAR(onset_window, offline, 4);
+  EXPECT_FALSE(session.Reaching()) << "the reach ends once the hand holds still after contact";
+}
+
+TEST(DeviceSession, TimeGoingBackwardsIsRejectedAndAJumpRestarts) {
+  const ServerConfig config;
+  DeviceSession session("d", config);
+  EXPECT_EQ(session.CheckHandsStamp(10.0), StampCheck::kAccept);
+  EXPECT_EQ(session.CheckHandsStamp(9.0), StampCheck::kBackwards);
+  EXPECT_EQ(session.CheckHandsStamp(10.0), StampCheck::kBackwards);
+  EXPECT_EQ(session.CheckHandsStamp(10.03), StampCheck::kAccept);
+  EXPECT_EQ(session.CheckHandsStamp(100.0), StampCheck::kJumpRestart);
+  EXPECT_EQ(session.clock_jumps, 1u);
+  // A clock that was set back for good is believed after enough samples.
+  int rejected = 0;
+  for (int i = 0; i < 40 && session.CheckHandsStamp(1.0 + i * 0.03) == StampCheck::kBackwards; ++i) ++rejected;
+  EXPECT_EQ(rejected, 29);
+}
+
+TEST(DeviceSession, AlignsGazeToHandFrameTimes) {
+  const ServerConfig config;
+  const Trial trial = QuietTrial("pick_pen");
+  DeviceSession session("d", config);
+  // Gaze arrives at its own times, half a frame off the hand frames.
+  for (const auto& f : trial.frames)
+    session.AddGaze({f.t + 0.5 / 30.0, Eigen::Vector3d(f.t + 0.5 / 30.0, 0.0, 0.0), true});  // x = time
+  PredictorInput input;
+  for (const auto& f : trial.frames)
+    if (session.AddHands(f, 0.0)) {
+      input = session.BuildInput();
+      break;
+    }
+  ASSERT_FALSE(input.frames.empty());
+  for (const auto& f : input.frames) {
+    if (f.t < trial.frames.front().t + 1.0 / 30.0) continue;
+    EXPECT_TRUE(f.gaze_valid);
+    EXPECT_NEAR(f.gaze.x(), f.t, 1e-9) << "interpolated between the samples around the frame";
+  }
+}
+
+TEST(DeviceSession, APauseInTheStreamEndsTheReach) {
+  const ServerConfig config;
+  const Trial trial = QuietTrial("pick_bottle");
+  DeviceSession session("d", config);
+  size_t i = 0;
+  while (i < trial.frames.size() && !session.Reaching()) session.AddHands(trial.frames[i++], 0.0);
+  ASSERT_TRUE(session.Reaching());
+  Frame later = trial.frames[i];
+  later.t += 1.0;
+  session.AddHands(later, 0.0);
+  EXPECT_FALSE(session.Reaching());
+}
+
+}  // namespace
+}  // namespace gazecast::server
