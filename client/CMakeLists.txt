@@ -21,3 +21,14 @@ add_executable(gazecast-logger
   logger/recorder.cpp
 )
 target_link_libraries(gazecast-logger PRIVATE gazecast_dds)
+
+
+# Cyclone DDS interop (client/cyclone/): a C forecast listener and hands publisher built from the same idl/
+# files, for the second-vendor test. Optional: skipped when Cyclone DDS (Debian cyclonedds-dev) is absent.
+find_package(CycloneDDS CONFIG QUIET)
+if(CycloneDDS_FOUND)
+  enable_language(C)
+  add_subdirectory(cyclone)
+else()
+  message(STATUS "Cyclone DDS not found: skipping client/cyclone and its interop test (install cyclonedds-dev)")
+endif()

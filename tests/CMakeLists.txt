@@ -30,4 +30,8 @@ set_tests_properties(${test_dds_service_TESTS} PROPERTIES RUN_SERIAL TRUE)
 
 # Interop with a second DDS vendor (client/cyclone/): only when Cyclone DDS was found for the client.
 if(TARGET gazecast-cyclone-listener)
+  gazecast_test(test_interop_cyclone test_interop_cyclone.cpp)
+  target_link_libraries(test_interop_cyclone PRIVATE gazecast_dds)
+  target_compile_definitions(test_interop_cyclone PRIVATE GAZECAST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  add_dependencies(test_interop_cyclone gazecast-server gazecast-cyclone-listener gazecast-cyclone-hands)
 endif()

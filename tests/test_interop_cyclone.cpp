@@ -1,0 +1,358 @@
+// Interop with a second DDS vendor: the Fast DDS gazecast-server's forecasts reach an Eclipse Cyclone DDS C
+// subscriber (client/cyclone/forecast_listener.c), and hand frames from a Cyclone DDS C publisher reach a
+// Fast DDS reader. Real processes on a real bus, on loopback, on a DDS domain of this test run's own.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "gazecast/dds/convert.hpp"
+#include "gazecast/dds/endpoints.hpp"
+#include "gazecast/dds/topics.hpp"
+#include "gazecast/synth/generator.hpp"
+#include "gazecast/synth/subject.hpp"
+#include "gazecast_msgs/msg/ForecastPubSubTypes.h"
+#include "gazecast_msgs/msg/GazePubSubTypes.h"
+#include "gazecast_msgs/msg/HandsPubSubTypes.h"
+#include "gazecast_msgs/msg/ObjectsPubSubTypes.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+const std::string kBinDir = GAZECAST_BIN_DIR;
+const std::string kCycloneConfig = std::string(GAZECAST_CONFIG_DIR) + "/cyclonedds_loopback.xml";
+
+constexpr unsigned kTestTimeLimitSeconds = 55;
+
+// A DDS domain of this test process's own (1..200), so that parallel test runs do not see each other.
+int TestDomain() {
+  return 1 + static_cast<int>(::getpid() % 200);
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A program run as a child process, its stdout and stderr going to one file. It dies with the test
+// (PR_SET_PDEATHSIG) and is killed when this object goes, so no failure leaves a process behind.
+class ChildProcess {
+ public:
+  ChildProcess(const std::vector<std::string>& command, const fs::path& output_file)
+      : output_file_(output_file) {
+    std::vector<char*> argv;
+    for (const auto& word : command) argv.push_back(const_cast<char*>(word.c_str()));
+    argv.push_back(nullptr);
+    const std::string output_path = output_file.string();
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      // Only async-signal-safe calls between fork and exec: the parent has Fast DDS threads.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      const int fd = ::open(output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        ::dup2(fd, STDOUT_FILENO);
+        ::dup2(fd, STDERR_FILENO);
+      }
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+  }
+  ~ChildProcess() { Stop(); }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  bool Started() const { return pid_ > 0; }
+  std::string Output() const { return ReadFile(output_file_); }
+
+  // The exit code (128 + signal if killed), or nothing if it still runs after `seconds`.
+  std::optional<int> WaitForExit(double seconds) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+    while (!exit_code_ && pid_ > 0) {
+      int status = 0;
+      const pid_t result = ::waitpid(pid_, &status, WNOHANG);
+      if (result == pid_)
+        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      else if (result < 0 || Clock::now() >= deadline)
+        break;
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return exit_code_;
+  }
+
+  // SIGTERM, then SIGKILL after `grace_seconds`; returns the exit code.
+  int Stop(double grace_seconds = 5.0) {
+    if (pid_ <= 0) return -1;
+    if (!exit_code_) {
+      ::kill(pid_, SIGTERM);
+      if (!WaitForExit(grace_seconds)) {
+        ::kill(pid_, SIGKILL);
+        WaitForExit(5.0);
+      }
+    }
+    return exit_code_.value_or(-1);
+  }
+
+  // Waits until the output holds `text` or the process has ended or `seconds` passed.
+  bool WaitForOutput(const std::string& text, double seconds) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+    while (Clock::now() < deadline) {
+      if (Output().find(text) != std::string::npos) return true;
+      if (WaitForExit(0.0)) return Output().find(text) != std::string::npos;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+
+ private:
+  fs::path output_file_;
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+};
+
+template <class Condition>
+bool WaitUntil(Condition condition, double seconds) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  while (!condition()) {
+    if (Clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+// One "forecast key=value ..." line of the Cyclone listener.
+using ForecastLine = std::map<std::string, std::string>;
+
+std::vector<ForecastLine> ParseForecastLines(const std::string& output) {
+  std::vector<ForecastLine> lines;
+  std::istringstream in(output);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("forecast ", 0) != 0) continue;
+    ForecastLine fields;
+    std::istringstream words(line.substr(9));
+    std::string word;
+    while (words >> word) {
+      const auto equals = word.find('=');
+      if (equals != std::string::npos) fields[word.substr(0, equals)] = word.substr(equals + 1);
+    }
+    lines.push_back(fields);
+  }
+  return lines;
+}
+
+std::string StampText(const builtin_interfaces::msg::Time& stamp) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%d.%09u", stamp.sec(), stamp.nanosec());
+  return text;
+}
+
+class CycloneInteropTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // A hard bound whatever hangs: SIGALRM ends this process, and PR_SET_PDEATHSIG its children with it.
+    ::alarm(kTestTimeLimitSeconds);
+    domain_ = TestDomain();
+    dir_ = fs::temp_directory_path() / ("gazecast_interop_cyclone_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    dds_options_.domain_id = domain_;
+  }
+  void TearDown() override {
+    ::alarm(0);
+    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the programs' output explains it
+  }
+
+  int domain_ = 0;
+  fs::path dir_;
+  gazecast::dds::DdsOptions dds_options_;
+};
+
+// Publishes a synthetic reach as a sensor would (objects once, then gaze and hands at 30 Hz, real time).
+void PlayReach(gazecast::dds::DdsParticipant& participant, const std::string& device) {
+  gazecast::synth::SynthOptions synth_options;
+  const gazecast::Trial trial = gazecast::synth::GenerateTrial(
+      gazecast::synth::MakeSubject(0, synth_options.seed), 0, "pick_bottle", 0, synth_options);
+  ASSERT_GT(trial.frames.size(), 30u);
+
+  gazecast::dds::TopicWriter<gazecast_msgs::msg::HandsPubSubType> hands(participant, gazecast::topic::kHands,
+                                                                        "hands_writer");
+  gazecast::dds::TopicWriter<gazecast_msgs::msg::GazePubSubType> gaze(participant, gazecast::topic::kGaze,
+                                                                      "gaze_writer");
+  gazecast::dds::TopicWriter<gazecast_msgs::msg::ObjectsPubSubType> objects(
+      participant, gazecast::topic::kObjects, "objects_writer");
+  ASSERT_TRUE(WaitUntil(
+      [&] { return hands.MatchedReaders() > 0 && gaze.MatchedReaders() > 0 && objects.MatchedReaders() > 0; },
+      10.0))
+      << "the server's readers did not match within 10 s";
+
+  const double stamp_base = gazecast::dds::WallClockSeconds();
+  ASSERT_TRUE(objects.Write(gazecast::dds::ToObjectsMessage(trial.objects, device, stamp_base)));
+  const auto start = Clock::now();
+  uint32_t frame_index = 0;
+  for (const gazecast::Frame& frame : trial.frames) {
+    std::this_thread::sleep_until(
+        start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(frame.t)));
+    ASSERT_TRUE(gaze.Write(gazecast::dds::ToGazeMessage(frame, device, stamp_base + frame.t)));
+    ASSERT_TRUE(
+        hands.Write(gazecast::dds::ToHandsMessage(frame, device, frame_index++, stamp_base + frame.t)));
+  }
+  hands.WaitForAcknowledgments(5.0);
+  gaze.WaitForAcknowledgments(5.0);
+  objects.WaitForAcknowledgments(5.0);
+}
+
+TEST_F(CycloneInteropTest, CycloneListenerReceivesTheServersForecasts) {
+  const std::string device = "interop-cyclone";
+  constexpr int kWantedForecasts = 5;
+
+  ChildProcess server(
+      {kBinDir + "/gazecast-server", "--domain", std::to_string(domain_), "--model", "constant-velocity"},
+      dir_ / "server.log");
+  ASSERT_TRUE(server.Started());
+  ChildProcess listener(
+      {kBinDir + "/gazecast-cyclone-listener", "--domain", std::to_string(domain_), "--count",
+       std::to_string(kWantedForecasts), "--device", device, "--timeout", "30", "--config", kCycloneConfig},
+      dir_ / "listener.log");
+  ASSERT_TRUE(listener.Started());
+
+  // What the Fast DDS side itself receives, to compare the Cyclone side's decoding against.
+  std::mutex fastdds_mutex;
+  std::map<std::string, gazecast_msgs::msg::Forecast> fastdds_forecasts;  // by stamp text
+  gazecast::dds::DdsParticipant participant(dds_options_);
+  gazecast::dds::TopicReader<gazecast_msgs::msg::ForecastPubSubType> forecast_reader(
+      participant, gazecast::topic::kForecast, "forecast_reader",
+      [&](const gazecast_msgs::msg::Forecast& forecast, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(fastdds_mutex);
+        fastdds_forecasts[StampText(forecast.header().stamp())] = forecast;
+      });
+
+  // Discovery across vendors first, so that a failure says which half broke.
+  ASSERT_TRUE(listener.WaitForOutput("1 forecast writer(s) matched", 10.0))
+      << "the Cyclone listener never matched the server's forecast writer\n--- listener:\n"
+      << listener.Output() << "--- server:\n"
+      << server.Output();
+
+  PlayReach(participant, device);
+  ASSERT_FALSE(HasFatalFailure());
+
+  const auto listener_exit = listener.WaitForExit(15.0);
+  const std::string listener_output = listener.Output();
+  EXPECT_EQ(listener_exit.value_or(-1), 0) << listener_output << "--- server:\n" << server.Output();
+
+  // A Cyclone reader that joins after the reach gets the newest forecasts from the Fast DDS writer's
+  // transient-local history, as a robot started late would.
+  ChildProcess late_listener(
+      {kBinDir + "/gazecast-cyclone-listener", "--domain", std::to_string(domain_), "--count", "3",
+       "--device", device, "--timeout", "10", "--config", kCycloneConfig},
+      dir_ / "late_listener.log");
+  EXPECT_EQ(late_listener.WaitForExit(12.0).value_or(-1), 0) << late_listener.Output();
+  EXPECT_GE(ParseForecastLines(late_listener.Output()).size(), 3u) << late_listener.Output();
+  EXPECT_EQ(server.Stop(), 0) << server.Output();
+
+  const auto lines = ParseForecastLines(listener_output);
+  ASSERT_GE(lines.size(), static_cast<size_t>(kWantedForecasts)) << listener_output;
+  std::lock_guard<std::mutex> lock(fastdds_mutex);
+  for (const auto& line : lines) {
+    SCOPED_TRACE("listener line stamp=" + line.at("stamp"));
+    EXPECT_EQ(line.at("device"), device);
+    EXPECT_EQ(line.at("model"), "constant-velocity");
+    EXPECT_EQ(line.at("variant"), "baseline");
+    EXPECT_EQ(line.at("finite"), "yes");
+    const int frames = std::stoi(line.at("frames"));
+    EXPECT_GE(frames, 1);
+    EXPECT_LE(frames, 45);                             // the constant velocity predictor's horizon
+    EXPECT_GE(std::stoi(line.at("input_frames")), 8);  // the server's default minimum
+    EXPECT_NEAR(std::stod(line.at("frame_period")), 1.0 / 30.0, 1e-3);
+
+    // Field by field what Fast DDS decoded from the same sample: no misaligned or shifted member.
+    const auto match = fastdds_forecasts.find(line.at("stamp"));
+    ASSERT_NE(match, fastdds_forecasts.end()) << "no Fast DDS forecast with this stamp";
+    const gazecast_msgs::msg::Forecast& forecast = match->second;
+    EXPECT_EQ(std::stoul(line.at("input_frames")), forecast.input_frames());
+    EXPECT_EQ(static_cast<size_t>(frames), forecast.frames().size());
+    EXPECT_EQ(std::stoi(line.at("target")), forecast.target_object_id());
+    EXPECT_NEAR(std::stod(line.at("p")), forecast.target_probability(), 1e-3);
+    EXPECT_NEAR(std::stod(line.at("ttc")), forecast.time_to_contact(), 1e-3);
+    EXPECT_EQ(line.at("hand"), forecast.moving_hand() == 0 ? "left" : "right");
+    std::istringstream wrist_text(line.at("end_wrist"));
+    const int wrist_offset = forecast.moving_hand() == 0 ? 0 : 63;
+    for (int axis = 0; axis < 3; ++axis) {
+      std::string coordinate;
+      std::getline(wrist_text, coordinate, ',');
+      EXPECT_NEAR(std::stod(coordinate), forecast.end_pose().joints()[wrist_offset + axis], 1e-3)
+          << "axis " << axis;
+      EXPECT_LT(std::abs(std::stod(coordinate)), 3.0);  // inside the server's workspace
+    }
+  }
+}
+
+TEST_F(CycloneInteropTest, FastDdsReceivesHandsFromCyclonePublisher) {
+  const std::string device = "cyclone-hands";
+  constexpr int kFrames = 20;
+
+  std::mutex received_mutex;
+  std::vector<gazecast_msgs::msg::Hands> received;
+  gazecast::dds::DdsParticipant participant(dds_options_);
+  gazecast::dds::TopicReader<gazecast_msgs::msg::HandsPubSubType> hands_reader(
+      participant, gazecast::topic::kHands, "hands_reader",
+      [&](const gazecast_msgs::msg::Hands& hands, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(received_mutex);
+        received.push_back(hands);
+      });
+
+  ChildProcess publisher(
+      {kBinDir + "/gazecast-cyclone-hands", "--domain", std::to_string(domain_), "--device", device,
+       "--count", std::to_string(kFrames), "--rate", "200", "--wait", "15", "--config", kCycloneConfig},
+      dir_ / "hands_publisher.log");
+  ASSERT_TRUE(publisher.Started());
+  EXPECT_EQ(publisher.WaitForExit(30.0).value_or(-1), 0) << publisher.Output();
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        std::lock_guard<std::mutex> lock(received_mutex);
+        return received.size() >= static_cast<size_t>(kFrames);
+      },
+      5.0))
+      << "Fast DDS received " << received.size() << " of " << kFrames << " frames\n"
+      << publisher.Output();
+
+  std::lock_guard<std::mutex> lock(received_mutex);
+  ASSERT_EQ(received.size(), static_cast<size_t>(kFrames));
+  for (int i = 0; i < kFrames; ++i) {
+    const gazecast_msgs::msg::Hands& hands = received[static_cast<size_t>(i)];
+    SCOPED_TRACE("frame " + std::to_string(i));
+    EXPECT_EQ(hands.device_id(), device);
+    EXPECT_EQ(hands.header().frame_id(), gazecast::topic::kWorldFrame);
+    EXPECT_GT(hands.header().stamp().sec(), 1600000000);  // a wall-clock stamp, decoded in place
+    EXPECT_EQ(hands.frame_index(), static_cast<uint32_t>(i));
+    // The pattern of client/cyclone/hands_publisher.c, to the bit: classic CDR aligns doubles to 8 bytes,
+    // XCDR2 to 4, and after the strings of the header either mistake shifts every joint.
+    for (int k = 0; k < 63; ++k) {
+      ASSERT_EQ(hands.left()[k], 0.001 * k + i) << "left " << k;
+      ASSERT_EQ(hands.right()[k], -0.001 * k - i) << "right " << k;
+    }
+    EXPECT_TRUE(hands.left_tracked());
+    EXPECT_FALSE(hands.right_tracked());
+    EXPECT_EQ(hands.left_confidence(), 0.25f);
+    EXPECT_EQ(hands.right_confidence(), 0.75f);
+  }
+}
+
+}  // namespace
