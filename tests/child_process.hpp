@@ -1,13 +1,16 @@
-// A program started by a test, its output captured to a file, stopped (and if need be killed) within bounds.
+// A program started by a test (or a benchmark), its stdout and stderr captured in one file. It dies with
+// its parent (PR_SET_PDEATHSIG) and is killed when this object goes, so no failure leaves a process behind.
 #pragma once
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -17,60 +20,77 @@ namespace gazecast::testing {
 
 class ChildProcess {
  public:
-  ChildProcess(const std::string& program, const std::vector<std::string>& args, const std::string& output_path)
+  // command[0] is the program's path.
+  ChildProcess(const std::vector<std::string>& command, const std::string& output_path)
       : output_path_(output_path) {
-    pid_ = fork();
+    std::vector<char*> argv;
+    for (const auto& word : command) argv.push_back(const_cast<char*>(word.c_str()));
+    argv.push_back(nullptr);
+    pid_ = ::fork();
     if (pid_ == 0) {
-      const int fd = ::open(output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 1);
-      dup2(fd, 2);
-      std::vector<char*> argv;
-      argv.push_back(const_cast<char*>(program.c_str()));
-      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(program.c_str(), argv.data());
-      _exit(127);
+      // Only async-signal-safe calls between fork and exec: the parent may have Fast DDS threads.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      const int fd = ::open(output_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        ::dup2(fd, STDOUT_FILENO);
+        ::dup2(fd, STDERR_FILENO);
+      }
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
     }
   }
-  ~ChildProcess() {
-    if (running_) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
+  ChildProcess(const std::string& program, std::vector<std::string> args, const std::string& output_path)
+      : ChildProcess(Prepend(program, std::move(args)), output_path) {}
+  ~ChildProcess() { Stop(5.0); }
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
-  // Waits for the program to end by itself; kills it after `seconds`. Returns its exit code (-1: killed).
-  int Wait(double seconds) {
+  bool Started() const { return pid_ > 0; }
+  bool Running() { return pid_ > 0 && !WaitForExit(0.0); }
+
+  // The exit code (128 + signal if killed by one), or nothing if it still runs after `seconds`.
+  std::optional<int> WaitForExit(double seconds) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (running_) {
+    while (!exit_code_ && pid_ > 0) {
       int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        running_ = false;
-        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      const pid_t result = ::waitpid(pid_, &status, WNOHANG);
+      if (result == pid_)
+        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      else if (result < 0 || std::chrono::steady_clock::now() >= deadline)
         break;
-      }
-      if (std::chrono::steady_clock::now() > deadline) {
-        kill(pid_, SIGKILL);
-        waitpid(pid_, nullptr, 0);
-        running_ = false;
-        exit_code_ = -1;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return exit_code_;
   }
-  // SIGINT, then wait as above.
-  int Stop(double seconds) {
-    if (running_) kill(pid_, SIGINT);
-    return Wait(seconds);
+
+  // Waits for the program to end by itself, killing it after `seconds`; returns its exit code.
+  int Wait(double seconds) {
+    if (!WaitForExit(seconds)) Kill();
+    return exit_code_.value_or(-1);
   }
-  bool Running() {
-    if (running_ && waitpid(pid_, nullptr, WNOHANG) == pid_) running_ = false;
-    return running_;
+
+  // `signal` (SIGINT: a clean stop), then SIGKILL after `grace_seconds`; returns the exit code.
+  int Stop(double grace_seconds, int signal = SIGINT) {
+    if (pid_ <= 0) return -1;
+    if (!exit_code_) {
+      ::kill(pid_, signal);
+      if (!WaitForExit(grace_seconds)) Kill();
+    }
+    return exit_code_.value_or(-1);
   }
+
+  // Waits until the output holds `text`, the process has ended, or `seconds` have passed.
+  bool WaitForOutput(const std::string& text, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (Output().find(text) != std::string::npos) return true;
+      if (WaitForExit(0.0)) return Output().find(text) != std::string::npos;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+
   std::string Output() const {
     std::ifstream in(output_path_);
     std::stringstream s;
@@ -79,15 +99,27 @@ class ChildProcess {
   }
 
  private:
+  static std::vector<std::string> Prepend(const std::string& program, std::vector<std::string> args) {
+    args.insert(args.begin(), program);
+    return args;
+  }
+  void Kill() {
+    ::kill(pid_, SIGKILL);
+    WaitForExit(5.0);
+  }
+
   std::string output_path_;
   pid_t pid_ = -1;
-  bool running_ = true;
-  int exit_code_ = -1;
+  std::optional<int> exit_code_;
 };
 
-inline std::string Bin(const std::string& name) { return std::string(GAZECAST_BIN_DIR) + "/" + name; }
+inline std::string Bin(const std::string& name) {
+  return std::string(GAZECAST_BIN_DIR) + "/" + name;
+}
 
 // A DDS domain of the test's own, so that tests running at the same time do not hear each other.
-inline int UniqueDomain(int offset) { return 1 + (static_cast<int>(getpid()) * 7 + offset) % 200; }
+inline int UniqueDomain(int offset) {
+  return 1 + (static_cast<int>(getpid()) * 7 + offset) % 200;
+}
 
 }  // namespace gazecast::testing

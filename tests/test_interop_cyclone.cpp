@@ -1,11 +1,7 @@
 // Interop with a second DDS vendor: the Fast DDS gazecast-server's forecasts reach an Eclipse Cyclone DDS C
 // subscriber (client/cyclone/forecast_listener.c), and hand frames from a Cyclone DDS C publisher reach a
 // Fast DDS reader. Real processes on a real bus, on loopback, on a DDS domain of this test run's own.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -20,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.hpp"
 #include "gazecast/dds/convert.hpp"
 #include "gazecast/dds/endpoints.hpp"
 #include "gazecast/dds/topics.hpp"
@@ -34,99 +31,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+using gazecast::testing::ChildProcess;
 
 const std::string kBinDir = GAZECAST_BIN_DIR;
 const std::string kCycloneConfig = std::string(GAZECAST_CONFIG_DIR) + "/cyclonedds_loopback.xml";
 
 constexpr unsigned kTestTimeLimitSeconds = 55;
-
-// A DDS domain of this test process's own (1..200), so that parallel test runs do not see each other.
-int TestDomain() {
-  return 1 + static_cast<int>(::getpid() % 200);
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// A program run as a child process, its stdout and stderr going to one file. It dies with the test
-// (PR_SET_PDEATHSIG) and is killed when this object goes, so no failure leaves a process behind.
-class ChildProcess {
- public:
-  ChildProcess(const std::vector<std::string>& command, const fs::path& output_file)
-      : output_file_(output_file) {
-    std::vector<char*> argv;
-    for (const auto& word : command) argv.push_back(const_cast<char*>(word.c_str()));
-    argv.push_back(nullptr);
-    const std::string output_path = output_file.string();
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      // Only async-signal-safe calls between fork and exec: the parent has Fast DDS threads.
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      const int fd = ::open(output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd >= 0) {
-        ::dup2(fd, STDOUT_FILENO);
-        ::dup2(fd, STDERR_FILENO);
-      }
-      ::execv(argv[0], argv.data());
-      ::_exit(127);
-    }
-  }
-  ~ChildProcess() { Stop(); }
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
-
-  bool Started() const { return pid_ > 0; }
-  std::string Output() const { return ReadFile(output_file_); }
-
-  // The exit code (128 + signal if killed), or nothing if it still runs after `seconds`.
-  std::optional<int> WaitForExit(double seconds) {
-    const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
-    while (!exit_code_ && pid_ > 0) {
-      int status = 0;
-      const pid_t result = ::waitpid(pid_, &status, WNOHANG);
-      if (result == pid_)
-        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      else if (result < 0 || Clock::now() >= deadline)
-        break;
-      else
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return exit_code_;
-  }
-
-  // SIGTERM, then SIGKILL after `grace_seconds`; returns the exit code.
-  int Stop(double grace_seconds = 5.0) {
-    if (pid_ <= 0) return -1;
-    if (!exit_code_) {
-      ::kill(pid_, SIGTERM);
-      if (!WaitForExit(grace_seconds)) {
-        ::kill(pid_, SIGKILL);
-        WaitForExit(5.0);
-      }
-    }
-    return exit_code_.value_or(-1);
-  }
-
-  // Waits until the output holds `text` or the process has ended or `seconds` passed.
-  bool WaitForOutput(const std::string& text, double seconds) {
-    const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
-    while (Clock::now() < deadline) {
-      if (Output().find(text) != std::string::npos) return true;
-      if (WaitForExit(0.0)) return Output().find(text) != std::string::npos;
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return false;
-  }
-
- private:
-  fs::path output_file_;
-  pid_t pid_ = -1;
-  std::optional<int> exit_code_;
-};
 
 template <class Condition>
 bool WaitUntil(Condition condition, double seconds) {
@@ -170,7 +80,7 @@ class CycloneInteropTest : public ::testing::Test {
   void SetUp() override {
     // A hard bound whatever hangs: SIGALRM ends this process, and PR_SET_PDEATHSIG its children with it.
     ::alarm(kTestTimeLimitSeconds);
-    domain_ = TestDomain();
+    domain_ = gazecast::testing::UniqueDomain(5);
     dir_ = fs::temp_directory_path() / ("gazecast_interop_cyclone_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     dds_options_.domain_id = domain_;
@@ -265,7 +175,7 @@ TEST_F(CycloneInteropTest, CycloneListenerReceivesTheServersForecasts) {
       dir_ / "late_listener.log");
   EXPECT_EQ(late_listener.WaitForExit(12.0).value_or(-1), 0) << late_listener.Output();
   EXPECT_GE(ParseForecastLines(late_listener.Output()).size(), 3u) << late_listener.Output();
-  EXPECT_EQ(server.Stop(), 0) << server.Output();
+  EXPECT_EQ(server.Stop(5.0), 0) << server.Output();
 
   const auto lines = ParseForecastLines(listener_output);
   ASSERT_GE(lines.size(), static_cast<size_t>(kWantedForecasts)) << listener_output;
