@@ -4,3 +4,11 @@ target_include_directories(bench_latency PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_latency PRIVATE GAZECAST_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 target_link_libraries(bench_latency PRIVATE gazecast_player_core)
 add_dependencies(bench_latency gazecast-server)
+
+# The model's speed (docs/model.md): Google Benchmark, built when it is installed.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_model bench_model.cpp)
+  target_link_libraries(bench_model PRIVATE gazecast_common benchmark::benchmark)
+  target_compile_definitions(bench_model PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

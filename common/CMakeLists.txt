@@ -9,6 +9,33 @@ add_library(gazecast_common
   src/predict/predictor.cpp
   src/predict/constant_velocity.cpp
   src/predict/predictor_factory.cpp
+  # model (VQ-VAE, transformer, training)
+  src/model/arena.cpp
+  src/model/layers.cpp
+  src/model/linear.cpp
+  src/model/conv1d.cpp
+  src/model/layer_norm.cpp
+  src/model/embedding.cpp
+  src/model/attention.cpp
+  src/model/loss.cpp
+  src/model/optimizer.cpp
+  src/model/config.cpp
+  src/model/resblock.cpp
+  src/model/vq_codec.cpp
+  src/model/quantizer.cpp
+  src/model/vqvae.cpp
+  src/model/transformer_block.cpp
+  src/model/object_encoder.cpp
+  src/model/token_fusion.cpp
+  src/model/generator.cpp
+  src/model/sequence.cpp
+  src/model/normalizer.cpp
+  src/model/forecast_model.cpp
+  src/model/model_file.cpp
+  src/model/learned_predictor.cpp
+  src/model/training_data.cpp
+  src/model/trainer.cpp
+  src/model/evaluate.cpp
   # synthetic subjects
   src/synth/hand_model.cpp
   src/synth/grasp.cpp

@@ -26,7 +26,12 @@ gazecast_test(test_server_core test_server_core.cpp)
 target_link_libraries(test_server_core PRIVATE gazecast_server_core)
 gazecast_test(test_dds_service test_dds_service.cpp)
 add_dependencies(test_dds_service gazecast-server gazecast-player gazecast-robot gazecast-logger)
-set_tests_properties(${test_dds_service_TESTS} PROPERTIES RUN_SERIAL TRUE)
+gazecast_test(test_model_layers test_model_layers.cpp)
+gazecast_test(test_model_optimizer test_model_optimizer.cpp)
+gazecast_test(test_model_vqvae test_model_vqvae.cpp)
+gazecast_test(test_model_generator test_model_generator.cpp)
+gazecast_test(test_model_file test_model_file.cpp)
+gazecast_test(test_model_training test_model_training.cpp)
 
 # Interop with a second DDS vendor (client/cyclone/): only when Cyclone DDS was found for the client.
 if(TARGET gazecast-cyclone-listener)

@@ -6,5 +6,7 @@ namespace gazecast::cli {
 int RunSynth(int argc, char** argv);
 int RunStats(int argc, char** argv);
 int RunImportAria(int argc, char** argv);
+int RunTrain(int argc, char** argv);
+int RunInfo(int argc, char** argv);
 
 }  // namespace gazecast::cli

@@ -16,6 +16,8 @@ constexpr Command kCommands[] = {
     {"synth", gazecast::cli::RunSynth, "generate the synthetic grasp data set"},
     {"stats", gazecast::cli::RunStats, "summarise a data set folder"},
     {"import-aria", gazecast::cli::RunImportAria, "convert Project Aria MPS outputs into a trial"},
+    {"train", gazecast::cli::RunTrain, "train the forecasting model (VQ-VAE, then transformer)"},
+    {"info", gazecast::cli::RunInfo, "print a model file's metadata, optionally re-evaluate it"},
 };
 
 void PrintUsage(std::FILE* out) {

@@ -1,0 +1,124 @@
+// Speed of the default model on one core: time per forecast at 8 and 44 input frames (full horizon), its
+// FLOP count and the fraction of the core's peak; training throughput of both stages.
+//   bench_model [MODEL]   (default: models/gazecast-default.safetensors of the source tree)
+// Peak = cpu MHz (/proc/cpuinfo) × FLOPs per cycle: 32 for AVX2 + FMA (two 256-bit FMA pipes, single
+// precision), 8 for the SSE2 code a build without -march flags emits (4-wide add and multiply pipes).
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <string>
+
+#include "gazecast/model/evaluate.hpp"
+#include "gazecast/model/learned_predictor.hpp"
+#include "gazecast/model/model_file.hpp"
+#include "gazecast/model/trainer.hpp"
+#include "gazecast/synth/generator.hpp"
+
+namespace {
+
+using namespace gazecast;
+
+std::string g_model_path = GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors";
+
+struct CpuPeak {
+  double mhz = 0;
+  bool avx2_fma = false;
+};
+
+CpuPeak ReadCpu() {
+  std::ifstream in("/proc/cpuinfo");
+  CpuPeak p;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (p.mhz == 0 && line.rfind("cpu MHz", 0) == 0) p.mhz = std::stod(line.substr(line.find(':') + 1));
+    if (line.rfind("flags", 0) == 0)
+      p.avx2_fma = line.find(" avx2") != std::string::npos && line.find(" fma") != std::string::npos;
+  }
+  return p;
+}
+
+const std::vector<Trial>& Trials() {
+  static const std::vector<Trial> trials = synth::GenerateSubject(14, synth::SynthOptions{});
+  return trials;
+}
+
+model::LearnedPredictor& Predictor() {
+  static auto predictor = model::LoadLearnedPredictor(g_model_path);
+  return *predictor;
+}
+
+void BM_Forecast(benchmark::State& state) {
+  const int frames = static_cast<int>(state.range(0));
+  auto& predictor = Predictor();
+  const Trial& trial = Trials()[0];
+  const PredictorInput input = model::WindowInput(trial, model::DetectedOnsetFrame(trial) - 24, frames);
+  const model::CodeForecast codes = predictor.PredictCodes(input);
+  for (auto _ : state) benchmark::DoNotOptimize(predictor.Predict(input));
+  const double flops = predictor.Flops(static_cast<int>(codes.input_codes.size()),
+                                       static_cast<int>(codes.predicted_codes.size()));
+  const CpuPeak cpu = ReadCpu();
+  state.counters["predicted_codes"] = static_cast<double>(codes.predicted_codes.size());
+  state.counters["MFLOP"] = flops / 1e6;
+  state.counters["GFLOPS"] = benchmark::Counter(flops / 1e9, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["peak_GFLOPS_avx2"] = cpu.mhz * 1e-3 * 32;
+  state.counters["peak_GFLOPS_sse2"] = cpu.mhz * 1e-3 * 8;
+}
+BENCHMARK(BM_Forecast)->Arg(8)->Arg(44)->Unit(benchmark::kMillisecond);
+
+// A forecast that never predicts End before the horizon, whatever the model says: the worst case.
+void BM_ForecastFullHorizonFlops(benchmark::State& state) {
+  auto& predictor = Predictor();
+  const int horizon_codes = (predictor.MaxHorizonFrames() + 3) / 4;
+  for (auto _ : state) benchmark::DoNotOptimize(horizon_codes);
+  state.counters["MFLOP_44in_full_horizon"] = predictor.Flops(11, horizon_codes) / 1e6;
+}
+BENCHMARK(BM_ForecastFullHorizonFlops)->Iterations(1);
+
+struct TrainingSetup {
+  std::unique_ptr<model::ForecastModel> model;
+  std::vector<model::PreparedTrial> trials;
+};
+
+TrainingSetup& Setup() {
+  static TrainingSetup s = [] {
+    TrainingSetup t;
+    t.model = model::LoadModel(g_model_path);
+    t.trials = model::PrepareTrials(Trials());
+    return t;
+  }();
+  return s;
+}
+
+void BM_TrainVqVae(benchmark::State& state) {
+  auto& s = Setup();
+  model::TrainOptions o;
+  o.vq_steps = 10;
+  o.progress = nullptr;
+  for (auto _ : state) model::TrainVqVae(s.model.get(), s.trials, o);
+  state.SetItemsProcessed(state.iterations() * o.vq_steps * o.vq_batch * o.vq_window);  // frames
+}
+BENCHMARK(BM_TrainVqVae)->Unit(benchmark::kMillisecond);
+
+void BM_TrainGenerator(benchmark::State& state) {
+  auto& s = Setup();
+  model::TrainOptions o;
+  o.generator_steps = 10;
+  o.start_offset_step = 100;  // one sequence a trial: the tokenising is not what is timed
+  o.progress = nullptr;
+  o.log_every = 10;
+  double tokens_per_second = 0;
+  for (auto _ : state)
+    tokens_per_second = model::TrainGenerator(s.model.get(), s.trials, {}, o)["tokens_per_second"];
+  state.counters["tokens_per_second_in_loop"] = tokens_per_second;
+}
+BENCHMARK(BM_TrainGenerator)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (argc > 1) g_model_path = argv[1];
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

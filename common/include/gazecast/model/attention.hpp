@@ -1,0 +1,46 @@
+// Causal multi-head self-attention (GPT-2's): qkv = x W_qkvᵀ, per head softmax(q kᵀ/√d_h + causal mask) v,
+// then an output projection. Step() appends one position using a key/value cache for decoding.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gazecast/model/arena.hpp"
+#include "gazecast/model/linear.hpp"
+
+namespace gazecast::model {
+
+template <class S>
+struct KvCache {
+  Mat<S> k, v;  // (positions so far × D), all heads side by side
+  int length = 0;
+  void Reset(int capacity, int dim) {
+    k.setZero(capacity, dim);
+    v.setZero(capacity, dim);
+    length = 0;
+  }
+};
+
+template <class S>
+class CausalSelfAttention {
+ public:
+  CausalSelfAttention() = default;
+  CausalSelfAttention(ParamArena<S>* arena, const std::string& name, int dim, int heads, Rng& rng,
+                      double proj_sd);
+
+  Mat<S> Forward(const Mat<S>& x);
+  Mat<S> Backward(const Mat<S>& dy);
+  // x: one row, the newest position; its key and value are appended to the cache.
+  Mat<S> Step(const Mat<S>& x, KvCache<S>* cache) const;
+
+  double Flops(int t) const;
+
+ private:
+  int dim_ = 0, heads_ = 0;
+  Linear<S> qkv_, proj_;
+  Mat<S> qkv_out_;
+  std::vector<Mat<S>> att_;  // per head, (T × T) softmax weights
+  Mat<S> y_;                 // heads' outputs before the projection
+};
+
+}  // namespace gazecast::model

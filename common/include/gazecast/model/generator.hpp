@@ -1,0 +1,69 @@
+// The hand-motion generator: a decoder-only pre-LN transformer over [O', f_1 … f_T]; position i predicts
+// code s_{i+1}, or End (index K) after the last code. Forward/Backward train it; Begin/Step decode with a
+// key/value cache.
+#pragma once
+
+#include <vector>
+
+#include "gazecast/model/config.hpp"
+#include "gazecast/model/object_encoder.hpp"
+#include "gazecast/model/token_fusion.hpp"
+#include "gazecast/model/transformer_block.hpp"
+
+namespace gazecast::model {
+
+template <class S>
+struct GeneratorInput {
+  std::vector<int> codes;  // s_1 … s_T
+  Mat<S> gaze;             // (T × 12), normalised
+  Mat<S> objects;          // (objects × 12), normalised
+};
+
+template <class S>
+struct GeneratorGradients {
+  Mat<S> gaze, objects;
+};
+
+template <class S>
+struct DecodeState {
+  std::vector<KvCache<S>> caches;
+  int position = 0;
+};
+
+template <class S>
+class Generator {
+ public:
+  Generator(const GeneratorConfig& c, int codes, uint64_t seed);
+  Generator(const Generator&) = delete;
+  Generator& operator=(const Generator&) = delete;
+
+  // Logits ((T+1) × (K+1)) for the whole sequence, keeping what Backward needs.
+  Mat<S> Forward(const GeneratorInput<S>& in);
+  GeneratorGradients<S> Backward(const Mat<S>& dlogits);
+
+  // Cached decoding: Begin feeds the object token, Step one code token; each returns that position's logits.
+  DecodeState<S> Begin(const Mat<S>& objects, Mat<S>* logits) const;
+  Mat<S> Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const;
+
+  int end_token() const { return codes_; }
+  const GeneratorConfig& config() const { return config_; }
+  ParamArena<S>& arena() { return arena_; }
+  const ParamArena<S>& arena() const { return arena_; }
+  double TokenFlops(int position) const;  // one cached step at `position`
+
+ private:
+  Mat<S> Head(const Mat<S>& x, DecodeState<S>* state) const;
+
+  GeneratorConfig config_;
+  int codes_;
+  ParamArena<S> arena_;
+  ObjectEncoder<S> objects_;
+  TokenFusion<S> fusion_;
+  Embedding<S> position_;
+  std::vector<TransformerBlock<S>> blocks_;
+  LayerNorm<S> final_norm_;
+  Linear<S> head_;
+  int length_ = 0;
+};
+
+}  // namespace gazecast::model

@@ -1,0 +1,39 @@
+// The elementwise and shape layers: ReLU, GELU (tanh form, as GPT-2), nearest-neighbour ×2 upsampling.
+// Each keeps what its backward needs from the last forward.
+#pragma once
+
+#include "gazecast/model/arena.hpp"
+
+namespace gazecast::model {
+
+template <class S>
+class Relu {
+ public:
+  Mat<S> Forward(const Mat<S>& x);
+  Mat<S> Backward(const Mat<S>& dy) const;
+  Mat<S> Apply(const Mat<S>& x) const;
+
+ private:
+  Mat<S> x_;
+};
+
+template <class S>
+class Gelu {
+ public:
+  Mat<S> Forward(const Mat<S>& x);
+  Mat<S> Backward(const Mat<S>& dy) const;
+  Mat<S> Apply(const Mat<S>& x) const;
+
+ private:
+  Mat<S> x_;
+};
+
+// Repeats every step twice along time: (T × C) → (2T × C).
+template <class S>
+class Upsample2 {
+ public:
+  Mat<S> Forward(const Mat<S>& x) const;
+  Mat<S> Backward(const Mat<S>& dy) const;
+};
+
+}  // namespace gazecast::model

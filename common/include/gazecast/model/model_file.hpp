@@ -1,0 +1,28 @@
+// The model file: safetensors (8-byte little-endian header length, a JSON header naming every tensor's
+// dtype, shape and byte range, then the raw little-endian F32 tensors). "__metadata__" holds strings:
+// format, architecture (JSON), normalisation (JSON), variant, data (JSON), metrics (JSON), model id.
+// Tensors are named "vq.<param>" and "gen.<param>" after the arenas' parameter names.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "gazecast/model/forecast_model.hpp"
+
+namespace gazecast::model {
+
+constexpr const char* kModelFormat = "gazecast-model-1";
+
+class ModelFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void SaveModel(const ForecastModel& model, const std::string& path);
+// Throws ModelFileError naming the file and what is wrong: truncated, bad header, missing tensor, shape.
+std::unique_ptr<ForecastModel> LoadModel(const std::string& path);
+std::map<std::string, std::string> ReadModelMetadata(const std::string& path);
+
+}  // namespace gazecast::model

@@ -1,0 +1,33 @@
+// T2M-GPT's residual dilated block: x + Conv1×1(ReLU(Conv_k3,dilation d(ReLU(x)))).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gazecast/model/conv1d.hpp"
+#include "gazecast/model/layers.hpp"
+
+namespace gazecast::model {
+
+template <class S>
+class ResBlock {
+ public:
+  ResBlock() = default;
+  ResBlock(ParamArena<S>* arena, const std::string& name, int width, int dilation, Rng& rng);
+
+  Mat<S> Forward(const Mat<S>& x);
+  Mat<S> Backward(const Mat<S>& dy);
+  Mat<S> Apply(const Mat<S>& x) const;
+  double Flops(int t) const { return dilated_.Flops(t) + pointwise_.Flops(t); }
+
+ private:
+  Relu<S> relu1_, relu2_;
+  Conv1d<S> dilated_, pointwise_;
+};
+
+// `depth` blocks with dilations growth^(depth-1) … growth^0 (T2M-GPT's reverse_dilation).
+template <class S>
+std::vector<ResBlock<S>> MakeResStack(ParamArena<S>* arena, const std::string& name, int width, int depth,
+                                      int growth, Rng& rng);
+
+}  // namespace gazecast::model

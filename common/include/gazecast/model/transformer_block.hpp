@@ -1,0 +1,30 @@
+// One pre-LN transformer block: x + Attn(LN₁(x)), then + MLP(LN₂(x)) with a 4× GELU MLP.
+#pragma once
+
+#include <string>
+
+#include "gazecast/model/attention.hpp"
+#include "gazecast/model/layer_norm.hpp"
+#include "gazecast/model/layers.hpp"
+
+namespace gazecast::model {
+
+template <class S>
+class TransformerBlock {
+ public:
+  TransformerBlock() = default;
+  TransformerBlock(ParamArena<S>* arena, const std::string& name, int dim, int heads, int layers, Rng& rng);
+
+  Mat<S> Forward(const Mat<S>& x);
+  Mat<S> Backward(const Mat<S>& dy);
+  Mat<S> Step(const Mat<S>& x, KvCache<S>* cache) const;
+  double Flops(int t) const { return attn_.Flops(t) + fc_.Flops(t) + proj_.Flops(t); }
+
+ private:
+  LayerNorm<S> ln1_, ln2_;
+  CausalSelfAttention<S> attn_;
+  Linear<S> fc_, proj_;
+  Gelu<S> gelu_;
+};
+
+}  // namespace gazecast::model

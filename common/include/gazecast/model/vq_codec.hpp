@@ -1,0 +1,47 @@
+// The VQ-VAE's convolutional encoder (126 → D_c, 4× down in time) and decoder (D_c → 126, nearest ×2 up
+// twice), after T2M-GPT's models/encdec.py.
+#pragma once
+
+#include <vector>
+
+#include "gazecast/model/config.hpp"
+#include "gazecast/model/resblock.hpp"
+
+namespace gazecast::model {
+
+template <class S>
+class VqEncoder {
+ public:
+  VqEncoder() = default;
+  VqEncoder(ParamArena<S>* arena, const VqConfig& c, int input_dims, Rng& rng);
+  Mat<S> Forward(const Mat<S>& x);  // (4n × input_dims) → (n × D_c)
+  Mat<S> Backward(const Mat<S>& de);
+  Mat<S> Apply(const Mat<S>& x) const;
+  double Flops(int t) const;
+
+ private:
+  Conv1d<S> in_, out_;
+  Relu<S> relu_;
+  Conv1d<S> down_[2];
+  std::vector<ResBlock<S>> res_[2];
+};
+
+template <class S>
+class VqDecoder {
+ public:
+  VqDecoder() = default;
+  VqDecoder(ParamArena<S>* arena, const VqConfig& c, int output_dims, Rng& rng);
+  Mat<S> Forward(const Mat<S>& q);  // (n × D_c) → (4n × output_dims)
+  Mat<S> Backward(const Mat<S>& dy);
+  Mat<S> Apply(const Mat<S>& q) const;
+  double Flops(int n) const;
+
+ private:
+  Conv1d<S> in_, post_, out_;
+  Relu<S> relu_in_, relu_post_;
+  std::vector<ResBlock<S>> res_[2];
+  Upsample2<S> up_;
+  Conv1d<S> up_conv_[2];
+};
+
+}  // namespace gazecast::model

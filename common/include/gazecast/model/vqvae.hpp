@@ -1,0 +1,53 @@
+// The hand-motion VQ-VAE: encoder, quantiser, decoder, with its loss
+// L = smooth-L1(recon) + embedding + γ·commitment on normalised poses.
+#pragma once
+
+#include <vector>
+
+#include "gazecast/model/quantizer.hpp"
+#include "gazecast/model/vq_codec.hpp"
+
+namespace gazecast::model {
+
+template <class S>
+struct VqLoss {
+  S total = 0, recon = 0, embedding = 0, commitment = 0;
+  std::vector<int> codes;
+  Mat<S> encoded;  // encoder output, kept for the EMA update
+  Mat<S> reconstruction;
+};
+
+template <class S>
+class VqVae {
+ public:
+  VqVae(const VqConfig& c, int pose_dims, uint64_t seed);
+  VqVae(const VqVae&) = delete;
+  VqVae& operator=(const VqVae&) = delete;
+
+  // Forward on one normalised sequence (4n × pose_dims) with the caches the backward needs.
+  VqLoss<S> Forward(const Mat<S>& x);
+  // Backward of loss_scale · L of the last Forward; accumulates into the arena's gradients.
+  Mat<S> Backward(S loss_scale);
+
+  std::vector<int> Encode(const Mat<S>& x) const;  // 4n frames → n codes
+  Mat<S> Decode(const std::vector<int>& codes) const;
+
+  ParamArena<S>& arena() { return arena_; }
+  const ParamArena<S>& arena() const { return arena_; }
+  Quantizer<S>& quantizer() { return quantizer_; }
+  VqEncoder<S>& encoder() { return encoder_; }
+  const VqConfig& config() const { return config_; }
+  double DecodeFlops(int codes) const { return decoder_.Flops(codes); }
+  double EncodeFlops(int frames) const { return encoder_.Flops(frames); }
+
+ private:
+  VqConfig config_;
+  int pose_dims_;
+  ParamArena<S> arena_;
+  VqEncoder<S> encoder_;
+  Quantizer<S> quantizer_;
+  VqDecoder<S> decoder_;
+  Mat<S> dreconstruction_;
+};
+
+}  // namespace gazecast::model

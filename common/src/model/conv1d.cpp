@@ -1,0 +1,65 @@
+#include "gazecast/model/conv1d.hpp"
+
+#include <cmath>
+
+namespace gazecast::model {
+
+template <class S>
+Conv1d<S>::Conv1d(ParamArena<S>* arena, const std::string& name, const ConvShape& shape, Rng& rng)
+    : arena_(arena), shape_(shape) {
+  w_ = arena->Add(name + ".weight", {shape.out, shape.kernel, shape.in}, true);
+  const int fan_in = shape.kernel * shape.in;
+  arena->FillNormal(w_, static_cast<size_t>(shape.out) * fan_in, std::sqrt(1.0 / fan_in), rng);
+  b_ = arena->Add(name + ".bias", {shape.out}, false);
+}
+
+// Row t holds the k input rows that output step t sees, side by side (zeros where padding).
+template <class S>
+Mat<S> Conv1d<S>::Columns(const Mat<S>& x) const {
+  const int t_in = static_cast<int>(x.rows());
+  const int t_out = shape_.OutLength(t_in);
+  Mat<S> cols = Mat<S>::Zero(t_out, shape_.kernel * shape_.in);
+  for (int t = 0; t < t_out; ++t)
+    for (int k = 0; k < shape_.kernel; ++k) {
+      const int src = t * shape_.stride - shape_.pad + k * shape_.dilation;
+      if (src >= 0 && src < t_in) cols.block(t, k * shape_.in, 1, shape_.in) = x.row(src);
+    }
+  return cols;
+}
+
+template <class S>
+Mat<S> Conv1d<S>::Apply(const Mat<S>& x) const {
+  auto* a = const_cast<ParamArena<S>*>(arena_);
+  Mat<S> y = Columns(x) * a->ValueMat(w_, shape_.out, shape_.kernel * shape_.in).transpose();
+  y.rowwise() += a->ValueRow(b_, shape_.out);
+  return y;
+}
+
+template <class S>
+Mat<S> Conv1d<S>::Forward(const Mat<S>& x) {
+  t_in_ = static_cast<int>(x.rows());
+  cols_ = Columns(x);
+  Mat<S> y = cols_ * arena_->ValueMat(w_, shape_.out, shape_.kernel * shape_.in).transpose();
+  y.rowwise() += arena_->ValueRow(b_, shape_.out);
+  return y;
+}
+
+template <class S>
+Mat<S> Conv1d<S>::Backward(const Mat<S>& dy) {
+  const int width = shape_.kernel * shape_.in;
+  arena_->GradMat(w_, shape_.out, width).noalias() += dy.transpose() * cols_;
+  arena_->GradRow(b_, shape_.out) += dy.colwise().sum();
+  const Mat<S> dcols = dy * arena_->ValueMat(w_, shape_.out, width);
+  Mat<S> dx = Mat<S>::Zero(t_in_, shape_.in);
+  for (int t = 0; t < dcols.rows(); ++t)
+    for (int k = 0; k < shape_.kernel; ++k) {
+      const int src = t * shape_.stride - shape_.pad + k * shape_.dilation;
+      if (src >= 0 && src < t_in_) dx.row(src) += dcols.block(t, k * shape_.in, 1, shape_.in);
+    }
+  return dx;
+}
+
+template class Conv1d<float>;
+template class Conv1d<double>;
+
+}  // namespace gazecast::model

@@ -1,0 +1,42 @@
+#include "gazecast/model/embedding.hpp"
+
+#include <stdexcept>
+
+namespace gazecast::model {
+
+template <class S>
+Embedding<S>::Embedding(ParamArena<S>* arena, const std::string& name, int count, int dim, Rng& rng,
+                        double sd)
+    : arena_(arena), count_(count), dim_(dim) {
+  w_ = arena->Add(name + ".weight", {count, dim}, false);
+  arena->FillNormal(w_, static_cast<size_t>(count) * dim, sd, rng);
+}
+
+template <class S>
+Mat<S> Embedding<S>::Apply(const std::vector<int>& ids) const {
+  auto* a = const_cast<ParamArena<S>*>(arena_);
+  const auto table = a->ValueMat(w_, count_, dim_);
+  Mat<S> y(static_cast<Eigen::Index>(ids.size()), dim_);
+  for (size_t i = 0; i < ids.size(); ++i) {
+    if (ids[i] < 0 || ids[i] >= count_) throw std::out_of_range("embedding index out of range");
+    y.row(static_cast<Eigen::Index>(i)) = table.row(ids[i]);
+  }
+  return y;
+}
+
+template <class S>
+Mat<S> Embedding<S>::Forward(const std::vector<int>& ids) {
+  ids_ = ids;
+  return Apply(ids);
+}
+
+template <class S>
+void Embedding<S>::Backward(const Mat<S>& dy) {
+  auto table = arena_->GradMat(w_, count_, dim_);
+  for (size_t i = 0; i < ids_.size(); ++i) table.row(ids_[i]) += dy.row(static_cast<Eigen::Index>(i));
+}
+
+template class Embedding<float>;
+template class Embedding<double>;
+
+}  // namespace gazecast::model

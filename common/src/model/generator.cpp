@@ -1,0 +1,81 @@
+#include "gazecast/model/generator.hpp"
+
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace gazecast::model {
+
+template <class S>
+Generator<S>::Generator(const GeneratorConfig& c, int codes, uint64_t seed) : config_(c), codes_(codes) {
+  if (c.dim % c.heads != 0) throw std::invalid_argument("generator dim must be a multiple of heads");
+  Rng rng(seed);
+  objects_ = ObjectEncoder<S>(&arena_, "objects", kObjectFeatureDims, c.dim, rng);
+  fusion_ = TokenFusion<S>(&arena_, c.fusion, codes, c.dim, rng);
+  position_ = Embedding<S>(&arena_, "position", c.max_tokens, c.dim, rng, 0.02);
+  for (int l = 0; l < c.layers; ++l)
+    blocks_.emplace_back(&arena_, "block" + std::to_string(l), c.dim, c.heads, c.layers, rng);
+  final_norm_ = LayerNorm<S>(&arena_, "final_norm", c.dim);
+  head_ = Linear<S>(&arena_, "head", c.dim, codes + 1, rng);
+}
+
+template <class S>
+Mat<S> Generator<S>::Forward(const GeneratorInput<S>& in) {
+  length_ = static_cast<int>(in.codes.size()) + 1;
+  if (length_ > config_.max_tokens) throw std::invalid_argument("sequence longer than the position table");
+  Mat<S> x(length_, config_.dim);
+  x.row(0) = objects_.Forward(in.objects);
+  if (length_ > 1) x.bottomRows(length_ - 1) = fusion_.Forward(in.codes, in.gaze);
+  std::vector<int> positions(length_);
+  std::iota(positions.begin(), positions.end(), 0);
+  x += position_.Forward(positions);
+  for (auto& block : blocks_) x = block.Forward(x);
+  return head_.Forward(final_norm_.Forward(x));
+}
+
+template <class S>
+GeneratorGradients<S> Generator<S>::Backward(const Mat<S>& dlogits) {
+  Mat<S> dx = final_norm_.Backward(head_.Backward(dlogits));
+  for (auto it = blocks_.rbegin(); it != blocks_.rend(); ++it) dx = it->Backward(dx);
+  position_.Backward(dx);
+  GeneratorGradients<S> g;
+  g.objects = objects_.Backward(dx.topRows(1));
+  g.gaze = length_ > 1 ? fusion_.Backward(dx.bottomRows(length_ - 1)) : Mat<S>(0, kGazeFeatureDims);
+  return g;
+}
+
+template <class S>
+Mat<S> Generator<S>::Head(const Mat<S>& token, DecodeState<S>* state) const {
+  if (state->position >= config_.max_tokens) throw std::out_of_range("decoding past the position table");
+  Mat<S> x = token + position_.Apply({state->position});
+  for (size_t l = 0; l < blocks_.size(); ++l) x = blocks_[l].Step(x, &state->caches[l]);
+  ++state->position;
+  return head_.Apply(final_norm_.Apply(x));
+}
+
+template <class S>
+DecodeState<S> Generator<S>::Begin(const Mat<S>& objects, Mat<S>* logits) const {
+  DecodeState<S> state;
+  state.caches.resize(blocks_.size());
+  for (auto& cache : state.caches) cache.Reset(config_.max_tokens, config_.dim);
+  *logits = Head(objects_.Apply(objects), &state);
+  return state;
+}
+
+template <class S>
+Mat<S> Generator<S>::Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const {
+  return Head(fusion_.Apply({code}, gaze_row), state);
+}
+
+template <class S>
+double Generator<S>::TokenFlops(int position) const {
+  // Per layer: the q/k/v and output projections, the MLP, and attention over position + 1 keys.
+  const double d = config_.dim;
+  const double per_layer = 2 * d * 3 * d + 2 * d * d + 2 * 2 * d * 4 * d + 2 * 2 * d * (position + 1);
+  return fusion_.Flops(1) + blocks_.size() * per_layer + 2 * d * (codes_ + 1);
+}
+
+template class Generator<float>;
+template class Generator<double>;
+
+}  // namespace gazecast::model

@@ -1,0 +1,71 @@
+#include "gazecast/model/layers.hpp"
+
+#include <cmath>
+
+namespace gazecast::model {
+
+template <class S>
+Mat<S> Relu<S>::Apply(const Mat<S>& x) const {
+  return x.cwiseMax(S(0));
+}
+
+template <class S>
+Mat<S> Relu<S>::Forward(const Mat<S>& x) {
+  x_ = x;
+  return Apply(x);
+}
+
+template <class S>
+Mat<S> Relu<S>::Backward(const Mat<S>& dy) const {
+  return (x_.array() > S(0)).select(dy, S(0));
+}
+
+namespace {
+constexpr double kGeluC = 0.7978845608028654;  // sqrt(2 / pi)
+}
+
+template <class S>
+Mat<S> Gelu<S>::Forward(const Mat<S>& x) {
+  x_ = x;
+  return Apply(x);
+}
+
+template <class S>
+Mat<S> Gelu<S>::Apply(const Mat<S>& x) const {
+  return x.unaryExpr(
+      [](S v) { return S(0.5) * v * (S(1) + std::tanh(S(kGeluC) * (v + S(0.044715) * v * v * v))); });
+}
+
+template <class S>
+Mat<S> Gelu<S>::Backward(const Mat<S>& dy) const {
+  const Mat<S> local = x_.unaryExpr([](S v) {
+    const S u = S(kGeluC) * (v + S(0.044715) * v * v * v);
+    const S t = std::tanh(u);
+    const S du = S(kGeluC) * (S(1) + S(3 * 0.044715) * v * v);
+    return S(0.5) * (S(1) + t) + S(0.5) * v * (S(1) - t * t) * du;
+  });
+  return dy.cwiseProduct(local);
+}
+
+template <class S>
+Mat<S> Upsample2<S>::Forward(const Mat<S>& x) const {
+  Mat<S> y(2 * x.rows(), x.cols());
+  for (Eigen::Index t = 0; t < x.rows(); ++t) y.row(2 * t) = y.row(2 * t + 1) = x.row(t);
+  return y;
+}
+
+template <class S>
+Mat<S> Upsample2<S>::Backward(const Mat<S>& dy) const {
+  Mat<S> dx(dy.rows() / 2, dy.cols());
+  for (Eigen::Index t = 0; t < dx.rows(); ++t) dx.row(t) = dy.row(2 * t) + dy.row(2 * t + 1);
+  return dx;
+}
+
+template class Relu<float>;
+template class Relu<double>;
+template class Gelu<float>;
+template class Gelu<double>;
+template class Upsample2<float>;
+template class Upsample2<double>;
+
+}  // namespace gazecast::model

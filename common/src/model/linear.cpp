@@ -1,0 +1,39 @@
+#include "gazecast/model/linear.hpp"
+
+#include <cmath>
+
+namespace gazecast::model {
+
+template <class S>
+Linear<S>::Linear(ParamArena<S>* arena, const std::string& name, int in, int out, Rng& rng, bool bias)
+    : arena_(arena), in_(in), out_(out), bias_(bias) {
+  w_ = arena->Add(name + ".weight", {out, in}, true);
+  arena->FillNormal(w_, static_cast<size_t>(out) * in, 1.0 / std::sqrt(static_cast<double>(in)), rng);
+  if (bias_) b_ = arena->Add(name + ".bias", {out}, false);
+}
+
+template <class S>
+Mat<S> Linear<S>::Apply(const Mat<S>& x) const {
+  auto* a = const_cast<ParamArena<S>*>(arena_);
+  Mat<S> y = x * a->ValueMat(w_, out_, in_).transpose();
+  if (bias_) y.rowwise() += a->ValueRow(b_, out_);
+  return y;
+}
+
+template <class S>
+Mat<S> Linear<S>::Forward(const Mat<S>& x) {
+  x_ = x;
+  return Apply(x);
+}
+
+template <class S>
+Mat<S> Linear<S>::Backward(const Mat<S>& dy) {
+  arena_->GradMat(w_, out_, in_).noalias() += dy.transpose() * x_;
+  if (bias_) arena_->GradRow(b_, out_) += dy.colwise().sum();
+  return dy * arena_->ValueMat(w_, out_, in_);
+}
+
+template class Linear<float>;
+template class Linear<double>;
+
+}  // namespace gazecast::model

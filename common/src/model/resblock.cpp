@@ -1,0 +1,45 @@
+#include "gazecast/model/resblock.hpp"
+
+namespace gazecast::model {
+
+template <class S>
+ResBlock<S>::ResBlock(ParamArena<S>* arena, const std::string& name, int width, int dilation, Rng& rng) {
+  dilated_ = Conv1d<S>(arena, name + ".conv1", {width, width, 3, 1, dilation, dilation}, rng);
+  pointwise_ = Conv1d<S>(arena, name + ".conv2", {width, width, 1, 1, 1, 0}, rng);
+}
+
+template <class S>
+Mat<S> ResBlock<S>::Forward(const Mat<S>& x) {
+  return x + pointwise_.Forward(relu2_.Forward(dilated_.Forward(relu1_.Forward(x))));
+}
+
+template <class S>
+Mat<S> ResBlock<S>::Backward(const Mat<S>& dy) {
+  return dy + relu1_.Backward(dilated_.Backward(relu2_.Backward(pointwise_.Backward(dy))));
+}
+
+template <class S>
+Mat<S> ResBlock<S>::Apply(const Mat<S>& x) const {
+  return x + pointwise_.Apply(relu2_.Apply(dilated_.Apply(relu1_.Apply(x))));
+}
+
+template <class S>
+std::vector<ResBlock<S>> MakeResStack(ParamArena<S>* arena, const std::string& name, int width, int depth,
+                                      int growth, Rng& rng) {
+  std::vector<ResBlock<S>> blocks;
+  for (int i = depth - 1; i >= 0; --i) {
+    int dilation = 1;
+    for (int k = 0; k < i; ++k) dilation *= growth;
+    blocks.emplace_back(arena, name + "." + std::to_string(depth - 1 - i), width, dilation, rng);
+  }
+  return blocks;
+}
+
+template class ResBlock<float>;
+template class ResBlock<double>;
+template std::vector<ResBlock<float>> MakeResStack(ParamArena<float>*, const std::string&, int, int, int,
+                                                   Rng&);
+template std::vector<ResBlock<double>> MakeResStack(ParamArena<double>*, const std::string&, int, int, int,
+                                                    Rng&);
+
+}  // namespace gazecast::model

@@ -1,0 +1,117 @@
+#include "gazecast/model/vq_codec.hpp"
+
+#include <string>
+
+namespace gazecast::model {
+
+template <class S>
+VqEncoder<S>::VqEncoder(ParamArena<S>* arena, const VqConfig& c, int input_dims, Rng& rng) {
+  in_ = Conv1d<S>(arena, "enc.in", {input_dims, c.width, 3, 1, 1, 1}, rng);
+  for (int level = 0; level < 2; ++level) {
+    const std::string name = "enc.down" + std::to_string(level);
+    down_[level] = Conv1d<S>(arena, name + ".conv", {c.width, c.width, 4, 2, 1, 1}, rng);
+    res_[level] = MakeResStack(arena, name + ".res", c.width, c.res_depth, c.dilation_growth, rng);
+  }
+  out_ = Conv1d<S>(arena, "enc.out", {c.width, c.code_dim, 3, 1, 1, 1}, rng);
+}
+
+template <class S>
+Mat<S> VqEncoder<S>::Forward(const Mat<S>& x) {
+  Mat<S> h = relu_.Forward(in_.Forward(x));
+  for (int level = 0; level < 2; ++level) {
+    h = down_[level].Forward(h);
+    for (auto& block : res_[level]) h = block.Forward(h);
+  }
+  return out_.Forward(h);
+}
+
+template <class S>
+Mat<S> VqEncoder<S>::Backward(const Mat<S>& de) {
+  Mat<S> d = out_.Backward(de);
+  for (int level = 1; level >= 0; --level) {
+    for (auto it = res_[level].rbegin(); it != res_[level].rend(); ++it) d = it->Backward(d);
+    d = down_[level].Backward(d);
+  }
+  return in_.Backward(relu_.Backward(d));
+}
+
+template <class S>
+Mat<S> VqEncoder<S>::Apply(const Mat<S>& x) const {
+  Mat<S> h = relu_.Apply(in_.Apply(x));
+  for (int level = 0; level < 2; ++level) {
+    h = down_[level].Apply(h);
+    for (const auto& block : res_[level]) h = block.Apply(h);
+  }
+  return out_.Apply(h);
+}
+
+template <class S>
+double VqEncoder<S>::Flops(int t) const {
+  double flops = in_.Flops(t);
+  for (int level = 0; level < 2; ++level) {
+    flops += down_[level].Flops(t);
+    t /= 2;
+    for (const auto& block : res_[level]) flops += block.Flops(t);
+  }
+  return flops + out_.Flops(t);
+}
+
+template <class S>
+VqDecoder<S>::VqDecoder(ParamArena<S>* arena, const VqConfig& c, int output_dims, Rng& rng) {
+  in_ = Conv1d<S>(arena, "dec.in", {c.code_dim, c.width, 3, 1, 1, 1}, rng);
+  for (int level = 0; level < 2; ++level) {
+    const std::string name = "dec.up" + std::to_string(level);
+    res_[level] = MakeResStack(arena, name + ".res", c.width, c.res_depth, c.dilation_growth, rng);
+    up_conv_[level] = Conv1d<S>(arena, name + ".conv", {c.width, c.width, 3, 1, 1, 1}, rng);
+  }
+  post_ = Conv1d<S>(arena, "dec.post", {c.width, c.width, 3, 1, 1, 1}, rng);
+  out_ = Conv1d<S>(arena, "dec.out", {c.width, output_dims, 3, 1, 1, 1}, rng);
+}
+
+template <class S>
+Mat<S> VqDecoder<S>::Forward(const Mat<S>& q) {
+  Mat<S> h = relu_in_.Forward(in_.Forward(q));
+  for (int level = 0; level < 2; ++level) {
+    for (auto& block : res_[level]) h = block.Forward(h);
+    h = up_conv_[level].Forward(up_.Forward(h));
+  }
+  return out_.Forward(relu_post_.Forward(post_.Forward(h)));
+}
+
+template <class S>
+Mat<S> VqDecoder<S>::Backward(const Mat<S>& dy) {
+  Mat<S> d = post_.Backward(relu_post_.Backward(out_.Backward(dy)));
+  for (int level = 1; level >= 0; --level) {
+    d = up_.Backward(up_conv_[level].Backward(d));
+    for (auto it = res_[level].rbegin(); it != res_[level].rend(); ++it) d = it->Backward(d);
+  }
+  return in_.Backward(relu_in_.Backward(d));
+}
+
+template <class S>
+Mat<S> VqDecoder<S>::Apply(const Mat<S>& q) const {
+  Mat<S> h = relu_in_.Apply(in_.Apply(q));
+  for (int level = 0; level < 2; ++level) {
+    for (const auto& block : res_[level]) h = block.Apply(h);
+    h = up_conv_[level].Apply(up_.Forward(h));
+  }
+  return out_.Apply(relu_post_.Apply(post_.Apply(h)));
+}
+
+template <class S>
+double VqDecoder<S>::Flops(int n) const {
+  double flops = in_.Flops(n);
+  for (int level = 0; level < 2; ++level) {
+    for (const auto& block : res_[level]) flops += block.Flops(n);
+    n *= 2;
+    flops += up_conv_[level].Flops(n);
+  }
+  return flops + post_.Flops(n) + out_.Flops(n);
+}
+
+template class VqEncoder<float>;
+template class VqEncoder<double>;
+template class VqDecoder<float>;
+template class VqDecoder<double>;
+
+}  // namespace gazecast::model

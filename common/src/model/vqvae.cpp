@@ -1,0 +1,49 @@
+#include "gazecast/model/vqvae.hpp"
+
+#include "gazecast/model/loss.hpp"
+
+namespace gazecast::model {
+
+template <class S>
+VqVae<S>::VqVae(const VqConfig& c, int pose_dims, uint64_t seed) : config_(c), pose_dims_(pose_dims) {
+  Rng rng(seed);
+  encoder_ = VqEncoder<S>(&arena_, c, pose_dims, rng);
+  quantizer_ = Quantizer<S>(&arena_, "quantizer", c, rng);
+  decoder_ = VqDecoder<S>(&arena_, c, pose_dims, rng);
+}
+
+template <class S>
+VqLoss<S> VqVae<S>::Forward(const Mat<S>& x) {
+  VqLoss<S> loss;
+  loss.encoded = encoder_.Forward(x);
+  QuantizeResult<S> q = quantizer_.Forward(loss.encoded);
+  loss.reconstruction = decoder_.Forward(q.quantized);
+  loss.recon = SmoothL1(loss.reconstruction, x, S(config_.recon_beta), &dreconstruction_);
+  loss.embedding = q.embedding_loss;
+  loss.commitment = q.commitment_loss;
+  loss.total = loss.recon + loss.embedding + loss.commitment;
+  loss.codes = std::move(q.codes);
+  return loss;
+}
+
+template <class S>
+Mat<S> VqVae<S>::Backward(S loss_scale) {
+  const Mat<S> dq = decoder_.Backward(loss_scale * dreconstruction_);
+  // x is both the encoder's input and the reconstruction's target.
+  return encoder_.Backward(quantizer_.Backward(dq, loss_scale)) - loss_scale * dreconstruction_;
+}
+
+template <class S>
+std::vector<int> VqVae<S>::Encode(const Mat<S>& x) const {
+  return quantizer_.Nearest(encoder_.Apply(x));
+}
+
+template <class S>
+Mat<S> VqVae<S>::Decode(const std::vector<int>& codes) const {
+  return decoder_.Apply(quantizer_.Lookup(codes));
+}
+
+template class VqVae<float>;
+template class VqVae<double>;
+
+}  // namespace gazecast::model

@@ -1,0 +1,88 @@
+// The whole transformer against central differences for every fusion variant (parameters, gaze and object
+// inputs), cached against uncached decoding, and invariance to the order objects arrive in.
+#include <gtest/gtest.h>
+
+#include "gazecast/model/generator.hpp"
+#include "model_grad_check.hpp"
+
+namespace gazecast::model {
+namespace {
+
+using testing::CheckInput;
+using testing::CheckParams;
+using testing::MatD;
+using testing::RandomMat;
+
+GeneratorConfig TinyConfig(Fusion fusion) {
+  GeneratorConfig c;
+  c.dim = 8, c.heads = 2, c.layers = 2, c.max_tokens = 8, c.fusion = fusion, c.last_code_weight = 3.0;
+  return c;
+}
+
+GeneratorInput<double> RandomInput(Rng& rng, int tokens, int objects) {
+  GeneratorInput<double> in;
+  for (int t = 0; t < tokens; ++t) in.codes.push_back(rng.Int(0, 5));
+  in.gaze = RandomMat(tokens, kGazeFeatureDims, rng);
+  in.objects = RandomMat(objects, kObjectFeatureDims, rng);
+  return in;
+}
+
+class ModelGenerator : public ::testing::TestWithParam<Fusion> {};
+
+TEST_P(ModelGenerator, GradientCheck) {
+  Generator<double> gen(TinyConfig(GetParam()), 6, 11);
+  Rng rng(12);
+  gen.arena().FillNormal(0, gen.arena().size(), 0.3, rng);  // larger than the init, to exercise every path
+  GeneratorInput<double> in = RandomInput(rng, 5, 3);
+  const MatD upstream = RandomMat(6, 7, rng);
+  auto loss = [&] { return gen.Forward(in).cwiseProduct(upstream).sum(); };
+  gen.Forward(in);
+  gen.arena().ZeroGrad();
+  const GeneratorGradients<double> g = gen.Backward(upstream);
+  CheckParams(&gen.arena(), loss, rng, 10);
+  CheckInput(&in.objects, g.objects, loss, "objects");
+  if (GetParam() != Fusion::kNone) CheckInput(&in.gaze, g.gaze, loss, "gaze");
+}
+
+TEST_P(ModelGenerator, CachedDecodingGivesTheSameLogits) {
+  Generator<double> gen(TinyConfig(GetParam()), 6, 13);
+  Rng rng(14);
+  const GeneratorInput<double> in = RandomInput(rng, 6, 4);
+  const MatD full = gen.Forward(in);
+  MatD logits;
+  DecodeState<double> state = gen.Begin(in.objects, &logits);
+  EXPECT_LT((logits - full.row(0)).cwiseAbs().maxCoeff(), 1e-12);
+  for (int t = 0; t < 6; ++t) {
+    logits = gen.Step(in.codes[t], in.gaze.row(t), &state);
+    EXPECT_LT((logits - full.row(t + 1)).cwiseAbs().maxCoeff(), 1e-12) << "position " << t + 1;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Fusions, ModelGenerator,
+                         ::testing::Values(Fusion::kLinear, Fusion::kConv, Fusion::kSum, Fusion::kNone),
+                         [](const auto& info) { return std::string(ToString(info.param)); });
+
+TEST(ModelGeneratorObjects, OrderDoesNotChangeTheForecast) {
+  Generator<float> gen(TinyConfig(Fusion::kLinear), 6, 15);
+  Rng rng(16);
+  GeneratorInput<float> in;
+  in.codes = {1, 4, 2};
+  in.gaze = RandomMat(3, kGazeFeatureDims, rng).cast<float>();
+  in.objects = RandomMat(5, kObjectFeatureDims, rng).cast<float>();
+  const Mat<float> reference = gen.Forward(in);
+  GeneratorInput<float> shuffled = in;
+  const int order[5] = {3, 0, 4, 1, 2};
+  for (int o = 0; o < 5; ++o) shuffled.objects.row(o) = in.objects.row(order[o]);
+  EXPECT_EQ(gen.Forward(shuffled), reference);  // bit for bit: max pooling does not depend on order
+}
+
+TEST(ModelGeneratorObjects, NoObjectsStillDecodes) {
+  Generator<float> gen(TinyConfig(Fusion::kSum), 6, 17);
+  Mat<float> logits;
+  gen.Begin(Mat<float>(0, kObjectFeatureDims), &logits);
+  EXPECT_EQ(logits.cols(), 7);
+  EXPECT_TRUE(logits.allFinite());
+}
+
+}  // namespace
+}  // namespace gazecast::model

@@ -1,0 +1,80 @@
+// A short training run on two synthetic subjects: both losses fall, the same seed gives the same model,
+// and the trained model forecasts through the Predictor interface.
+#include <gtest/gtest.h>
+
+#include "gazecast/model/learned_predictor.hpp"
+#include "gazecast/model/trainer.hpp"
+#include "gazecast/synth/generator.hpp"
+
+namespace gazecast::model {
+namespace {
+
+struct TrainedRun {
+  std::unique_ptr<ForecastModel> model;
+  nlohmann::json vq, gen;
+};
+
+std::vector<Trial> Subjects(int count) {
+  synth::SynthOptions o;
+  std::vector<Trial> trials;
+  for (int s = 0; s < count; ++s)
+    for (auto& t : synth::GenerateSubject(s, o)) trials.push_back(std::move(t));
+  return trials;
+}
+
+TrainedRun Train(const std::vector<PreparedTrial>& train, int steps) {
+  VqConfig vq;
+  vq.width = 32, vq.code_dim = 16, vq.codes = 32, vq.res_depth = 1;
+  GeneratorConfig gen;
+  gen.dim = 16, gen.heads = 2, gen.layers = 1;
+  TrainOptions o;
+  o.vq_steps = o.generator_steps = steps;
+  o.vq_batch = o.generator_batch = 4;
+  o.vq_window = 32;
+  o.warmup_steps = 3;
+  o.start_offset_step = 12;
+  o.progress = nullptr;
+  TrainedRun r;
+  r.model = ForecastModel::Create(vq, gen, o.seed);
+  FitNormalizer(r.model.get(), train);
+  o.log_every = steps / 3;
+  r.vq = TrainVqVae(r.model.get(), train, o);
+  r.gen = TrainGenerator(r.model.get(), train, {}, o);
+  return r;
+}
+
+TEST(ModelTraining, LossesFallAndTheSameSeedGivesTheSameModel) {
+  const auto trials = Subjects(1);
+  const auto train = PrepareTrials(trials);
+  const TrainedRun after = Train(train, 150);
+  // Mean loss over the last third of the steps against the first third.
+  EXPECT_LT(after.vq["final_loss"].get<double>(), 0.8 * after.vq["first_loss"].get<double>());
+  EXPECT_LT(after.gen["final_loss"].get<double>(), 0.8 * after.gen["first_loss"].get<double>());
+  const TrainedRun again = Train(train, 150);
+  EXPECT_EQ(again.model->vqvae->arena().values(), after.model->vqvae->arena().values());
+  EXPECT_EQ(again.model->generator->arena().values(), after.model->generator->arena().values());
+
+  const LearnedPredictor predictor(std::shared_ptr<const ForecastModel>(after.model.get(), [](auto*) {}));
+  PredictorInput input;
+  const Trial& t = trials.front();
+  input.objects = t.objects;
+  for (int f = 0; f < 10; ++f) input.frames.push_back(t.frames[f]);
+  input.frames[3].tracked[0] = false;  // an untracked hand holds its last values
+  input.frames[3].joints.head(kHandDims).setZero();
+  const Forecast forecast = predictor.Predict(input);
+  ASSERT_FALSE(forecast.frames.empty());
+  EXPECT_LE(static_cast<int>(forecast.frames.size()), predictor.MaxHorizonFrames());
+  EXPECT_TRUE(forecast.end_pose.allFinite());
+  EXPECT_EQ(forecast.end_pose, forecast.frames.back());
+  EXPECT_NEAR(forecast.time_to_contact, forecast.frames.size() / input.frame_rate, 1e-12);
+  EXPECT_GE(forecast.target_probability, 0.0);
+  EXPECT_LE(forecast.target_probability, 1.0);
+  bool known_target = false;
+  for (const auto& o : t.objects) known_target |= o.id == forecast.target_object_id;
+  EXPECT_TRUE(known_target);
+  input.frames.resize(3);
+  EXPECT_THROW(predictor.Predict(input), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gazecast::model

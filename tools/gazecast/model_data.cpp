@@ -1,0 +1,60 @@
+#include "model_data.hpp"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+#include "gazecast/synth/generator.hpp"
+#include "gazecast/trial_io.hpp"
+
+namespace gazecast::cli {
+
+namespace {
+
+std::vector<Trial> LoadTrials(const std::string& data_dir, int subjects, long synth_seed) {
+  if (!data_dir.empty()) return LoadDataset(data_dir);
+  synth::SynthOptions options;
+  options.seed = static_cast<uint64_t>(synth_seed);
+  options.subjects = subjects;
+  std::vector<Trial> trials;
+  for (int s = 0; s < subjects; ++s)
+    for (auto& t : synth::GenerateSubject(s, options)) trials.push_back(std::move(t));
+  return trials;
+}
+
+}  // namespace
+
+SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_seed, int held_out) {
+  const std::vector<Trial> trials = LoadTrials(data_dir, subjects, synth_seed);
+  std::set<std::string> names;
+  for (const auto& t : trials) names.insert(t.subject);
+  if (static_cast<int>(names.size()) <= held_out)
+    throw std::invalid_argument("need more subjects (" + std::to_string(names.size()) + ") than held out (" +
+                                std::to_string(held_out) + ")");
+  std::vector<std::string> ordered(names.begin(), names.end());
+  const std::set<std::string> held(ordered.end() - held_out, ordered.end());
+  SubjectSplit split;
+  for (const auto& t : trials) (held.count(t.subject) ? split.held_out : split.train).push_back(t);
+  split.description = {{"source", data_dir.empty() ? "synthetic" : data_dir},
+                       {"train_trials", split.train.size()},
+                       {"held_out_trials", split.held_out.size()},
+                       {"held_out_subjects", std::vector<std::string>(held.begin(), held.end())}};
+  if (data_dir.empty())
+    split.description["synth_seed"] = synth_seed, split.description["subjects"] = subjects;
+  return split;
+}
+
+std::vector<Trial> HeldOutTrials(const nlohmann::json& d, const std::string& data_dir_override) {
+  const auto held = d.at("held_out_subjects").get<std::vector<std::string>>();
+  std::string dir = data_dir_override;
+  if (dir.empty() && d.at("source") != "synthetic") dir = d.at("source").get<std::string>();
+  const std::vector<Trial> trials =
+      dir.empty() ? LoadTrials("", d.at("subjects").get<int>(), d.at("synth_seed").get<long>())
+                  : LoadDataset(dir);
+  std::vector<Trial> out;
+  for (const auto& t : trials)
+    if (std::find(held.begin(), held.end(), t.subject) != held.end()) out.push_back(t);
+  return out;
+}
+
+}  // namespace gazecast::cli

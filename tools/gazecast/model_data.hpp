@@ -1,0 +1,24 @@
+// Where `gazecast train` and `gazecast info --eval` get their trials: a data set folder or synthetic
+// subjects generated in memory, split into training and held-out subjects.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "gazecast/trial.hpp"
+
+namespace gazecast::cli {
+
+struct SubjectSplit {
+  std::vector<Trial> train, held_out;
+  nlohmann::json description;  // stored in the model file's "data" metadata
+};
+
+// `data_dir` empty: `subjects` synthetic subjects of seed `synth_seed`. The last `held_out` subjects (in
+// name order) are held out.
+SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_seed, int held_out);
+// The held-out trials a model's data description names.
+std::vector<Trial> HeldOutTrials(const nlohmann::json& description, const std::string& data_dir_override);
+
+}  // namespace gazecast::cli
