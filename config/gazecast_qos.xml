@@ -3,8 +3,9 @@
   gazecast QoS profiles for Fast DDS 2.9. Every program loads this file (or the one given by
   FASTRTPS_DEFAULT_PROFILES_FILE, or by its -qos flag) and creates its entities by profile name; no QoS is set in code.
   Topics carry no keys, so one topic's history holds every device's samples: depths are sized for many devices.
-  Transports: shared memory and UDPv4 on the loopback interface only (set GAZECAST_QOS to docker/gazecast_qos_net.xml,
-  or edit the whitelist, to talk across hosts or containers).
+  Transport: UDPv4 on the loopback interface only, with 127.0.0.1 as initial peer (edit the whitelist and peers, or
+  pass another file, to talk across hosts or containers). Shared memory is left out on purpose: with it, readers that
+  joined after a writer missed that writer's volatile samples for seconds (measured with Fast DDS 2.9.1 here).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -17,15 +18,21 @@
         </interfaceWhiteList>
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
-      <transport_descriptor>
-        <transport_id>shm</transport_id>
-        <type>SHM</type>
-      </transport_descriptor>
     </transport_descriptors>
 
     <participant profile_name="gazecast_participant" is_default_profile="true">
       <rtps>
         <builtin>
+          <!-- Announce often: on loopback with unicast peers, a participant that missed another's first
+               announcements otherwise waits a whole period (3 s by default) before they match. -->
+          <discovery_config>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>250000000</nanosec></leaseAnnouncement>
+            <initialAnnouncements>
+              <count>10</count>
+              <period><sec>0</sec><nanosec>50000000</nanosec></period>
+            </initialAnnouncements>
+          </discovery_config>
           <initialPeersList>
             <locator>
               <udpv4>
@@ -35,7 +42,6 @@
           </initialPeersList>
         </builtin>
         <userTransports>
-          <transport_id>shm</transport_id>
           <transport_id>loopback_udp</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>

@@ -59,7 +59,8 @@ TEST_F(DdsServiceTest, SeveralDevicesGetForecastsOfTheRightSizeAndStamps) {
                       Path("logger.txt"));
   ChildProcess robot(Bin("gazecast-robot"), {"--domain", domain, "--duration", "60"}, Path("robot.txt"));
   ChildProcess player(Bin("gazecast-player"),
-                      {"--domain", domain, "--synth-subjects", "1", "--trials", "2", "--devices", "3", "--speed", "3"},
+                      {"--domain", domain, "--synth-subjects", "1", "--trials", "2", "--devices", "3", "--speed", "3",
+                       "--readers", "2"},
                       Path("player.txt"));
   ASSERT_EQ(player.Wait(60), 0) << player.Output();
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
@@ -143,7 +144,7 @@ TEST_F(DdsServiceTest, BadInputsAreCountedAndTheServerKeepsServing) {
                       Path("logger.txt"));
   ChildProcess clean(Bin("gazecast-player"),
                      {"--domain", domain, "--synth-subjects", "1", "--trials", "1", "--devices", "1", "--speed", "3",
-                      "--seed", "4"},
+                      "--seed", "4", "--readers", "2"},
                      Path("clean.txt"));
   ASSERT_EQ(clean.Wait(60), 0) << clean.Output();
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));

@@ -1,4 +1,5 @@
 // gazecast-player: plays grasp trials as live sensor streams (hands, gaze, objects) for N devices.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -27,7 +28,8 @@ constexpr const char* kUsage =
     "  --devices N           play as N devices at once (glasses-01 ..), default 1\n"
     "  --trials K            at most K trials per device\n"
     "  --speed X             1 = real time (default), 4 = four times faster, 0 = as fast as possible\n"
-    "  --wait-for-server S   wait up to S s (default 10) for a subscriber before playing\n"
+    "  --wait-for-server S   wait up to S s (default 10) for the subscribers before playing\n"
+    "  --readers N           subscribers to wait for on every sensor topic (default 1: the server)\n"
     "  --linger S            stay S s after playing, keeping the scenes for late joiners\n"
     "  --qos FILE, --domain N\n"
     "faults (for tests): --drop P --nan P --jitter S --clock-jump-every K --bad-frame-id P --fault-seed N\n";
@@ -49,7 +51,7 @@ int RunPlayer(int argc, char** argv) {
   try {
     const Args args(argc, argv,
                     {"data", "synth-subjects", "seed", "recording", "devices", "trials", "speed", "qos", "domain",
-                     "wait-for-server", "linger", "drop", "nan", "jitter", "clock-jump-every", "bad-frame-id", "fault-seed"},
+                     "wait-for-server", "readers", "linger", "drop", "nan", "jitter", "clock-jump-every", "bad-frame-id", "fault-seed"},
                     {"help"});
     if (args.Has("help") || !(args.Has("data") || args.Has("synth-subjects") || args.Has("recording"))) {
       std::fputs(kUsage, args.Has("help") ? stdout : stderr);
@@ -83,9 +85,15 @@ int RunPlayer(int argc, char** argv) {
     const auto& stop = StopRequested();
     const auto wait_until = std::chrono::steady_clock::now() +
                             std::chrono::duration<double>(args.GetDouble("wait-for-server", 10.0));
-    while (!stop && hands.MatchedReaders() == 0 && std::chrono::steady_clock::now() < wait_until)
+    // Sensor topics are volatile: what is sent before a reader has matched never reaches it.
+    const int readers = static_cast<int>(args.GetInt("readers", 1));
+    auto matched = [&] {
+      return std::min({hands.MatchedReaders(), gaze.MatchedReaders(), objects.MatchedReaders()});
+    };
+    while (!stop && matched() < readers && std::chrono::steady_clock::now() < wait_until)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (hands.MatchedReaders() == 0) std::fprintf(stderr, "gazecast-player: no subscriber yet; playing anyway\n");
+    if (matched() < readers)
+      std::fprintf(stderr, "gazecast-player: %d of %d subscriber(s) matched; playing anyway\n", matched(), readers);
 
     FaultInjector injector(faults);
     uint64_t sent[3] = {0, 0, 0};
