@@ -23,6 +23,19 @@ add_executable(gazecast-logger
 target_link_libraries(gazecast-logger PRIVATE gazecast_dds)
 
 
+# gazecast-viz: the paper's Figure 5 as PNG frames and a video
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+add_library(gazecast_viz_core
+  viz/scene_state.cpp
+  viz/top_view_renderer.cpp
+  viz/video_file.cpp
+  viz/device_output.cpp
+)
+target_include_directories(gazecast_viz_core PUBLIC viz ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(gazecast_viz_core PUBLIC gazecast_dds ${OpenCV_LIBS})
+add_executable(gazecast-viz viz/main.cpp)
+target_link_libraries(gazecast-viz PRIVATE gazecast_viz_core)
+
 # Cyclone DDS interop (client/cyclone/): a C forecast listener and hands publisher built from the same idl/
 # files, for the second-vendor test. Optional: skipped when Cyclone DDS (Debian cyclonedds-dev) is absent.
 find_package(CycloneDDS CONFIG QUIET)

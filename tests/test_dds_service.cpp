@@ -58,13 +58,16 @@ TEST_F(DdsServiceTest, SeveralDevicesGetForecastsOfTheRightSizeAndStamps) {
   ChildProcess logger(Bin("gazecast-logger"), {"--domain", domain, "--out", Path("log.jsonl"), "--duration", "60"},
                       Path("logger.txt"));
   ChildProcess robot(Bin("gazecast-robot"), {"--domain", domain, "--duration", "60"}, Path("robot.txt"));
+  ChildProcess viz(Bin("gazecast-viz"), {"--domain", domain, "--out", Path("viz"), "--duration", "60", "--every", "4"},
+                   Path("viz.txt"));
   ChildProcess player(Bin("gazecast-player"),
                       {"--domain", domain, "--synth-subjects", "1", "--trials", "2", "--devices", "3", "--speed", "3",
-                       "--readers", "2"},
+                       "--readers", "3"},
                       Path("player.txt"));
   ASSERT_EQ(player.Wait(60), 0) << player.Output();
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   EXPECT_EQ(robot.Stop(10), 0) << robot.Output();
+  EXPECT_EQ(viz.Stop(20), 0) << viz.Output();
   EXPECT_EQ(logger.Stop(10), 0) << logger.Output();  // exit code 3 would mean a gap in a reliable stream
   ASSERT_EQ(server.Stop(10), 0) << server.Output();
 
@@ -99,6 +102,10 @@ TEST_F(DdsServiceTest, SeveralDevicesGetForecastsOfTheRightSizeAndStamps) {
   for (const std::string device : {"glasses-01", "glasses-02", "glasses-03"})
     EXPECT_NE(robot.Output().find(device + ": target"), std::string::npos) << robot.Output();
   EXPECT_FALSE(Lines(Path("log.jsonl"), "assist").empty());
+  for (const std::string device : {"glasses-01", "glasses-02", "glasses-03"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "viz" / device / "frame_00001.png")) << viz.Output();
+    EXPECT_GT(fs::file_size(dir_ / "viz" / (device + ".mp4")), 1000u) << viz.Output();
+  }
   EXPECT_FALSE(Lines(Path("log.jsonl"), "status").empty());
 }
 
