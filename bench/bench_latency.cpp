@@ -23,7 +23,9 @@
 namespace gazecast::bench {
 namespace {
 
-int64_t StampKey(const builtin_interfaces::msg::Time& t) { return int64_t{t.sec()} * 1000000000 + t.nanosec(); }
+int64_t StampKey(const builtin_interfaces::msg::Time& t) {
+  return int64_t{t.sec()} * 1000000000 + t.nanosec();
+}
 
 double Percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -129,8 +131,8 @@ int RunBench(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "server.json") << R"({"forecast_every_frames": 1, "status_period_s": 5})";
   testing::ChildProcess server(testing::Bin("gazecast-server"),
-                               {"--config", (dir / "server.json").string(), "--domain", std::to_string(domain),
-                                "--model", args.Get("model", "constant-velocity")},
+                               {"--config", (dir / "server.json").string(), "--domain",
+                                std::to_string(domain), "--model", args.Get("model", "constant-velocity")},
                                (dir / "server.txt").string());
   dds::DdsOptions options;
   options.domain_id = domain;
@@ -140,10 +142,11 @@ int RunBench(int argc, char** argv) {
     std::fprintf(stderr, "bench_latency: the server did not come up:\n%s\n", server.Output().c_str());
     return 1;
   }
-  std::printf("end-to-end forecast latency over DDS (loopback), a forecast every input frame, playback x%.0f\n",
-              speed);
-  std::printf("%8s %10s %10s %10s %10s %10s %14s\n", "devices", "forecasts", "p50 ms", "p90 ms", "p99 ms", "max ms",
-              "server p50 ms");
+  std::printf(
+      "end-to-end forecast latency over DDS (loopback), a forecast every input frame, playback x%.0f\n",
+      speed);
+  std::printf("%8s %10s %10s %10s %10s %10s %14s\n", "devices", "forecasts", "p50 ms", "p90 ms", "p99 ms",
+              "max ms", "server p50 ms");
   for (int devices : {1, 16}) {
     const RunResult r = probe.Run(devices, wanted, speed, 1);
     std::printf("%8d %10zu %10.2f %10.2f %10.2f %10.2f %14.3f\n", devices, r.end_to_end.size(),
@@ -162,10 +165,5 @@ int RunBench(int argc, char** argv) {
 }  // namespace gazecast::bench
 
 int main(int argc, char** argv) {
-  try {
-    return gazecast::bench::RunBench(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_latency: %s\n", e.what());
-    return 1;
-  }
+  return gazecast::RunProgram("bench_latency", [&] { return gazecast::bench::RunBench(argc, argv); });
 }

@@ -48,24 +48,21 @@ int RunLogger(int argc, char** argv) {
   }
   Recorder recorder(args.Require("out"));
   const double duration = args.GetDouble("duration", 0.0), until_idle = args.GetDouble("until-idle", 0.0);
-  dds::DdsOptions dds_options;
-  dds_options.domain_id = static_cast<int>(args.GetInt("domain", 0));
-  dds_options.qos_file = args.Get("qos", "");
-  dds::DdsParticipant participant(dds_options);
+  dds::DdsParticipant participant(dds::DdsOptionsFromArgs(args));
 
   std::atomic<int64_t> last_sample_ms{0};
   auto hands = Subscribe<gazecast_msgs::msg::HandsPubSubType>(participant, recorder, topic::kHands, "hands",
                                                               "logger_stream_reader", last_sample_ms);
   auto gaze = Subscribe<gazecast_msgs::msg::GazePubSubType>(participant, recorder, topic::kGaze, "gaze",
                                                             "logger_stream_reader", last_sample_ms);
-  auto objects = Subscribe<gazecast_msgs::msg::ObjectsPubSubType>(participant, recorder, topic::kObjects, "objects",
-                                                                  "logger_latched_reader", last_sample_ms);
-  auto forecast = Subscribe<gazecast_msgs::msg::ForecastPubSubType>(participant, recorder, topic::kForecast,
-                                                                    "forecast", "logger_latched_reader", last_sample_ms);
-  auto status = Subscribe<gazecast_msgs::msg::StatusPubSubType>(participant, recorder, topic::kStatus, "status",
-                                                                "logger_latched_reader", last_sample_ms);
-  auto assist = Subscribe<gazecast_msgs::msg::AssistPubSubType>(participant, recorder, topic::kAssist, "assist",
-                                                                "logger_latched_reader", last_sample_ms);
+  auto objects = Subscribe<gazecast_msgs::msg::ObjectsPubSubType>(
+      participant, recorder, topic::kObjects, "objects", "logger_latched_reader", last_sample_ms);
+  auto forecast = Subscribe<gazecast_msgs::msg::ForecastPubSubType>(
+      participant, recorder, topic::kForecast, "forecast", "logger_latched_reader", last_sample_ms);
+  auto status = Subscribe<gazecast_msgs::msg::StatusPubSubType>(
+      participant, recorder, topic::kStatus, "status", "logger_latched_reader", last_sample_ms);
+  auto assist = Subscribe<gazecast_msgs::msg::AssistPubSubType>(
+      participant, recorder, topic::kAssist, "assist", "logger_latched_reader", last_sample_ms);
 
   const auto& stop = StopRequested();
   const auto start = std::chrono::steady_clock::now();
@@ -93,10 +90,5 @@ int RunLogger(int argc, char** argv) {
 }  // namespace gazecast::logger
 
 int main(int argc, char** argv) {
-  try {
-    return gazecast::logger::RunLogger(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gazecast-logger: %s\n", e.what());
-    return 1;
-  }
+  return gazecast::RunProgram("gazecast-logger", [&] { return gazecast::logger::RunLogger(argc, argv); });
 }

@@ -20,13 +20,15 @@ namespace gazecast::robot {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: gazecast-robot [--zone-radius M] [--min-probability P] [--duration S] [--until-idle S] [--qos FILE] "
+    "usage: gazecast-robot [--zone-radius M] [--min-probability P] [--duration S] [--until-idle S] [--qos "
+    "FILE] "
     "[--domain N]\n"
     "Subscribes rt/gazecast/{forecast,objects}; publishes decisions on rt/gazecast/assist.\n"
     "  --until-idle S  exit S seconds after the last forecast (once one arrived)\n";
 
 int RunRobot(int argc, char** argv) {
-  const Args args(argc, argv, {"zone-radius", "min-probability", "duration", "until-idle", "qos", "domain"}, {"help"});
+  const Args args(argc, argv, {"zone-radius", "min-probability", "duration", "until-idle", "qos", "domain"},
+                  {"help"});
   if (args.Has("help")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -37,10 +39,7 @@ int RunRobot(int argc, char** argv) {
   if (options.zone_radius <= 0) throw std::invalid_argument("--zone-radius must be positive");
   const double duration = args.GetDouble("duration", 0.0), until_idle = args.GetDouble("until-idle", 0.0);
 
-  dds::DdsOptions dds_options;
-  dds_options.domain_id = static_cast<int>(args.GetInt("domain", 0));
-  dds_options.qos_file = args.Get("qos", "");
-  dds::DdsParticipant participant(dds_options);
+  dds::DdsParticipant participant(dds::DdsOptionsFromArgs(args));
   dds::TopicWriter<gazecast_msgs::msg::AssistPubSubType> assist(participant, topic::kAssist, "assist_writer");
 
   std::mutex mutex;
@@ -56,11 +55,13 @@ int RunRobot(int argc, char** argv) {
           std::lock_guard<std::mutex> lock(mutex);
           scenes[m.device_id()] = std::move(scene);
         } catch (const std::exception& e) {
-          std::fprintf(stderr, "gazecast-robot: ignoring the scene of '%s': %s\n", m.device_id().c_str(), e.what());
+          std::fprintf(stderr, "gazecast-robot: ignoring the scene of '%s': %s\n", m.device_id().c_str(),
+                       e.what());
         }
       });
   dds::TopicReader<gazecast_msgs::msg::ForecastPubSubType> forecast_reader(
-      participant, topic::kForecast, "forecast_reader", [&](const gazecast_msgs::msg::Forecast& f, const auto&) {
+      participant, topic::kForecast, "forecast_reader",
+      [&](const gazecast_msgs::msg::Forecast& f, const auto&) {
         std::lock_guard<std::mutex> lock(mutex);
         ++forecasts;
         last_forecast = std::chrono::steady_clock::now();
@@ -71,8 +72,8 @@ int RunRobot(int argc, char** argv) {
         ++changes;
         std::printf("%s: target %d%s%s, %s zone, contact in %.2f s (p=%.2f, %u input frames, %s)\n",
                     f.device_id().c_str(), d.target_object_id, d.target_label.empty() ? "" : " ",
-                    d.target_label.c_str(), d.will_enter_zone ? "enters" : "misses", d.time_to_contact, d.confidence,
-                    f.input_frames(), f.model_id().c_str());
+                    d.target_label.c_str(), d.will_enter_zone ? "enters" : "misses", d.time_to_contact,
+                    d.confidence, f.input_frames(), f.model_id().c_str());
         std::fflush(stdout);
         gazecast_msgs::msg::Assist a;
         a.header(f.header());
@@ -92,13 +93,15 @@ int RunRobot(int argc, char** argv) {
     const auto now = std::chrono::steady_clock::now();
     if (duration > 0 && std::chrono::duration<double>(now - start).count() > duration) break;
     std::lock_guard<std::mutex> lock(mutex);
-    if (until_idle > 0 && forecasts > 0 && std::chrono::duration<double>(now - last_forecast).count() > until_idle)
+    if (until_idle > 0 && forecasts > 0 &&
+        std::chrono::duration<double>(now - last_forecast).count() > until_idle)
       break;
   }
   assist.WaitForAcknowledgments(2.0);
   std::lock_guard<std::mutex> lock(mutex);
   std::printf("gazecast-robot: %llu forecasts, %llu decision changes, %zu device(s)\n",
-              static_cast<unsigned long long>(forecasts), static_cast<unsigned long long>(changes), decisions.size());
+              static_cast<unsigned long long>(forecasts), static_cast<unsigned long long>(changes),
+              decisions.size());
   return 0;
 }
 
@@ -106,10 +109,5 @@ int RunRobot(int argc, char** argv) {
 }  // namespace gazecast::robot
 
 int main(int argc, char** argv) {
-  try {
-    return gazecast::robot::RunRobot(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gazecast-robot: %s\n", e.what());
-    return 1;
-  }
+  return gazecast::RunProgram("gazecast-robot", [&] { return gazecast::robot::RunRobot(argc, argv); });
 }

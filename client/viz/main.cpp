@@ -67,8 +67,7 @@ cv::Size ParseSize(const std::string& text) {
 VizOptions ParseOptions(const gazecast::Args& args) {
   VizOptions o;
   o.out_dir = args.Get("out", o.out_dir.string());
-  o.dds.domain_id = static_cast<int>(args.GetInt("domain", 0));
-  o.dds.qos_file = args.Get("qos", "");
+  o.dds = gazecast::dds::DdsOptionsFromArgs(args);
   o.every = static_cast<int>(args.GetInt("every", 1));
   if (o.every < 1) throw std::invalid_argument("--every must be at least 1");
   o.duration_s = args.GetDouble("duration", 0.0);
@@ -136,7 +135,7 @@ class Renderer {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return gazecast::RunProgram("gazecast-viz", [&] {
     const gazecast::Args args(
         argc, argv,
         {"qos", "domain", "out", "every", "duration", "until-idle", "fps", "zone-radius", "trail", "size"},
@@ -197,8 +196,5 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(counters.render_dropped),
         static_cast<unsigned long long>(counters.rejected), written.c_str());
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gazecast-viz: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -1,5 +1,6 @@
 #include "gazecast/cli_args.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 
 namespace gazecast {
@@ -61,6 +62,15 @@ double Args::GetDouble(const std::string& name, double fallback) const {
   if (it->second.empty() || *end != '\0')
     throw std::invalid_argument("--" + name + " expects a number, got '" + it->second + "'");
   return v;
+}
+
+int RunProgram(const char* name, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", name, e.what());
+    return 1;
+  }
 }
 
 }  // namespace gazecast

@@ -12,7 +12,8 @@ constexpr const char* kUsage =
     "usage: gazecast-server [--config FILE] [--qos FILE] [--domain N] [--model constant-velocity|FILE]\n"
     "Subscribes rt/gazecast/{gaze,hands,objects}, publishes rt/gazecast/{forecast,status}.\n"
     "  --config FILE  server settings (JSON, docs/server.md); default: built-in defaults\n"
-    "  --qos FILE     Fast DDS XML profiles; default: $FASTRTPS_DEFAULT_PROFILES_FILE, else config/gazecast_qos.xml\n"
+    "  --qos FILE     Fast DDS XML profiles; default: $FASTRTPS_DEFAULT_PROFILES_FILE, else "
+    "config/gazecast_qos.xml\n"
     "  --domain N     DDS domain id (overrides the config)\n"
     "  --model M      predictor (overrides the config)\n"
     "Stops cleanly on SIGINT or SIGTERM and prints its counters.\n";
@@ -20,7 +21,7 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return gazecast::RunProgram("gazecast-server", [&] {
     const gazecast::Args args(argc, argv, {"config", "qos", "domain", "model"}, {"help"});
     if (args.Has("help")) {
       std::fputs(kUsage, stdout);
@@ -40,12 +41,11 @@ int main(int argc, char** argv) {
                  config.domain_id, config.model.c_str());
     server.Run(stop);
     const auto totals = server.Totals();
-    std::printf("gazecast-server: stopped; %llu samples accepted, %llu rejected, %llu clock jumps, %llu forecasts\n",
-                static_cast<unsigned long long>(totals.accepted), static_cast<unsigned long long>(totals.rejected),
-                static_cast<unsigned long long>(totals.clock_jumps), static_cast<unsigned long long>(totals.forecasts));
+    std::printf(
+        "gazecast-server: stopped; %llu samples accepted, %llu rejected, %llu clock jumps, %llu forecasts\n",
+        static_cast<unsigned long long>(totals.accepted), static_cast<unsigned long long>(totals.rejected),
+        static_cast<unsigned long long>(totals.clock_jumps),
+        static_cast<unsigned long long>(totals.forecasts));
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gazecast-server: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -1,6 +1,7 @@
 // A small `--name value` / `--flag` parser shared by the subcommands.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -26,5 +27,8 @@ class Args {
   std::set<std::string> flags_;
   std::vector<std::string> positional_;
 };
+
+// Runs a program's body; an exception that escapes it becomes "name: what" on stderr and exit code 1.
+int RunProgram(const char* name, const std::function<int()>& body);
 
 }  // namespace gazecast

@@ -11,6 +11,13 @@ namespace gazecast::dds {
 using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+DdsOptions DdsOptionsFromArgs(const Args& args, int default_domain) {
+  DdsOptions options;
+  options.domain_id = static_cast<int>(args.GetInt("domain", default_domain));
+  options.qos_file = args.Get("qos", "");
+  return options;
+}
+
 std::string DefaultQosFile() {
   const char* dir = std::getenv("GAZECAST_CONFIG_DIR");
   return std::string(dir ? dir : GAZECAST_DEFAULT_CONFIG_DIR) + "/gazecast_qos.xml";
@@ -27,7 +34,8 @@ std::string LoadQosProfiles(const std::string& qos_file) {
     file = DefaultQosFile();
   }
   if (loaded.count(file)) return file;
-  if (!std::filesystem::is_regular_file(file)) throw std::runtime_error("QoS profiles file not found: " + file);
+  if (!std::filesystem::is_regular_file(file))
+    throw std::runtime_error("QoS profiles file not found: " + file);
   if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
     throw std::runtime_error("QoS profiles file is not valid Fast DDS XML: " + file);
   loaded[file] = true;
@@ -40,8 +48,8 @@ DdsParticipant::DdsParticipant(const DdsOptions& options) : qos_file_(LoadQosPro
   participant_ = DomainParticipantFactory::get_instance()->create_participant_with_profile(
       static_cast<uint32_t>(options.domain_id), options.participant_profile);
   if (!participant_)
-    throw std::runtime_error("cannot create a participant from profile '" + options.participant_profile + "' of " +
-                             qos_file_);
+    throw std::runtime_error("cannot create a participant from profile '" + options.participant_profile +
+                             "' of " + qos_file_);
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create the DDS publisher or subscriber");
@@ -54,12 +62,14 @@ DdsParticipant::~DdsParticipant() {
 }
 
 eprosima::fastdds::dds::Topic* DdsParticipant::GetTopic(const std::string& name,
-                                                         eprosima::fastdds::dds::TypeSupport type) {
+                                                        eprosima::fastdds::dds::TypeSupport type) {
   auto it = topics_.find(name);
   if (it != topics_.end()) return it->second;
-  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK && !participant_->find_type(type.get_type_name()))
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK &&
+      !participant_->find_type(type.get_type_name()))
     throw std::runtime_error("cannot register DDS type " + type.get_type_name());
-  auto* topic = participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+  auto* topic =
+      participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
   if (!topic) throw std::runtime_error("cannot create DDS topic " + name);
   topics_[name] = topic;
   return topic;

@@ -9,6 +9,8 @@
 #include <map>
 #include <string>
 
+#include "gazecast/cli_args.hpp"
+
 namespace gazecast::dds {
 
 struct DdsOptions {
@@ -16,6 +18,9 @@ struct DdsOptions {
   std::string qos_file;  // empty: FASTRTPS_DEFAULT_PROFILES_FILE if set, else DefaultQosFile()
   std::string participant_profile = "gazecast_participant";
 };
+
+// --domain N and --qos FILE of a program's command line.
+DdsOptions DdsOptionsFromArgs(const Args& args, int default_domain = 0);
 
 // The repo's config/gazecast_qos.xml, or $GAZECAST_CONFIG_DIR/gazecast_qos.xml when that is set.
 std::string DefaultQosFile();
