@@ -56,6 +56,8 @@ add_library(gazecast_common
   src/aria/wrist_and_palm_poses.cpp
 )
 target_include_directories(gazecast_common PUBLIC include)
+set_source_files_properties(src/predict/predictor_factory.cpp PROPERTIES
+  COMPILE_DEFINITIONS GAZECAST_DEFAULT_MODEL_FILE="${PROJECT_SOURCE_DIR}/models/gazecast-default.safetensors")
 target_link_libraries(gazecast_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # The DDS side: participants, typed endpoints, conversions to and from the wire types.

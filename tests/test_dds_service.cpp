@@ -54,15 +54,18 @@ uint64_t Counter(const std::string& text, const std::string& name) {
 
 TEST_F(DdsServiceTest, SeveralDevicesGetForecastsOfTheRightSizeAndStamps) {
   const std::string domain = std::to_string(UniqueDomain(1));
-  ChildProcess server(Bin("gazecast-server"), {"--domain", domain}, Path("server.txt"));
-  ChildProcess logger(Bin("gazecast-logger"), {"--domain", domain, "--out", Path("log.jsonl"), "--duration", "60"},
+  ChildProcess server(Bin("gazecast-server"), {"--domain", domain, "--model", "constant-velocity"},
+                      Path("server.txt"));
+  ChildProcess logger(Bin("gazecast-logger"),
+                      {"--domain", domain, "--out", Path("log.jsonl"), "--duration", "60"},
                       Path("logger.txt"));
   ChildProcess robot(Bin("gazecast-robot"), {"--domain", domain, "--duration", "60"}, Path("robot.txt"));
-  ChildProcess viz(Bin("gazecast-viz"), {"--domain", domain, "--out", Path("viz"), "--duration", "60", "--every", "4"},
+  ChildProcess viz(Bin("gazecast-viz"),
+                   {"--domain", domain, "--out", Path("viz"), "--duration", "60", "--every", "4"},
                    Path("viz.txt"));
   ChildProcess player(Bin("gazecast-player"),
-                      {"--domain", domain, "--synth-subjects", "1", "--trials", "2", "--devices", "3", "--speed", "3",
-                       "--readers", "3"},
+                      {"--domain", domain, "--synth-subjects", "1", "--trials", "2", "--devices", "3",
+                       "--speed", "3", "--readers", "3"},
                       Path("player.txt"));
   ASSERT_EQ(player.Wait(60), 0) << player.Output();
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
@@ -93,7 +96,8 @@ TEST_F(DdsServiceTest, SeveralDevicesGetForecastsOfTheRightSizeAndStamps) {
     EXPECT_GE(f["frames"].size(), 1u);
     for (const auto& pose : f["frames"]) EXPECT_EQ(pose.size(), 126u);
     EXPECT_EQ(f["end_pose"].size(), 126u);
-    EXPECT_TRUE(hand_stamps[device].count(ns(f["header"]))) << "a forecast is stamped with an input frame's stamp";
+    EXPECT_TRUE(hand_stamps[device].count(ns(f["header"])))
+        << "a forecast is stamped with an input frame's stamp";
     EXPECT_NEAR(f["frame_period"].get<double>(), 1.0 / 30.0, 1e-9);
   }
   EXPECT_EQ(forecasts_per_device.size(), 3u) << "every device gets forecasts";
@@ -111,11 +115,12 @@ TEST_F(DdsServiceTest, SeveralDevicesGetForecastsOfTheRightSizeAndStamps) {
 
 TEST_F(DdsServiceTest, LateJoinerGetsTheLastForecastAndTheScene) {
   const std::string domain = std::to_string(UniqueDomain(2));
-  ChildProcess server(Bin("gazecast-server"), {"--domain", domain}, Path("server.txt"));
+  ChildProcess server(Bin("gazecast-server"), {"--domain", domain, "--model", "constant-velocity"},
+                      Path("server.txt"));
   // The player stays after playing, as a scene annotator would, so its scenes are there to be had.
   ChildProcess player(Bin("gazecast-player"),
-                      {"--domain", domain, "--synth-subjects", "1", "--trials", "1", "--devices", "2", "--speed", "3",
-                       "--linger", "30"},
+                      {"--domain", domain, "--synth-subjects", "1", "--trials", "1", "--devices", "2",
+                       "--speed", "3", "--linger", "30"},
                       Path("player.txt"));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (player.Output().find("gazecast-player: sent") == std::string::npos &&
@@ -124,13 +129,14 @@ TEST_F(DdsServiceTest, LateJoinerGetsTheLastForecastAndTheScene) {
   ASSERT_TRUE(player.Running()) << player.Output();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   // Everything has been published; a logger that joins now must still get forecasts and scenes.
-  ChildProcess late(Bin("gazecast-logger"), {"--domain", domain, "--out", Path("late.jsonl"), "--duration", "3"},
-                    Path("late.txt"));
+  ChildProcess late(Bin("gazecast-logger"),
+                    {"--domain", domain, "--out", Path("late.jsonl"), "--duration", "3"}, Path("late.txt"));
   EXPECT_EQ(late.Wait(20), 0) << late.Output();
   EXPECT_EQ(player.Stop(10), 0);
   ASSERT_EQ(server.Stop(10), 0) << server.Output();
   std::set<std::string> forecast_devices, scene_devices;
-  for (const auto& l : Lines(Path("late.jsonl"), "forecast")) forecast_devices.insert(l["sample"]["device_id"]);
+  for (const auto& l : Lines(Path("late.jsonl"), "forecast"))
+    forecast_devices.insert(l["sample"]["device_id"]);
   for (const auto& l : Lines(Path("late.jsonl"), "objects")) scene_devices.insert(l["sample"]["device_id"]);
   EXPECT_EQ(forecast_devices, (std::set<std::string>{"glasses-01", "glasses-02"}));
   EXPECT_EQ(scene_devices, (std::set<std::string>{"glasses-01", "glasses-02"}));
@@ -139,19 +145,38 @@ TEST_F(DdsServiceTest, LateJoinerGetsTheLastForecastAndTheScene) {
 
 TEST_F(DdsServiceTest, BadInputsAreCountedAndTheServerKeepsServing) {
   const std::string domain = std::to_string(UniqueDomain(3));
-  ChildProcess server(Bin("gazecast-server"), {"--domain", domain}, Path("server.txt"));
+  ChildProcess server(Bin("gazecast-server"), {"--domain", domain, "--model", "constant-velocity"},
+                      Path("server.txt"));
   ChildProcess faulty(Bin("gazecast-player"),
-                      {"--domain", domain, "--synth-subjects", "1", "--trials", "2", "--devices", "2", "--speed", "3",
-                       "--nan", "0.05", "--drop", "0.05", "--jitter", "0.02", "--clock-jump-every", "40",
-                       "--bad-frame-id", "0.03"},
+                      {"--domain",
+                       domain,
+                       "--synth-subjects",
+                       "1",
+                       "--trials",
+                       "2",
+                       "--devices",
+                       "2",
+                       "--speed",
+                       "3",
+                       "--nan",
+                       "0.05",
+                       "--drop",
+                       "0.05",
+                       "--jitter",
+                       "0.02",
+                       "--clock-jump-every",
+                       "40",
+                       "--bad-frame-id",
+                       "0.03"},
                       Path("faulty.txt"));
   ASSERT_EQ(faulty.Wait(60), 0) << faulty.Output();
   ASSERT_TRUE(server.Running()) << server.Output();
-  ChildProcess logger(Bin("gazecast-logger"), {"--domain", domain, "--out", Path("log.jsonl"), "--duration", "60"},
+  ChildProcess logger(Bin("gazecast-logger"),
+                      {"--domain", domain, "--out", Path("log.jsonl"), "--duration", "60"},
                       Path("logger.txt"));
   ChildProcess clean(Bin("gazecast-player"),
-                     {"--domain", domain, "--synth-subjects", "1", "--trials", "1", "--devices", "1", "--speed", "3",
-                      "--seed", "4", "--readers", "2"},
+                     {"--domain", domain, "--synth-subjects", "1", "--trials", "1", "--devices", "1",
+                      "--speed", "3", "--seed", "4", "--readers", "2"},
                      Path("clean.txt"));
   ASSERT_EQ(clean.Wait(60), 0) << clean.Output();
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
@@ -164,7 +189,8 @@ TEST_F(DdsServiceTest, BadInputsAreCountedAndTheServerKeepsServing) {
   EXPECT_NE(out.find("non-finite"), std::string::npos) << out;
   EXPECT_NE(out.find("unknown frame_id"), std::string::npos) << out;
   EXPECT_NE(out.find("time went backwards"), std::string::npos) << out;
-  EXPECT_FALSE(Lines(Path("log.jsonl"), "forecast").empty()) << "clean input after bad input still gets forecasts";
+  EXPECT_FALSE(Lines(Path("log.jsonl"), "forecast").empty())
+      << "clean input after bad input still gets forecasts";
   const auto statuses = Lines(Path("log.jsonl"), "status");
   ASSERT_FALSE(statuses.empty());
   EXPECT_GT(statuses.back()["sample"]["samples_rejected"].get<uint64_t>(), 0u);
@@ -174,7 +200,8 @@ TEST_F(DdsServiceTest, ABadConfigIsRefusedWithTheKeyNamed) {
   std::ofstream(Path("bad.json")) << R"({"min_input_frames": "eight"})";
   ChildProcess server(Bin("gazecast-server"), {"--config", Path("bad.json")}, Path("server.txt"));
   EXPECT_EQ(server.Wait(10), 1);
-  EXPECT_NE(server.Output().find("\"min_input_frames\" must be an integer"), std::string::npos) << server.Output();
+  EXPECT_NE(server.Output().find("\"min_input_frames\" must be an integer"), std::string::npos)
+      << server.Output();
 }
 
 }  // namespace

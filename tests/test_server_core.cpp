@@ -26,7 +26,7 @@ TEST(ServerConfig, DefaultsAndOverrides) {
   const ServerConfig c = ParseServerConfig(R"({"min_input_frames": 12, "devices": ["a", "b"]})", "x");
   EXPECT_EQ(c.min_input_frames, 12);
   EXPECT_EQ(c.devices.size(), 2u);
-  EXPECT_EQ(c.model, "constant-velocity");
+  EXPECT_EQ(c.model, "default");
 }
 
 TEST(ServerConfig, BadValuesNameTheKeyAndWhatIsAllowed) {

@@ -9,13 +9,15 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: gazecast-server [--config FILE] [--qos FILE] [--domain N] [--model constant-velocity|FILE]\n"
+    "usage: gazecast-server [--config FILE] [--qos FILE] [--domain N] [--model "
+    "default|constant-velocity|FILE]\n"
     "Subscribes rt/gazecast/{gaze,hands,objects}, publishes rt/gazecast/{forecast,status}.\n"
-    "  --config FILE  server settings (JSON, docs/server.md); default: built-in defaults\n"
+    "  --config FILE  server settings (JSON, docs/service.md); default: built-in defaults\n"
     "  --qos FILE     Fast DDS XML profiles; default: $FASTRTPS_DEFAULT_PROFILES_FILE, else "
     "config/gazecast_qos.xml\n"
     "  --domain N     DDS domain id (overrides the config)\n"
-    "  --model M      predictor (overrides the config)\n"
+    "  --model M      predictor (overrides the config); default: the shipped model ($GAZECAST_MODEL "
+    "overrides)\n"
     "Stops cleanly on SIGINT or SIGTERM and prints its counters.\n";
 
 }  // namespace

@@ -40,7 +40,8 @@ class ConfigReader {
       if (!v->is_array()) Fail(key, "a list of device id strings");
       out->clear();
       for (const auto& e : *v) {
-        if (!e.is_string() || e.get<std::string>().empty()) Fail(key, "a list of non-empty device id strings");
+        if (!e.is_string() || e.get<std::string>().empty())
+          Fail(key, "a list of non-empty device id strings");
         out->push_back(e.get<std::string>());
       }
     }
@@ -57,7 +58,8 @@ class ConfigReader {
     return it == doc_.end() ? nullptr : &*it;
   }
   [[noreturn]] void Fail(const char* key, const std::string& allowed) const {
-    throw std::invalid_argument(origin_ + ": \"" + key + "\" must be " + allowed + ", got " + doc_[key].dump());
+    throw std::invalid_argument(origin_ + ": \"" + key + "\" must be " + allowed + ", got " +
+                                doc_[key].dump());
   }
   static std::string Number(double x) {
     std::ostringstream s;
@@ -106,7 +108,9 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   r.Read("log_interval_s", &c.log_interval_s, 0.0, 3600.0);
   r.RejectUnknownKeys();
   if (c.server_id.empty()) throw std::invalid_argument(origin + ": \"server_id\" must not be empty");
-  if (c.model.empty()) throw std::invalid_argument(origin + ": \"model\" must be \"constant-velocity\" or a model file");
+  if (c.model.empty())
+    throw std::invalid_argument(origin +
+                                ": \"model\" must be \"default\", \"constant-velocity\" or a model file");
   if (c.max_input_frames < c.min_input_frames)
     throw std::invalid_argument(origin + ": \"max_input_frames\" must be at least \"min_input_frames\"");
   if (c.rest_speed >= c.onset_speed)

@@ -1,4 +1,4 @@
-// The prediction server's settings: a JSON file (docs/server.md), every key optional, every value checked.
+// The prediction server's settings: a JSON file (docs/service.md), every key optional, every value checked.
 #pragma once
 
 #include <string>
@@ -10,7 +10,7 @@ struct ServerConfig {
   std::string server_id = "gazecast-server";
   int domain_id = 0;
   std::string qos_file;                  // empty: FASTRTPS_DEFAULT_PROFILES_FILE or config/gazecast_qos.xml
-  std::string model = "constant-velocity";  // "constant-velocity" or a model file
+  std::string model = "default";  // "default" (the shipped model), "constant-velocity" or a model file
   double frame_rate = 30.0;              // Hz of the hand stream
   int min_input_frames = 8;              // frames since onset before the first forecast
   int max_input_frames = 90;             // the window keeps at most this many frames since onset

@@ -1,5 +1,6 @@
 #include "gazecast/predict/predictor_factory.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -8,10 +9,17 @@
 
 namespace gazecast {
 
+std::string DefaultModelFile() {
+  const char* file = std::getenv("GAZECAST_MODEL");
+  return file && *file ? file : GAZECAST_DEFAULT_MODEL_FILE;
+}
+
 std::unique_ptr<Predictor> MakePredictor(const std::string& spec) {
   if (spec == "constant-velocity") return std::make_unique<ConstantVelocityPredictor>();
+  if (spec == "default") return model::LoadLearnedPredictor(DefaultModelFile());
   if (!std::filesystem::is_regular_file(spec))
-    throw std::invalid_argument("model must be \"constant-velocity\" or a model file; no file " + spec);
+    throw std::invalid_argument("model must be \"default\", \"constant-velocity\" or a model file; no file " +
+                                spec);
   return model::LoadLearnedPredictor(spec);
 }
 

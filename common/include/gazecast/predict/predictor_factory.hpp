@@ -1,4 +1,5 @@
-// Predictors by name: "constant-velocity", or the path of a model file.
+// Predictors by name: "default" (the shipped model, models/gazecast-default.safetensors, or the file named
+// by $GAZECAST_MODEL), "constant-velocity", or the path of a model file.
 #pragma once
 
 #include <memory>
@@ -10,5 +11,7 @@ namespace gazecast {
 
 // Throws std::invalid_argument (unknown name) or std::runtime_error (a model file that cannot be read).
 std::unique_ptr<Predictor> MakePredictor(const std::string& spec);
+
+std::string DefaultModelFile();
 
 }  // namespace gazecast
