@@ -56,6 +56,9 @@ TEST(ModelLayers, Conv1dKernelStrideDilationPadding) {
       {{3, 3, 3, 1, 3, 3}, 9, 9},   // dilation 3
       {{2, 5, 1, 1, 1, 0}, 6, 6},   // pointwise
       {{2, 2, 3, 2, 2, 0}, 11, 4},  // stride and dilation together, no padding
+      {{3, 4, 3, 1, 1, 2, 0}, 8, 8},  // causal k3: two zeros on the left only
+      {{4, 3, 4, 2, 1, 2, 0}, 8, 4},  // the causal encoder's stride-2 downsampling
+      {{3, 3, 3, 1, 3, 6, 0}, 9, 9},  // causal dilation 3
   };
   for (const auto& c : cases) {
     Rng rng(2);

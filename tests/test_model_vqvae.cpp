@@ -20,9 +20,16 @@ VqConfig TinyConfig(bool ema) {
   return c;
 }
 
-void CheckWholeVqVae(bool ema) {
-  VqVae<double> vq(TinyConfig(ema), 7, 3);
+void CheckWholeVqVae(bool ema, bool causal = true) {
+  VqConfig config = TinyConfig(ema);
+  config.causal_encoder = causal;
+  VqVae<double> vq(config, 7, 3);
   Rng rng(4);
+  // Small random biases: with the zero initial biases, a causal convolution whose real inputs are all
+  // ReLU-zeroed outputs exactly 0, on a ReLU's kink, where central differences disagree with any gradient.
+  for (const auto& p : vq.arena().params())
+    if (p.name.size() > 5 && p.name.compare(p.name.size() - 5, 5, ".bias") == 0)
+      vq.arena().FillNormal(p.offset, p.size, 0.1, rng);
   MatD x = RandomMat(8, 7, rng);
   vq.Forward(x);
   vq.quantizer().FreezeStopGradients();
@@ -41,6 +48,37 @@ TEST(ModelVqVae, GradientCheckEmbeddingLoss) {
 }
 TEST(ModelVqVae, GradientCheckEma) {
   CheckWholeVqVae(true);
+}
+
+TEST(ModelVqVae, GradientCheckNonCausalEncoder) {
+  CheckWholeVqVae(true, false);
+}
+
+// The causal encoder's code i depends on frames up to 4i + 3 only: a prefix's codes are the first codes
+// of the whole sequence (training and inference tokenise alike), and changing frame 4i + 3 changes no
+// code before i. The non-causal encoder does see the future.
+TEST(ModelVqVae, CausalEncoderCodesDependOnPastFramesOnly) {
+  Rng rng(11);
+  const MatD x = RandomMat(32, 7, rng);
+  VqConfig config = TinyConfig(true);
+  config.width = 8, config.code_dim = 6;
+  VqVae<double> vq(config, 7, 12);
+  const MatD full = vq.encoder().Apply(x);
+  for (int n = 1; n <= 8; ++n) {
+    const MatD prefix = vq.encoder().Apply(x.topRows(4 * n));
+    ASSERT_EQ(prefix.rows(), n);
+    EXPECT_LT((prefix - full.topRows(n)).cwiseAbs().maxCoeff(), 1e-12) << n << " codes";
+  }
+  MatD changed = x;
+  changed.row(4 * 3 + 3).array() += 1.0;  // the last frame of code 3
+  const MatD after = vq.encoder().Apply(changed);
+  EXPECT_LT((after.topRows(3) - full.topRows(3)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT((after.row(3) - full.row(3)).cwiseAbs().maxCoeff(), 1e-9);
+
+  config.causal_encoder = false;
+  VqVae<double> future(config, 7, 12);
+  const MatD seen = future.encoder().Apply(x).topRows(3);
+  EXPECT_GT((future.encoder().Apply(changed).topRows(3) - seen).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(ModelVqVae, QuantizesToTheNearestCode) {

@@ -17,11 +17,12 @@ constexpr const char* kUsage =
     "                      [--stage all|vqvae|generator] [--init MODEL] [--seed N] [--quick]\n"
     "                      [--vq-steps N] [--generator-steps N] [--batch N] [--fusion linear|conv|sum|none]\n"
     "                      [--width N] [--code-dim N] [--codes N] [--dim N] [--layers N] [--heads N]\n"
-    "                      [--no-ema]\n"
+    "                      [--train-subjects N] [--weight-decay X] [--generator-lr X] [--no-ema]\n"
     "Trains the hand-motion VQ-VAE, then the gaze-fused transformer on its codes (or one stage: the\n"
     "generator stage takes the VQ-VAE of --init), on a data set folder or on synthetic subjects made in\n"
     "memory (default 15 subjects, seed 1). The last --held-out subjects (default 3) are kept out of\n"
-    "training and measured at the end. Progress goes to stderr; same seed, same model.\n";
+    "training and measured at the end. --train-subjects N adds N more synthetic subjects of the same seed\n"
+    "(S16, S17, …) to training only. Progress goes to stderr; same seed, same model.\n";
 
 void PrintHeldOut(const model::HeldOutMetrics& m) {
   std::printf("held-out subjects: %d trials\n", m.trials);
@@ -41,7 +42,8 @@ int RunTrain(int argc, char** argv) {
   const Args args(
       argc, argv,
       {"out", "data", "subjects", "synth-seed", "held-out", "stage", "init", "seed", "vq-steps",
-       "generator-steps", "batch", "fusion", "width", "code-dim", "codes", "dim", "layers", "heads"},
+       "generator-steps", "batch", "fusion", "width", "code-dim", "codes", "dim", "layers", "heads",
+       "train-subjects", "weight-decay", "generator-lr"},
       {"help", "quick", "no-ema"});
   if (args.Has("help")) {
     std::printf("%s", kUsage);
@@ -78,11 +80,14 @@ int RunTrain(int argc, char** argv) {
   options.vq_steps = static_cast<int>(args.GetInt("vq-steps", options.vq_steps));
   options.generator_steps = static_cast<int>(args.GetInt("generator-steps", options.generator_steps));
   options.vq_batch = options.generator_batch = static_cast<int>(args.GetInt("batch", options.vq_batch));
+  if (args.Has("weight-decay")) options.weight_decay = std::stod(args.Get("weight-decay", ""));
+  if (args.Has("generator-lr")) options.generator_lr = std::stod(args.Get("generator-lr", ""));
 
   const auto start = std::chrono::steady_clock::now();
   const SubjectSplit split =
       LoadSplit(args.Get("data", ""), static_cast<int>(args.GetInt("subjects", quick ? 3 : 15)),
-                args.GetInt("synth-seed", 1), static_cast<int>(args.GetInt("held-out", quick ? 1 : 3)));
+                args.GetInt("synth-seed", 1), static_cast<int>(args.GetInt("held-out", quick ? 1 : 3)),
+                static_cast<int>(args.GetInt("train-subjects", 0)));
   const auto train = model::PrepareTrials(split.train);
   const auto held_out = model::PrepareTrials(split.held_out);
   std::fprintf(stderr, "training on %zu trials, %zu held out\n", train.size(), held_out.size());

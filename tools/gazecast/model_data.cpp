@@ -24,7 +24,10 @@ std::vector<Trial> LoadTrials(const std::string& data_dir, int subjects, long sy
 
 }  // namespace
 
-SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_seed, int held_out) {
+SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_seed, int held_out,
+                       int extra_train_subjects) {
+  if (extra_train_subjects > 0 && !data_dir.empty())
+    throw std::invalid_argument("--train-subjects needs synthetic data (no --data)");
   const std::vector<Trial> trials = LoadTrials(data_dir, subjects, synth_seed);
   std::set<std::string> names;
   for (const auto& t : trials) names.insert(t.subject);
@@ -35,12 +38,23 @@ SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_see
   const std::set<std::string> held(ordered.end() - held_out, ordered.end());
   SubjectSplit split;
   for (const auto& t : trials) (held.count(t.subject) ? split.held_out : split.train).push_back(t);
+  if (extra_train_subjects > 0) {
+    synth::SynthOptions options;
+    options.seed = static_cast<uint64_t>(synth_seed);
+    options.subjects = subjects + extra_train_subjects;
+    for (int s = subjects; s < subjects + extra_train_subjects; ++s)
+      for (auto& t : synth::GenerateSubject(s, options)) {
+        if (held.count(t.subject)) throw std::logic_error("extra training subject " + t.subject + " is held out");
+        split.train.push_back(std::move(t));
+      }
+  }
   split.description = {{"source", data_dir.empty() ? "synthetic" : data_dir},
                        {"train_trials", split.train.size()},
                        {"held_out_trials", split.held_out.size()},
                        {"held_out_subjects", std::vector<std::string>(held.begin(), held.end())}};
   if (data_dir.empty())
-    split.description["synth_seed"] = synth_seed, split.description["subjects"] = subjects;
+    split.description["synth_seed"] = synth_seed, split.description["subjects"] = subjects,
+    split.description["extra_train_subjects"] = extra_train_subjects;
   return split;
 }
 

@@ -16,8 +16,11 @@ struct SubjectSplit {
 };
 
 // `data_dir` empty: `subjects` synthetic subjects of seed `synth_seed`. The last `held_out` subjects (in
-// name order) are held out.
-SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_seed, int held_out);
+// name order) are held out. `extra_train_subjects` more synthetic subjects of the same seed (indices
+// `subjects`, `subjects` + 1, …, named S16, S17, … for 15) join the training side only; the held-out set
+// stays what `subjects` alone gives, so it never changes with the amount of training data.
+SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_seed, int held_out,
+                       int extra_train_subjects = 0);
 // The held-out trials a model's data description names.
 std::vector<Trial> HeldOutTrials(const nlohmann::json& description, const std::string& data_dir_override);
 

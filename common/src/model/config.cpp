@@ -34,6 +34,7 @@ nlohmann::json ToJson(const VqConfig& c) {
           {"commitment", c.commitment},
           {"ema", c.ema},
           {"ema_decay", c.ema_decay},
+          {"causal_encoder", c.causal_encoder},
           {"frames_per_code", kFramesPerCode}};
 }
 
@@ -57,6 +58,7 @@ VqConfig VqConfigFromJson(const nlohmann::json& j) {
   c.commitment = j.at("commitment");
   c.ema = j.at("ema");
   c.ema_decay = j.at("ema_decay");
+  c.causal_encoder = j.value("causal_encoder", false);
   return c;
 }
 

@@ -40,10 +40,12 @@ InputLengthMetrics EvaluatePredictor(const Predictor& predictor, const std::vect
     const Forecast f = predictor.Predict(WindowInput(trial, start, input_frames));
     const FrameArrays truth = PrepareFrames(trial.frames);
     const int horizon = trial.contact_frame - first_future + 1;
+    const int last = static_cast<int>(truth.poses.rows()) - 1;
     double sum = 0;
     for (int k = 0; k < horizon; ++k) {
       const Pose& predicted = f.frames[std::min<size_t>(k, f.frames.size() - 1)];
-      sum += PalmError(predicted, truth.poses.row(first_future + k).transpose());
+      // A window that starts before the trial holds its first frame (WindowInput); so does the truth.
+      sum += PalmError(predicted, truth.poses.row(std::clamp(first_future + k, 0, last)).transpose());
     }
     const Pose& end = f.frames[std::min<size_t>(horizon - 1, f.frames.size() - 1)];
     m.end_pose_error += PalmError(end, truth.poses.row(trial.contact_frame).transpose());

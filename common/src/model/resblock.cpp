@@ -3,8 +3,11 @@
 namespace gazecast::model {
 
 template <class S>
-ResBlock<S>::ResBlock(ParamArena<S>* arena, const std::string& name, int width, int dilation, Rng& rng) {
-  dilated_ = Conv1d<S>(arena, name + ".conv1", {width, width, 3, 1, dilation, dilation}, rng);
+ResBlock<S>::ResBlock(ParamArena<S>* arena, const std::string& name, int width, int dilation, Rng& rng,
+                      bool causal) {
+  const ConvShape shape = causal ? ConvShape{width, width, 3, 1, dilation, 2 * dilation, 0}
+                                 : ConvShape{width, width, 3, 1, dilation, dilation};
+  dilated_ = Conv1d<S>(arena, name + ".conv1", shape, rng);
   pointwise_ = Conv1d<S>(arena, name + ".conv2", {width, width, 1, 1, 1, 0}, rng);
 }
 
@@ -25,12 +28,12 @@ Mat<S> ResBlock<S>::Apply(const Mat<S>& x) const {
 
 template <class S>
 std::vector<ResBlock<S>> MakeResStack(ParamArena<S>* arena, const std::string& name, int width, int depth,
-                                      int growth, Rng& rng) {
+                                      int growth, Rng& rng, bool causal) {
   std::vector<ResBlock<S>> blocks;
   for (int i = depth - 1; i >= 0; --i) {
     int dilation = 1;
     for (int k = 0; k < i; ++k) dilation *= growth;
-    blocks.emplace_back(arena, name + "." + std::to_string(depth - 1 - i), width, dilation, rng);
+    blocks.emplace_back(arena, name + "." + std::to_string(depth - 1 - i), width, dilation, rng, causal);
   }
   return blocks;
 }
@@ -38,8 +41,8 @@ std::vector<ResBlock<S>> MakeResStack(ParamArena<S>* arena, const std::string& n
 template class ResBlock<float>;
 template class ResBlock<double>;
 template std::vector<ResBlock<float>> MakeResStack(ParamArena<float>*, const std::string&, int, int, int,
-                                                   Rng&);
+                                                   Rng&, bool);
 template std::vector<ResBlock<double>> MakeResStack(ParamArena<double>*, const std::string&, int, int, int,
-                                                    Rng&);
+                                                    Rng&, bool);
 
 }  // namespace gazecast::model

@@ -6,13 +6,18 @@ namespace gazecast::model {
 
 template <class S>
 VqEncoder<S>::VqEncoder(ParamArena<S>* arena, const VqConfig& c, int input_dims, Rng& rng) {
-  in_ = Conv1d<S>(arena, "enc.in", {input_dims, c.width, 3, 1, 1, 1}, rng);
+  // Causal: every k3 convolution pads 2 on the left (none on the right); the k4 stride-2 ones pad 2 on
+  // the left, so downsampled step j sees input steps up to 2j + 1, and code i frames up to 4i + 3.
+  const bool causal = c.causal_encoder;
+  const int k3_left = causal ? 2 : 1, k3_right = causal ? 0 : 1;
+  const int k4_left = causal ? 2 : 1, k4_right = causal ? 0 : 1;
+  in_ = Conv1d<S>(arena, "enc.in", {input_dims, c.width, 3, 1, 1, k3_left, k3_right}, rng);
   for (int level = 0; level < 2; ++level) {
     const std::string name = "enc.down" + std::to_string(level);
-    down_[level] = Conv1d<S>(arena, name + ".conv", {c.width, c.width, 4, 2, 1, 1}, rng);
-    res_[level] = MakeResStack(arena, name + ".res", c.width, c.res_depth, c.dilation_growth, rng);
+    down_[level] = Conv1d<S>(arena, name + ".conv", {c.width, c.width, 4, 2, 1, k4_left, k4_right}, rng);
+    res_[level] = MakeResStack(arena, name + ".res", c.width, c.res_depth, c.dilation_growth, rng, causal);
   }
-  out_ = Conv1d<S>(arena, "enc.out", {c.width, c.code_dim, 3, 1, 1, 1}, rng);
+  out_ = Conv1d<S>(arena, "enc.out", {c.width, c.code_dim, 3, 1, 1, k3_left, k3_right}, rng);
 }
 
 template <class S>

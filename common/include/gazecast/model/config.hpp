@@ -24,6 +24,10 @@ struct VqConfig {
   double commitment = 0.02;  // γ
   bool ema = true;           // EMA codebook with dead-code reset instead of the embedding loss
   double ema_decay = 0.99;
+  // Encoder convolutions padded on the left only: code i depends on frames up to 4i + 3 alone, so the
+  // codes of a prefix are the first codes of the whole sequence, and training tokenises the observed
+  // frames exactly as the predictor does at inference. Model files without the key are non-causal.
+  bool causal_encoder = true;
 };
 
 struct GeneratorConfig {

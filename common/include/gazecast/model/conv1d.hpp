@@ -1,5 +1,7 @@
 // 1-D convolution over time with kernel, stride, dilation and zero padding, computed as im2col + GEMM.
-// Input (T × C_in), output (T_out × C_out), T_out = (T + 2·pad − dilation·(k − 1) − 1) / stride + 1.
+// Input (T × C_in), output (T_out × C_out), T_out = (T + pad + pad_right − dilation·(k − 1) − 1) / stride + 1:
+// `pad` zeros before the first frame, `pad_right` (default: the same as `pad`) after the last. A causal
+// convolution pads only on the left, so output t depends on inputs up to t·stride + … only (vq_codec).
 // The weight is stored (C_out × k × C_in) — PyTorch's (C_out × C_in × k) transposed in its last two axes.
 #pragma once
 
@@ -11,7 +13,9 @@ namespace gazecast::model {
 
 struct ConvShape {
   int in = 0, out = 0, kernel = 1, stride = 1, dilation = 1, pad = 0;
-  int OutLength(int t) const { return (t + 2 * pad - dilation * (kernel - 1) - 1) / stride + 1; }
+  int pad_right = -1;  // < 0: the same as pad
+  int RightPad() const { return pad_right < 0 ? pad : pad_right; }
+  int OutLength(int t) const { return (t + pad + RightPad() - dilation * (kernel - 1) - 1) / stride + 1; }
 };
 
 template <class S>

@@ -13,7 +13,9 @@ template <class S>
 class ResBlock {
  public:
   ResBlock() = default;
-  ResBlock(ParamArena<S>* arena, const std::string& name, int width, int dilation, Rng& rng);
+  // causal: the dilated convolution pads 2·dilation on the left and none on the right.
+  ResBlock(ParamArena<S>* arena, const std::string& name, int width, int dilation, Rng& rng,
+           bool causal = false);
 
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
@@ -28,6 +30,6 @@ class ResBlock {
 // `depth` blocks with dilations growth^(depth-1) … growth^0 (T2M-GPT's reverse_dilation).
 template <class S>
 std::vector<ResBlock<S>> MakeResStack(ParamArena<S>* arena, const std::string& name, int width, int depth,
-                                      int growth, Rng& rng);
+                                      int growth, Rng& rng, bool causal = false);
 
 }  // namespace gazecast::model
