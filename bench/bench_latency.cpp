@@ -119,9 +119,12 @@ class LatencyProbe {
 };
 
 int RunBench(int argc, char** argv) {
-  const Args args(argc, argv, {"model", "forecasts", "speed", "domain"}, {"help"});
+  const Args args(argc, argv, {"model", "forecasts", "speed", "every", "domain"}, {"help"});
   if (args.Has("help")) {
-    std::puts("usage: bench_latency [--model constant-velocity|FILE] [--forecasts N (1000)] [--speed X (4)]");
+    std::puts(
+        "usage: bench_latency [--model constant-velocity|default|FILE] [--forecasts N (1000)] [--speed X "
+        "(4)]\n"
+        "                     [--every N: the server forecasts every N input frames (1)]");
     return 0;
   }
   const int wanted = static_cast<int>(args.GetInt("forecasts", 1000));
@@ -129,7 +132,9 @@ int RunBench(int argc, char** argv) {
   const int domain = static_cast<int>(args.GetInt("domain", testing::UniqueDomain(17)));
   const auto dir = std::filesystem::temp_directory_path() / ("gazecast_bench_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "server.json") << R"({"forecast_every_frames": 1, "status_period_s": 5})";
+  const long every = args.GetInt("every", 1);
+  std::ofstream(dir / "server.json") << "{\"forecast_every_frames\": " << every
+                                     << ", \"status_period_s\": 5}";
   testing::ChildProcess server(testing::Bin("gazecast-server"),
                                {"--config", (dir / "server.json").string(), "--domain",
                                 std::to_string(domain), "--model", args.Get("model", "constant-velocity")},
@@ -143,8 +148,9 @@ int RunBench(int argc, char** argv) {
     return 1;
   }
   std::printf(
-      "end-to-end forecast latency over DDS (loopback), a forecast every input frame, playback x%.0f\n",
-      speed);
+      "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %ld input frame(s), "
+      "playback x%g\n",
+      args.Get("model", "constant-velocity").c_str(), every, speed);
   std::printf("%8s %10s %10s %10s %10s %10s %14s\n", "devices", "forecasts", "p50 ms", "p90 ms", "p99 ms",
               "max ms", "server p50 ms");
   for (int devices : {1, 16}) {
