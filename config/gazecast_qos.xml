@@ -48,20 +48,33 @@
       </rtps>
     </participant>
 
-    <!-- sensors to server -->
+    <!-- sensors to server: KEEP_ALL, so a sample leaves the writer only once every reliable reader has it
+         (KEEP_LAST would overwrite samples a slow reader has not acknowledged yet: gaps in the logger) -->
     <data_writer profile_name="gaze_writer">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><allocated_samples>256</allocated_samples></resourceLimitsQos>
+      </topic>
     </data_writer>
     <data_writer profile_name="hands_writer">
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><allocated_samples>256</allocated_samples></resourceLimitsQos>
+      </topic>
     </data_writer>
     <data_writer profile_name="objects_writer">
       <qos>
@@ -95,19 +108,20 @@
     </data_reader>
 
     <!-- server to clients: late joiners get the newest forecasts and status -->
+    <!-- The depth is both what a late joiner gets and the slack a slow live reader has before it sees a gap. -->
     <data_writer profile_name="forecast_writer">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="forecast_reader">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>512</depth></historyQos></topic>
     </data_reader>
     <data_writer profile_name="status_writer">
       <qos>
