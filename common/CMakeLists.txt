@@ -9,6 +9,7 @@ add_library(gazecast_common
   src/predict/predictor.cpp
   src/predict/constant_velocity.cpp
   src/predict/predictor_factory.cpp
+  src/predict/min_jerk_reach.cpp
   # model (VQ-VAE, transformer, training)
   src/model/arena.cpp
   src/model/layers.cpp
@@ -36,6 +37,15 @@ add_library(gazecast_common
   src/model/training_data.cpp
   src/model/trainer.cpp
   src/model/evaluate.cpp
+  # evaluation (the paper's protocol: splits, metrics, runs, reports)
+  src/eval/protocol.cpp
+  src/eval/results.cpp
+  src/eval/metrics.cpp
+  src/eval/progress.cpp
+  src/eval/runner.cpp
+  src/eval/claims.cpp
+  src/eval/gaze_diagnostics.cpp
+  src/eval/tables.cpp
   # synthetic subjects
   src/synth/hand_model.cpp
   src/synth/grasp.cpp

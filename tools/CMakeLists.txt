@@ -6,5 +6,9 @@ add_executable(gazecast
   gazecast/cmd_train.cpp
   gazecast/cmd_info.cpp
   gazecast/model_data.cpp
+  gazecast/cmd_eval.cpp
+  gazecast/eval_plot.cpp
 )
-target_link_libraries(gazecast PRIVATE gazecast_common)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+target_include_directories(gazecast PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(gazecast PRIVATE gazecast_common opencv_core opencv_imgproc opencv_imgcodecs)

@@ -8,5 +8,6 @@ int RunStats(int argc, char** argv);
 int RunImportAria(int argc, char** argv);
 int RunTrain(int argc, char** argv);
 int RunInfo(int argc, char** argv);
+int RunEval(int argc, char** argv);
 
 }  // namespace gazecast::cli

@@ -18,6 +18,7 @@ constexpr Command kCommands[] = {
     {"import-aria", gazecast::cli::RunImportAria, "convert Project Aria MPS outputs into a trial"},
     {"train", gazecast::cli::RunTrain, "train the forecasting model (VQ-VAE, then transformer)"},
     {"info", gazecast::cli::RunInfo, "print a model file's metadata, optionally re-evaluate it"},
+    {"eval", gazecast::cli::RunEval, "the paper's evaluation: CS, CM, CSM folds, variants, baselines"},
 };
 
 void PrintUsage(std::FILE* out) {

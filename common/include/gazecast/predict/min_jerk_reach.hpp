@@ -1,0 +1,29 @@
+// The gaze baseline: the hand reaches, by a minimum-jerk profile, for the object nearest the current gaze
+// point. The moving hand is the one that moved over the input (palm path over 2 cm), else the one nearer
+// that object; it is translated rigidly (its shape kept) so that its palm goes from where it is, with the
+// velocity it has, to the object's centre, and arrives at rest (a quintic with zero end velocity and
+// acceleration). The reach lasts 1.875·distance / peak_speed (the peak speed of a minimum-jerk reach from
+// rest), at least min_duration; the other hand holds. No gaze point or no objects: every joint holds.
+#pragma once
+
+#include "gazecast/predict/predictor.hpp"
+
+namespace gazecast {
+
+class MinJerkReachPredictor : public Predictor {
+ public:
+  explicit MinJerkReachPredictor(int horizon_frames = 60, double peak_speed = 0.85, double min_duration = 0.3)
+      : horizon_(horizon_frames), peak_speed_(peak_speed), min_duration_(min_duration) {}
+
+  Forecast Predict(const PredictorInput& input) const override;
+  std::string ModelId() const override { return "min-jerk-reach"; }
+  std::string Variant() const override { return "baseline"; }
+  int MaxHorizonFrames() const override { return horizon_; }
+
+ private:
+  int horizon_;
+  double peak_speed_;    // m/s
+  double min_duration_;  // s
+};
+
+}  // namespace gazecast

@@ -1,0 +1,107 @@
+#include "gazecast/eval/metrics.hpp"
+
+#include <algorithm>
+
+#include "gazecast/model/config.hpp"
+#include "gazecast/model/evaluate.hpp"
+
+namespace gazecast::eval {
+
+std::vector<TestTrial> PrepareTestTrials(const std::vector<Trial>& trials) {
+  std::vector<TestTrial> out;
+  for (const auto& t : trials) {
+    TestTrial p;
+    p.trial = &t;
+    p.truth = model::PrepareFrames(t.frames);
+    p.onset = model::DetectedOnsetFrame(t);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+double PalmError(const Pose& a, const Pose& b) {
+  double sum = 0;
+  for (Side side : {Side::kLeft, Side::kRight}) sum += (PalmPosition(a, side) - PalmPosition(b, side)).norm();
+  return sum / 2;
+}
+
+int FirstFutureFrame(const TestTrial& t, int input_frames, int lead_frames) {
+  return t.onset - lead_frames + input_frames;
+}
+
+bool Counts(const TestTrial& t, int input_frames, int lead_frames) {
+  return FirstFutureFrame(t, input_frames, lead_frames) <= t.trial->contact_frame;
+}
+
+LengthErrors ScoreForecast(const TestTrial& t, int first_future, const std::vector<Pose>& predicted) {
+  const int contact = t.trial->contact_frame;
+  const int rows = static_cast<int>(t.truth.poses.rows());
+  const int horizon = contact - first_future + 1;
+  LengthErrors e;
+  e.trials = 1;
+  for (int k = 0; k < horizon; ++k) {
+    const Pose& p = predicted[std::min<size_t>(k, predicted.size() - 1)];
+    const Pose truth = t.truth.poses.row(std::clamp(first_future + k, 0, rows - 1)).transpose();
+    const double d = PalmError(p, truth);
+    e.average += d;
+    if (k == horizon - 1) e.end_pose = d;
+  }
+  e.average /= horizon;
+  return e;
+}
+
+namespace {
+
+void Accumulate(LengthErrors* sum, const LengthErrors& e) {
+  sum->trials += e.trials, sum->end_pose += e.end_pose, sum->average += e.average;
+}
+
+void Finish(Curve* curve) {
+  for (auto& [n, e] : *curve)
+    if (e.trials > 0) e.end_pose /= e.trials, e.average /= e.trials;
+}
+
+}  // namespace
+
+Curve EvaluateCurve(const Predictor& predictor, const std::vector<TestTrial>& trials,
+                    const std::vector<int>& input_frames, int lead_frames) {
+  Curve curve;
+  for (int n : input_frames) {
+    LengthErrors& sum = curve[n];
+    for (const auto& t : trials) {
+      if (!Counts(t, n, lead_frames)) continue;
+      const int start = t.onset - lead_frames;
+      Forecast f = predictor.Predict(model::WindowInput(*t.trial, start, n));
+      if (f.frames.empty())  // nothing predicted: the last input frame holds
+        f.frames.push_back(
+            t.truth.poses.row(std::clamp(start + n - 1, 0, int(t.truth.poses.rows()) - 1)).transpose());
+      Accumulate(&sum, ScoreForecast(t, start + n, f.frames));
+    }
+  }
+  Finish(&curve);
+  return curve;
+}
+
+Curve ReconstructionFloor(const model::ForecastModel& m, const std::vector<TestTrial>& trials,
+                          const std::vector<int>& input_frames, int lead_frames) {
+  Curve curve;
+  for (const auto& t : trials) {
+    const int n = static_cast<int>(t.truth.poses.rows()) / model::kFramesPerCode * model::kFramesPerCode;
+    if (n == 0) continue;
+    const auto codes = m.vqvae->Encode(m.normalizer.Poses(t.truth.poses.topRows(n)));
+    const Eigen::MatrixXd recon = m.normalizer.Denormalise(m.vqvae->Decode(codes));
+    for (int frames : input_frames) {
+      if (!Counts(t, frames, lead_frames)) continue;
+      const int first = FirstFutureFrame(t, frames, lead_frames);
+      std::vector<Pose> predicted;
+      for (int k = first; k <= t.trial->contact_frame; ++k)
+        predicted.push_back(recon.row(std::clamp(k, 0, static_cast<int>(recon.rows()) - 1)).transpose());
+      Accumulate(&curve[frames], ScoreForecast(t, first, predicted));
+    }
+  }
+  for (int frames : input_frames) curve[frames];  // every length present, possibly with no trials
+  Finish(&curve);
+  return curve;
+}
+
+}  // namespace gazecast::eval

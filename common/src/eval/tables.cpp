@@ -1,0 +1,116 @@
+#include "gazecast/eval/tables.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace gazecast::eval {
+
+namespace {
+
+std::string Fixed(double v, int digits = 4) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+const std::map<int, Spread>* Rows(const SettingResult& r, const std::string& method, bool end_pose) {
+  auto it = r.summary.find(method);
+  if (it == r.summary.end()) return nullptr;
+  return end_pose ? &it->second.end_pose : &it->second.average;
+}
+
+}  // namespace
+
+std::string MarkdownTable(const std::vector<SettingResult>& settings, const std::vector<std::string>& methods,
+                          bool end_pose, bool with_spread) {
+  std::set<int> lengths;
+  for (const auto& r : settings)
+    for (const auto& [m, s] : r.summary)
+      for (const auto& [n, v] : (end_pose ? s.end_pose : s.average)) lengths.insert(n);
+  std::ostringstream md;
+  md << "| Validation | Method |";
+  for (int n : lengths) md << " " << n << " |";
+  md << "\n| --- | --- |";
+  for (size_t i = 0; i < lengths.size(); ++i) md << " ---: |";
+  md << "\n";
+  for (const auto& r : settings) {
+    std::map<int, double> best;  // lowest gaze-fusion mean per column
+    for (const char* fusion : {"linear", "conv", "sum"})
+      if (const auto* rows = Rows(r, fusion, end_pose))
+        for (const auto& [n, v] : *rows)
+          if (v.folds > 0 && (!best.count(n) || v.mean < best[n])) best[n] = v.mean;
+    bool first = true;
+    for (const auto& method : methods) {
+      const auto* rows = Rows(r, method, end_pose);
+      if (!rows) continue;
+      md << "| " << (first ? r.setting : "") << " | " << MethodLabel(method) << " |";
+      first = false;
+      const bool fusion = method == "linear" || method == "conv" || method == "sum";
+      for (int n : lengths) {
+        auto it = rows->find(n);
+        if (it == rows->end() || it->second.folds == 0) {
+          md << " – |";
+          continue;
+        }
+        const Spread& s = it->second;
+        std::string cell = Fixed(s.mean);
+        if (fusion && best.count(n) && s.mean == best[n]) cell = "**" + cell + "**";
+        if (with_spread) cell += " ± " + Fixed(s.std, 3) + " (" + std::to_string(s.folds) + ")";
+        md << " " << cell << " |";
+      }
+      md << "\n";
+    }
+  }
+  return md.str();
+}
+
+std::string MarkdownReport(const std::vector<SettingResult>& settings,
+                           const std::vector<std::string>& methods, const nlohmann::json& run,
+                           const nlohmann::json& claims) {
+  std::ostringstream md;
+  md << "# gazecast eval\n\n";
+  md << "Position errors in m (palm distance, mean of both hands), mean over folds; input frames counted "
+     << "from " << run.value("lead_frames", 0) << " frames before the detected motion onset. Bold: the "
+     << "lowest of the three gaze fusions in the column.\n\n";
+  md << "Configuration (`results.json` has it all): `" << run.dump() << "`\n\n";
+  md << "## End-pose position error (the paper's Table II)\n\n"
+     << MarkdownTable(settings, methods, true, false);
+  md << "\n## Average position error\n\n" << MarkdownTable(settings, methods, false, false);
+  md << "\n## End-pose position error, ± standard deviation over folds (folds)\n\n"
+     << MarkdownTable(settings, methods, true, true);
+  md << "\n## Average position error, ± standard deviation over folds (folds)\n\n"
+     << MarkdownTable(settings, methods, false, true);
+  md << "\n## Gaze on the target at the end of the input (fraction of test trials, mean over folds)\n\n";
+  for (const auto& r : settings) {
+    std::map<int, std::pair<double, int>> sum;
+    for (const auto& f : r.folds)
+      for (const auto& [n, v] : f.gaze_on_target) sum[n].first += v, ++sum[n].second;
+    md << "- " << r.setting << ":";
+    for (const auto& [n, v] : sum) md << " " << n << ": " << Fixed(v.first / v.second, 2) << ";";
+    md << "\n";
+  }
+  md << "\n## Claims\n\n";
+  for (const auto& r : settings) {
+    if (!claims.contains(r.setting)) continue;
+    const nlohmann::json& c = claims[r.setting];
+    md << "- **" << r.setting << "**:";
+    if (c.contains("gaze_vs_no_gaze_end_pose"))
+      for (const auto& [fusion, v] : c["gaze_vs_no_gaze_end_pose"].items())
+        md << " " << fusion << " vs no gaze at " << v["input_frames"].get<int>()
+           << " frames: " << Fixed(v["gaze_m"].get<double>()) << " vs " << Fixed(v["no_gaze_m"].get<double>())
+           << " m (" << Fixed(100 * v["reduction"].get<double>(), 1) << " % lower);";
+    if (c.contains("beats_constant_velocity_end_pose") &&
+        c["beats_constant_velocity_end_pose"].contains("linear"))
+      md << " linear beats constant velocity at every length: "
+         << (c["beats_constant_velocity_end_pose"]["linear"]["at_every_length"].get<bool>() ? "yes" : "no")
+         << " (loses at " << c["beats_constant_velocity_end_pose"]["linear"]["loses_at"].dump() << ");";
+    if (c.contains("falls_with_input_frames") && c["falls_with_input_frames"].contains("linear"))
+      md << " linear end-pose error falls from fewest to most frames: "
+         << (c["falls_with_input_frames"]["linear"]["end_pose"]["falls"].get<bool>() ? "yes" : "no") << ".";
+    md << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace gazecast::eval

@@ -1,0 +1,166 @@
+// `gazecast eval --quick` end to end: the three output files exist, the JSON has every setting, fold,
+// method and input length with finite numbers, the tables have the paper's rows, the PNG decodes; and the
+// splits keep test subjects and held-out motions out of training.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "gazecast/eval/metrics.hpp"
+#include "gazecast/eval/protocol.hpp"
+#include "gazecast/predict/min_jerk_reach.hpp"
+#include "gazecast/synth/generator.hpp"
+
+namespace {
+
+std::string ReadFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void ExpectFinite(const nlohmann::json& j, const std::string& where) {
+  if (j.is_number()) {
+    EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
+  } else if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) ExpectFinite(v, where + "/" + k);
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) ExpectFinite(j[i], where + "/" + std::to_string(i));
+  }
+}
+
+std::vector<gazecast::Trial> FourSubjects() {
+  gazecast::synth::SynthOptions o;
+  o.seed = 1, o.subjects = 4;
+  std::vector<gazecast::Trial> trials;
+  for (int s = 0; s < 4; ++s)
+    for (auto& t : gazecast::synth::GenerateSubject(s, o)) trials.push_back(std::move(t));
+  return trials;
+}
+
+}  // namespace
+
+TEST(EvalProtocol, SplitsKeepTestSubjectsAndHeldOutMotionsOutOfTraining) {
+  using namespace gazecast::eval;
+  const auto trials = FourSubjects();
+  const auto folds = SubjectFolds(trials, 2);
+  ASSERT_EQ(folds.size(), 2u);
+  EXPECT_EQ(folds[0].size(), 2u);
+  for (const auto& setting : kSettings) {
+    const auto splits = MakeSplits(setting, trials, folds, kHeldOutMotions, 0);
+    ASSERT_EQ(splits.size(), setting == "CM" ? 1u : 2u) << setting;
+    for (const auto& s : splits) {
+      EXPECT_NO_THROW(CheckNoLeak(s, kHeldOutMotions));
+      EXPECT_FALSE(s.train.empty());
+      for (const auto& g : s.tests) EXPECT_FALSE(g.trials.empty()) << setting;
+    }
+  }
+  auto cs = MakeSplits("CS", trials, folds, kHeldOutMotions, 1);
+  cs[0].train.push_back(cs[0].tests[0].trials[0]);  // a test subject's trial in training
+  EXPECT_THROW(CheckNoLeak(cs[0], kHeldOutMotions), std::logic_error);
+  auto cm = MakeSplits("CM", trials, folds, kHeldOutMotions, 0);
+  cm[0].train.push_back(cm[0].tests[0].trials[0]);  // a held-out motion in training
+  EXPECT_THROW(CheckNoLeak(cm[0], kHeldOutMotions), std::logic_error);
+}
+
+TEST(EvalMetrics, ScoreHoldsTheLastFrameAndTheReachEndsAtTheGazedObject) {
+  using namespace gazecast;
+  const auto trials = FourSubjects();
+  const std::vector<Trial> one = {trials[0]};
+  const auto test = eval::PrepareTestTrials(one);
+  const auto& t = test[0];
+  // A perfect forecast scores zero; a one-frame forecast of the end pose holds it over the horizon.
+  const int first = eval::FirstFutureFrame(t, 8, 24);
+  std::vector<Pose> exact;
+  for (int k = first; k <= t.trial->contact_frame; ++k)
+    exact.push_back(t.truth.poses.row(std::max(0, k)).transpose());
+  const auto e = eval::ScoreForecast(t, first, exact);
+  EXPECT_NEAR(e.end_pose, 0, 1e-12);
+  EXPECT_NEAR(e.average, 0, 1e-12);
+  const std::vector<Pose> single = {exact.back()};  // held: end pose exact, average not
+  const auto held = eval::ScoreForecast(t, first, single);
+  EXPECT_NEAR(held.end_pose, 0, 1e-12);
+  EXPECT_GT(held.average, 0);
+
+  // Minimum-jerk reach: the moving palm ends at the centre of the object nearest the last gaze point.
+  PredictorInput input;
+  input.objects = t.trial->objects;
+  for (int i = 0; i < 10; ++i) input.frames.push_back(t.trial->frames[t.trial->contact_frame - 10 + i]);
+  const Forecast f = MinJerkReachPredictor().Predict(input);
+  ASSERT_FALSE(f.frames.empty());
+  Eigen::Vector3d gaze = Eigen::Vector3d::Zero();
+  for (const auto& fr : input.frames)
+    if (fr.gaze_valid) gaze = fr.gaze;
+  const SceneObject* nearest = nullptr;
+  double d = INFINITY;
+  for (const auto& o : input.objects)
+    if (o.DistanceTo(gaze) < d) d = o.DistanceTo(gaze), nearest = &o;
+  ASSERT_NE(nearest, nullptr);
+  EXPECT_LT((PalmPosition(f.frames.back(), f.moving_hand) - nearest->Centre()).norm(), 1e-9);
+}
+
+TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("gazecast_eval_quick_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string command = std::string(GAZECAST_BIN_DIR) + "/gazecast eval --quick --out " + out.string() +
+                              " > " + (out.string() + ".log") + " 2>&1";
+  const int rc = std::system(command.c_str());
+  const std::string log = ReadFile(out.string() + ".log");
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("ETA"), std::string::npos) << log;
+  EXPECT_NE(log.find("training generator 'none'"), std::string::npos) << log;
+
+  const auto j = nlohmann::json::parse(ReadFile(out / "results.json"));
+  ExpectFinite(j, "results.json");
+  const std::vector<std::string> methods = {
+      "linear", "conv", "sum", "none", "constant_velocity", "min_jerk_reach", "vqvae_floor"};
+  const std::vector<int> frames = j.at("run").at("input_frames").get<std::vector<int>>();
+  ASSERT_FALSE(frames.empty());
+  for (const char* setting : {"CS", "CM", "CSM"}) {
+    const auto& s = j.at("settings").at(setting);
+    ASSERT_EQ(s.at("folds").size(), 2u) << setting;  // 2 folds (CM: 2 test groups of one training set)
+    for (const auto& fold : s.at("folds")) {
+      EXPECT_GT(fold.at("train_trials").get<int>(), 0);
+      EXPECT_GT(fold.at("test_trials").get<int>(), 0);
+      for (const auto& m : methods)
+        for (int n : frames) {
+          const auto& e = fold.at("methods").at(m).at(std::to_string(n));
+          EXPECT_GE(e.at("end_pose_error_m").get<double>(), 0) << setting << " " << m << " " << n;
+          EXPECT_GE(e.at("average_error_m").get<double>(), 0);
+        }
+    }
+    for (const auto& m : methods)
+      for (int n : frames) {
+        const auto& spread = s.at("summary").at(m).at("end_pose_error_m").at(std::to_string(n));
+        EXPECT_GT(spread.at("folds").get<int>(), 0) << setting << " " << m << " " << n;
+        EXPECT_GE(spread.at("std").get<double>(), 0);
+        EXPECT_TRUE(s.at("summary").at(m).at("average_error_m").contains(std::to_string(n)));
+      }
+    EXPECT_TRUE(j.at("claims").at(setting).contains("gaze_vs_no_gaze_end_pose")) << setting;
+  }
+  // CM trains on every subject, CS and CSM never on a test subject.
+  for (const char* setting : {"CS", "CSM"})
+    for (const auto& fold : j["settings"][setting]["folds"])
+      for (const auto& s : fold["test_subjects"])
+        for (const auto& tr : fold["train_subjects"]) EXPECT_NE(s, tr);
+
+  const std::string md = ReadFile(out / "tables.md");
+  for (const char* row : {"| CS |", "| CM |", "| CSM |", "Linear", "Convolution", "Summation", "No gaze",
+                          "Constant velocity", "Min-jerk reach", "VQ-VAE floor", "End-pose", "Average"})
+    EXPECT_NE(md.find(row), std::string::npos) << row;
+  EXPECT_EQ(md.find("nan"), std::string::npos);
+
+  const std::string png = ReadFile(out / "figure4.png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}

@@ -1,0 +1,17 @@
+// The evaluation's plot in the layout of the paper's Figure 4, drawn with OpenCV: one panel per setting
+// (columns), end-pose error (top row) and average error (bottom row) against input frames; gaze (linear
+// fusion, red) and no gaze (green) with ± one standard deviation over folds, the VQ-VAE floor grey
+// dashed, and the two baselines thin (constant velocity blue, minimum-jerk reach orange).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gazecast/eval/results.hpp"
+
+namespace gazecast::cli {
+
+// Writes a PNG; throws std::runtime_error if it cannot be written.
+void WriteFigure4(const std::vector<eval::SettingResult>& settings, const std::string& path);
+
+}  // namespace gazecast::cli
