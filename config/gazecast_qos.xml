@@ -123,12 +123,13 @@
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>512</depth></historyQos></topic>
     </data_reader>
+    <!-- 16 statuses: a late joiner gets the recent ones, a live reader 16 s of slack before it misses one. -->
     <data_writer profile_name="status_writer">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="status_reader">
       <qos>
