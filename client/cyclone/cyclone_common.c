@@ -44,6 +44,30 @@ bool gazecast_parse_double(const char* text, double min, double max, double* val
   return true;
 }
 
+int gazecast_next_flag(int argc, char** argv, int* index, const char* program, const char* usage,
+                       const char* const* known, int known_count, const char** flag, const char** value) {
+  if (*index >= argc) return 0;
+  *flag = argv[*index];
+  if (strcmp(*flag, "--help") == 0 || strcmp(*flag, "-h") == 0) {
+    fputs(usage, stdout);
+    exit(0);
+  }
+  bool is_known = false;
+  for (int k = 0; k < known_count; ++k)
+    if (strcmp(*flag, known[k]) == 0) is_known = true;
+  if (!is_known) {
+    fprintf(stderr, "%s: unknown option %s\n%s", program, *flag, usage);
+    return -1;
+  }
+  if (*index + 1 >= argc) {
+    fprintf(stderr, "%s: %s needs a value\n", program, *flag);
+    return -1;
+  }
+  *value = argv[*index + 1];
+  *index += 2;
+  return 1;
+}
+
 long gazecast_default_domain(void) {
   long domain_id = 0;
   if (!gazecast_parse_long(getenv("ROS_DOMAIN_ID"), 0, 232, &domain_id)) domain_id = 0;

@@ -14,6 +14,12 @@ void gazecast_install_stop_handlers(void);
 bool gazecast_parse_long(const char* text, long min, long max, long* value);
 bool gazecast_parse_double(const char* text, double min, double max, double* value);
 
+/* Steps through `--flag value` pairs: on return 1, *flag and *value are the next pair (one of `known`, of
+ * `known_count`); 0 at the end; -1 after printing why (unknown flag, missing value). --help prints `usage`
+ * and exits 0. Start with *index = 1. */
+int gazecast_next_flag(int argc, char** argv, int* index, const char* program, const char* usage,
+                       const char* const* known, int known_count, const char** flag, const char** value);
+
 /* The default domain id: $ROS_DOMAIN_ID if set and valid (as a ROS 2 node would pick it), else 0. */
 long gazecast_default_domain(void);
 

@@ -39,12 +39,7 @@ struct listener_options {
   const char* config_file;
 };
 
-static bool is_known_flag(const char* flag) {
-  static const char* const kFlags[] = {"--domain", "--count", "--timeout", "--device", "--config"};
-  for (size_t i = 0; i < sizeof kFlags / sizeof kFlags[0]; ++i)
-    if (strcmp(flag, kFlags[i]) == 0) return true;
-  return false;
-}
+static const char* const kFlags[] = {"--domain", "--count", "--timeout", "--device", "--config"};
 
 static bool parse_options(int argc, char** argv, struct listener_options* options) {
   options->domain_id = gazecast_default_domain();
@@ -52,22 +47,11 @@ static bool parse_options(int argc, char** argv, struct listener_options* option
   options->timeout_seconds = 10.0;
   options->device_filter = NULL;
   options->config_file = NULL;
-  for (int i = 1; i < argc; ++i) {
-    const char* flag = argv[i];
-    if (strcmp(flag, "--help") == 0 || strcmp(flag, "-h") == 0) {
-      fputs(kUsage, stdout);
-      exit(0);
-    }
-    if (!is_known_flag(flag)) {
-      fprintf(stderr, "%s: unknown option %s\n%s", PROGRAM, flag, kUsage);
-      return false;
-    }
-    const char* value = i + 1 < argc ? argv[i + 1] : NULL;
+  const char *flag, *value;
+  int index = 1, step;
+  while ((step = gazecast_next_flag(argc, argv, &index, PROGRAM, kUsage, kFlags,
+                                    (int)(sizeof kFlags / sizeof kFlags[0]), &flag, &value)) > 0) {
     bool valid = true;
-    if (value == NULL) {
-      fprintf(stderr, "%s: %s needs a value\n", PROGRAM, flag);
-      return false;
-    }
     if (strcmp(flag, "--domain") == 0)
       valid = gazecast_parse_long(value, 0, 232, &options->domain_id);
     else if (strcmp(flag, "--count") == 0)
@@ -83,9 +67,8 @@ static bool parse_options(int argc, char** argv, struct listener_options* option
               PROGRAM, value, flag);
       return false;
     }
-    ++i;
   }
-  return true;
+  return step == 0;
 }
 
 static bool pose_is_finite(const gazecast_msgs_msg_dds__HandPose_* pose) {

@@ -42,12 +42,7 @@ struct publisher_options {
   const char* config_file;
 };
 
-static bool is_known_flag(const char* flag) {
-  static const char* const kFlags[] = {"--domain", "--device", "--count", "--rate", "--wait", "--config"};
-  for (size_t i = 0; i < sizeof kFlags / sizeof kFlags[0]; ++i)
-    if (strcmp(flag, kFlags[i]) == 0) return true;
-  return false;
-}
+static const char* const kFlags[] = {"--domain", "--device", "--count", "--rate", "--wait", "--config"};
 
 static bool parse_options(int argc, char** argv, struct publisher_options* options) {
   options->domain_id = gazecast_default_domain();
@@ -56,21 +51,10 @@ static bool parse_options(int argc, char** argv, struct publisher_options* optio
   options->rate_hz = 30.0;
   options->wait_seconds = 10.0;
   options->config_file = NULL;
-  for (int i = 1; i < argc; ++i) {
-    const char* flag = argv[i];
-    if (strcmp(flag, "--help") == 0 || strcmp(flag, "-h") == 0) {
-      fputs(kUsage, stdout);
-      exit(0);
-    }
-    if (!is_known_flag(flag)) {
-      fprintf(stderr, "%s: unknown option %s\n%s", PROGRAM, flag, kUsage);
-      return false;
-    }
-    const char* value = i + 1 < argc ? argv[i + 1] : NULL;
-    if (value == NULL) {
-      fprintf(stderr, "%s: %s needs a value\n", PROGRAM, flag);
-      return false;
-    }
+  const char *flag, *value;
+  int index = 1, step;
+  while ((step = gazecast_next_flag(argc, argv, &index, PROGRAM, kUsage, kFlags,
+                                    (int)(sizeof kFlags / sizeof kFlags[0]), &flag, &value)) > 0) {
     bool valid = true;
     if (strcmp(flag, "--domain") == 0)
       valid = gazecast_parse_long(value, 0, 232, &options->domain_id);
@@ -89,9 +73,8 @@ static bool parse_options(int argc, char** argv, struct publisher_options* optio
               PROGRAM, value, flag);
       return false;
     }
-    ++i;
   }
-  return true;
+  return step == 0;
 }
 
 static dds_entity_t create_hands_writer(dds_entity_t participant) {
