@@ -1,6 +1,7 @@
 // `gazecast eval --quick` end to end: the three output files exist, the JSON has every setting, fold,
 // method and input length with finite numbers, the tables have the paper's rows, the PNG decodes; and the
-// splits keep test subjects and held-out motions out of training.
+// splits keep test subjects and held-out motions out of training; training sets run in parallel give the
+// same numbers as one after another.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -135,6 +136,8 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
           const auto& e = fold.at("methods").at(m).at(std::to_string(n));
           EXPECT_GE(e.at("end_pose_error_m").get<double>(), 0) << setting << " " << m << " " << n;
           EXPECT_GE(e.at("average_error_m").get<double>(), 0);
+          const double target = e.at("target_correct_fraction").get<double>();
+          EXPECT_TRUE(target >= 0 && target <= 1) << setting << " " << m << " " << n;
         }
     }
     for (const auto& m : methods)
@@ -143,6 +146,7 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
         EXPECT_GT(spread.at("folds").get<int>(), 0) << setting << " " << m << " " << n;
         EXPECT_GE(spread.at("std").get<double>(), 0);
         EXPECT_TRUE(s.at("summary").at(m).at("average_error_m").contains(std::to_string(n)));
+        EXPECT_TRUE(s.at("summary").at(m).at("target_correct_fraction").contains(std::to_string(n)));
       }
     EXPECT_TRUE(j.at("claims").at(setting).contains("gaze_vs_no_gaze_end_pose")) << setting;
   }
@@ -153,8 +157,9 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
         for (const auto& tr : fold["train_subjects"]) EXPECT_NE(s, tr);
 
   const std::string md = ReadFile(out / "tables.md");
-  for (const char* row : {"| CS |", "| CM |", "| CSM |", "Linear", "Convolution", "Summation", "No gaze",
-                          "Constant velocity", "Min-jerk reach", "VQ-VAE floor", "End-pose", "Average"})
+  for (const char* row :
+       {"| CS |", "| CM |", "| CSM |", "Linear", "Convolution", "Summation", "No gaze", "Constant velocity",
+        "Min-jerk reach", "VQ-VAE floor", "End-pose", "Average", "Target object named"})
     EXPECT_NE(md.find(row), std::string::npos) << row;
   EXPECT_EQ(md.find("nan"), std::string::npos);
 
@@ -163,4 +168,28 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
   EXPECT_EQ(png.substr(1, 3), "PNG");
   fs::remove_all(out);
   fs::remove(out.string() + ".log");
+}
+
+TEST(EvalQuick, TrainingSetsInParallelGiveTheSameNumbers) {
+  namespace fs = std::filesystem;
+  auto run = [](int jobs) {
+    const fs::path out = fs::temp_directory_path() /
+                         ("gazecast_eval_jobs" + std::to_string(jobs) + "_" + std::to_string(::getpid()));
+    const std::string command = std::string(GAZECAST_BIN_DIR) + "/gazecast eval --quick --jobs " +
+                                std::to_string(jobs) + " --out " + out.string() + " > /dev/null 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    auto j = nlohmann::json::parse(ReadFile(out / "results.json"));
+    fs::remove_all(out);
+    return j;
+  };
+  const auto serial = run(1), parallel = run(2);
+  EXPECT_EQ(parallel.at("run").at("jobs"), 2);
+  for (const char* setting : {"CS", "CM", "CSM"}) {
+    const auto& a = serial.at("settings").at(setting);
+    const auto& b = parallel.at("settings").at(setting);
+    EXPECT_EQ(a.at("summary"), b.at("summary")) << setting;
+    ASSERT_EQ(a.at("folds").size(), b.at("folds").size());
+    for (size_t i = 0; i < a.at("folds").size(); ++i)
+      EXPECT_EQ(a.at("folds")[i].at("methods"), b.at("folds")[i].at("methods")) << setting << " " << i;
+  }
 }

@@ -1,9 +1,13 @@
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "commands.hpp"
 #include "eval_plot.hpp"
@@ -23,7 +27,7 @@ constexpr const char* kUsage =
     "                     [--settings CS,CM,CSM] [--variants linear,conv,sum,none] [--frames 8,12,...,44]\n"
     "                     [--lead N] [--seed N] [--quick] [--vq-steps N] [--generator-steps N] [--batch N]\n"
     "                     [--width N] [--code-dim N] [--codes N] [--dim N] [--layers N] [--heads N]\n"
-    "                     [--reach-speed M_PER_S]\n"
+    "                     [--reach-speed M_PER_S] [--jobs N]\n"
     "The paper's evaluation (docs/evaluation.md): per setting and fold, trains a VQ-VAE and one generator "
     "per\n"
     "fusion variant on the fold's training trials only, and measures them, constant velocity, a "
@@ -32,7 +36,9 @@ constexpr const char* kUsage =
     "Writes DIR/results.json, DIR/tables.md and DIR/figure4.png; progress (fold, variant, ETA) on stderr.\n"
     "Defaults: 15 synthetic subjects of seed 1, 5 folds, the model's default sizes and `gazecast train`'s\n"
     "steps (3000 VQ-VAE, 3000 generator). --run-folds N trains only the first N folds of CS and CSM (CM,\n"
-    "one training set, is always tested on every group). --quick: 4 subjects, 2 folds, tiny models, a few "
+    "one training set, is always tested on every group). --jobs N trains N training sets at once (one "
+    "thread\n"
+    "each; the results do not depend on N). --quick: 4 subjects, 2 folds, tiny models, a few "
     "steps (for tests).\n";
 
 std::vector<std::string> SplitList(const std::string& text) {
@@ -62,9 +68,9 @@ void Write(const std::filesystem::path& path, const std::string& text) {
 int RunEval(int argc, char** argv) {
   const Args args(
       argc, argv,
-      {"out",      "data",     "subjects", "synth-seed", "folds",    "run-folds",       "settings",
-       "variants", "frames",   "lead",     "seed",       "vq-steps", "generator-steps", "batch",
-       "width",    "code-dim", "codes",    "dim",        "layers",   "heads",           "reach-speed"},
+      {"out",    "data", "subjects", "synth-seed", "folds",           "run-folds", "settings", "variants",
+       "frames", "lead", "seed",     "vq-steps",   "generator-steps", "batch",     "width",    "code-dim",
+       "codes",  "dim",  "layers",   "heads",      "reach-speed",     "jobs"},
       {"help", "quick"});
   if (args.Has("help")) {
     std::printf("%s", kUsage);
@@ -118,9 +124,10 @@ int RunEval(int argc, char** argv) {
     for (auto& split : eval::MakeSplits(s, data.train, groups, eval::kHeldOutMotions, run_folds))
       splits.push_back(std::move(split));
 
+  const int jobs = std::clamp(static_cast<int>(args.GetInt("jobs", 1)), 1, static_cast<int>(splits.size()));
   const double variants = static_cast<double>(c.variants.size());
   eval::Progress progress(stderr, static_cast<double>(splits.size()) * c.train.vq_steps,
-                          static_cast<double>(splits.size()) * variants * c.train.generator_steps);
+                          static_cast<double>(splits.size()) * variants * c.train.generator_steps, jobs);
   progress.Line(std::to_string(data.train.size()) + " trials, " + std::to_string(groups.size()) + " folds, " +
                 std::to_string(splits.size()) + " training sets × (1 VQ-VAE + " +
                 std::to_string(c.variants.size()) + " generators)");
@@ -130,13 +137,29 @@ int RunEval(int argc, char** argv) {
     r.setting = s;
     results.push_back(r);
   }
-  for (size_t i = 0; i < splits.size(); ++i) {
-    progress.Line("training set " + std::to_string(i + 1) + "/" + std::to_string(splits.size()));
-    auto folds_out = eval::RunSplit(splits[i], c, &progress);
+  std::vector<std::vector<eval::FoldResult>> split_results(splits.size());
+  std::vector<std::exception_ptr> failures(splits.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < splits.size(); i = next++) {
+      progress.Line("training set " + std::to_string(i + 1) + "/" + std::to_string(splits.size()));
+      try {
+        split_results[i] = eval::RunSplit(splits[i], c, &progress);
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int w = 1; w < jobs; ++w) workers.emplace_back(work);
+  work();
+  for (auto& w : workers) w.join();
+  for (const auto& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+  for (size_t i = 0; i < splits.size(); ++i)
     for (auto& r : results)
       if (r.setting == splits[i].setting)
-        for (auto& f : folds_out) r.folds.push_back(std::move(f));
-  }
+        for (auto& f : split_results[i]) r.folds.push_back(std::move(f));
   for (auto& r : results) eval::Summarise(&r);
 
   std::string command = "gazecast";
@@ -159,6 +182,7 @@ int RunEval(int argc, char** argv) {
                           {"batch", c.train.vq_batch},
                           {"vq_window", c.train.vq_window}}},
                         {"reach_peak_speed_m_per_s", c.reach_peak_speed},
+                        {"jobs", jobs},
                         {"quick", quick},
                         {"seconds", progress.Elapsed()}};
   run["data"]["trials"] = data.train.size();

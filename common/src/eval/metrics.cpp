@@ -52,13 +52,19 @@ LengthErrors ScoreForecast(const TestTrial& t, int first_future, const std::vect
 
 namespace {
 
-void Accumulate(LengthErrors* sum, const LengthErrors& e) {
+bool NamesATarget(const TestTrial& t, int object_id) {
+  const auto& ids = t.trial->target_ids;
+  return std::find(ids.begin(), ids.end(), object_id) != ids.end();
+}
+
+void Accumulate(LengthErrors* sum, const LengthErrors& e, bool target_correct) {
   sum->trials += e.trials, sum->end_pose += e.end_pose, sum->average += e.average;
+  sum->target_correct += target_correct ? 1 : 0;
 }
 
 void Finish(Curve* curve) {
   for (auto& [n, e] : *curve)
-    if (e.trials > 0) e.end_pose /= e.trials, e.average /= e.trials;
+    if (e.trials > 0) e.end_pose /= e.trials, e.average /= e.trials, e.target_correct /= e.trials;
 }
 
 }  // namespace
@@ -75,7 +81,7 @@ Curve EvaluateCurve(const Predictor& predictor, const std::vector<TestTrial>& tr
       if (f.frames.empty())  // nothing predicted: the last input frame holds
         f.frames.push_back(
             t.truth.poses.row(std::clamp(start + n - 1, 0, int(t.truth.poses.rows()) - 1)).transpose());
-      Accumulate(&sum, ScoreForecast(t, start + n, f.frames));
+      Accumulate(&sum, ScoreForecast(t, start + n, f.frames), NamesATarget(t, f.target_object_id));
     }
   }
   Finish(&curve);
@@ -90,13 +96,18 @@ Curve ReconstructionFloor(const model::ForecastModel& m, const std::vector<TestT
     if (n == 0) continue;
     const auto codes = m.vqvae->Encode(m.normalizer.Poses(t.truth.poses.topRows(n)));
     const Eigen::MatrixXd recon = m.normalizer.Denormalise(m.vqvae->Decode(codes));
+    const Side moving_hand = MovingHand(t.trial->frames);
     for (int frames : input_frames) {
       if (!Counts(t, frames, lead_frames)) continue;
       const int first = FirstFutureFrame(t, frames, lead_frames);
       std::vector<Pose> predicted;
       for (int k = first; k <= t.trial->contact_frame; ++k)
         predicted.push_back(recon.row(std::clamp(k, 0, static_cast<int>(recon.rows()) - 1)).transpose());
-      Accumulate(&curve[frames], ScoreForecast(t, first, predicted));
+      Forecast decoded;
+      decoded.end_pose = predicted.back(), decoded.moving_hand = moving_hand;
+      ChooseTarget(t.trial->objects, &decoded);
+      Accumulate(&curve[frames], ScoreForecast(t, first, predicted),
+                 NamesATarget(t, decoded.target_object_id));
     }
   }
   for (int frames : input_frames) curve[frames];  // every length present, possibly with no trials

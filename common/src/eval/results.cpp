@@ -41,7 +41,7 @@ nlohmann::json ToJson(const Spread& s) {
 
 void Summarise(SettingResult* r) {
   r->summary.clear();
-  std::map<std::string, std::map<int, std::vector<double>>> end, avg;
+  std::map<std::string, std::map<int, std::vector<double>>> end, avg, target;
   std::map<std::string, std::map<int, int>> trials;
   for (const auto& f : r->folds)
     for (const auto& [method, curve] : f.methods)
@@ -50,11 +50,13 @@ void Summarise(SettingResult* r) {
         if (e.trials == 0) continue;
         end[method][n].push_back(e.end_pose);
         avg[method][n].push_back(e.average);
+        target[method][n].push_back(e.target_correct);
       }
   for (const auto& [method, by_n] : trials)
     for (const auto& [n, count] : by_n) {
       r->summary[method].end_pose[n] = Over(end[method][n], count);
       r->summary[method].average[n] = Over(avg[method][n], count);
+      r->summary[method].target_correct[n] = Over(target[method][n], count);
     }
 }
 
@@ -63,8 +65,10 @@ nlohmann::json ToJson(const FoldResult& f) {
   for (const auto& [method, curve] : f.methods) {
     nlohmann::json c = nlohmann::json::object();
     for (const auto& [n, e] : curve)
-      c[std::to_string(n)] = {
-          {"trials", e.trials}, {"end_pose_error_m", e.end_pose}, {"average_error_m", e.average}};
+      c[std::to_string(n)] = {{"trials", e.trials},
+                              {"end_pose_error_m", e.end_pose},
+                              {"average_error_m", e.average},
+                              {"target_correct_fraction", e.target_correct}};
     methods[method] = c;
   }
   nlohmann::json gaze = nlohmann::json::object();
@@ -85,10 +89,14 @@ nlohmann::json ToJson(const SettingResult& r) {
   for (const auto& f : r.folds) folds.push_back(ToJson(f));
   nlohmann::json summary = nlohmann::json::object();
   for (const auto& [method, s] : r.summary) {
-    nlohmann::json end = nlohmann::json::object(), avg = nlohmann::json::object();
-    for (const auto& [n, v] : s.end_pose) end[std::to_string(n)] = ToJson(v);
-    for (const auto& [n, v] : s.average) avg[std::to_string(n)] = ToJson(v);
-    summary[method] = {{"end_pose_error_m", end}, {"average_error_m", avg}};
+    auto by_length = [](const std::map<int, Spread>& spreads) {
+      nlohmann::json j = nlohmann::json::object();
+      for (const auto& [n, v] : spreads) j[std::to_string(n)] = ToJson(v);
+      return j;
+    };
+    summary[method] = {{"end_pose_error_m", by_length(s.end_pose)},
+                       {"average_error_m", by_length(s.average)},
+                       {"target_correct_fraction", by_length(s.target_correct)}};
   }
   return {{"setting", r.setting}, {"folds", folds}, {"summary", summary}};
 }

@@ -14,20 +14,26 @@ std::string Fixed(double v, int digits = 4) {
   return buf;
 }
 
-const std::map<int, Spread>* Rows(const SettingResult& r, const std::string& method, bool end_pose) {
+const std::map<int, Spread>& Of(const MethodSummary& s, Metric metric) {
+  if (metric == Metric::kEndPose) return s.end_pose;
+  return metric == Metric::kAverage ? s.average : s.target_correct;
+}
+
+const std::map<int, Spread>* Rows(const SettingResult& r, const std::string& method, Metric metric) {
   auto it = r.summary.find(method);
-  if (it == r.summary.end()) return nullptr;
-  return end_pose ? &it->second.end_pose : &it->second.average;
+  return it == r.summary.end() ? nullptr : &Of(it->second, metric);
 }
 
 }  // namespace
 
 std::string MarkdownTable(const std::vector<SettingResult>& settings, const std::vector<std::string>& methods,
-                          bool end_pose, bool with_spread) {
+                          Metric metric, bool with_spread) {
+  const bool higher_is_better = metric == Metric::kTargetCorrect;
+  const int digits = higher_is_better ? 2 : 4;
   std::set<int> lengths;
   for (const auto& r : settings)
     for (const auto& [m, s] : r.summary)
-      for (const auto& [n, v] : (end_pose ? s.end_pose : s.average)) lengths.insert(n);
+      for (const auto& [n, v] : Of(s, metric)) lengths.insert(n);
   std::ostringstream md;
   md << "| Validation | Method |";
   for (int n : lengths) md << " " << n << " |";
@@ -35,14 +41,15 @@ std::string MarkdownTable(const std::vector<SettingResult>& settings, const std:
   for (size_t i = 0; i < lengths.size(); ++i) md << " ---: |";
   md << "\n";
   for (const auto& r : settings) {
-    std::map<int, double> best;  // lowest gaze-fusion mean per column
+    std::map<int, double> best;  // best gaze-fusion mean per column
     for (const char* fusion : {"linear", "conv", "sum"})
-      if (const auto* rows = Rows(r, fusion, end_pose))
+      if (const auto* rows = Rows(r, fusion, metric))
         for (const auto& [n, v] : *rows)
-          if (v.folds > 0 && (!best.count(n) || v.mean < best[n])) best[n] = v.mean;
+          if (v.folds > 0 && (!best.count(n) || (higher_is_better ? v.mean > best[n] : v.mean < best[n])))
+            best[n] = v.mean;
     bool first = true;
     for (const auto& method : methods) {
-      const auto* rows = Rows(r, method, end_pose);
+      const auto* rows = Rows(r, method, metric);
       if (!rows) continue;
       md << "| " << (first ? r.setting : "") << " | " << MethodLabel(method) << " |";
       first = false;
@@ -54,7 +61,7 @@ std::string MarkdownTable(const std::vector<SettingResult>& settings, const std:
           continue;
         }
         const Spread& s = it->second;
-        std::string cell = Fixed(s.mean);
+        std::string cell = Fixed(s.mean, digits);
         if (fusion && best.count(n) && s.mean == best[n]) cell = "**" + cell + "**";
         if (with_spread) cell += " ± " + Fixed(s.std, 3) + " (" + std::to_string(s.folds) + ")";
         md << " " << cell << " |";
@@ -75,12 +82,15 @@ std::string MarkdownReport(const std::vector<SettingResult>& settings,
      << "lowest of the three gaze fusions in the column.\n\n";
   md << "Configuration (`results.json` has it all): `" << run.dump() << "`\n\n";
   md << "## End-pose position error (the paper's Table II)\n\n"
-     << MarkdownTable(settings, methods, true, false);
-  md << "\n## Average position error\n\n" << MarkdownTable(settings, methods, false, false);
+     << MarkdownTable(settings, methods, Metric::kEndPose, false);
+  md << "\n## Average position error\n\n" << MarkdownTable(settings, methods, Metric::kAverage, false);
   md << "\n## End-pose position error, ± standard deviation over folds (folds)\n\n"
-     << MarkdownTable(settings, methods, true, true);
+     << MarkdownTable(settings, methods, Metric::kEndPose, true);
   md << "\n## Average position error, ± standard deviation over folds (folds)\n\n"
-     << MarkdownTable(settings, methods, false, true);
+     << MarkdownTable(settings, methods, Metric::kAverage, true);
+  md << "\n## Target object named correctly (fraction of test trials; the object nearest the forecast's end "
+     << "palm is one of the trial's targets)\n\n"
+     << MarkdownTable(settings, methods, Metric::kTargetCorrect, false);
   md << "\n## Gaze on the target at the end of the input (fraction of test trials, mean over folds)\n\n";
   for (const auto& r : settings) {
     std::map<int, std::pair<double, int>> sum;

@@ -16,8 +16,9 @@ std::string MethodLabel(const std::string& method);  // "Linear", "No gaze", "Co
 
 struct LengthErrors {
   int trials = 0;
-  double end_pose = 0;  // m, mean over trials
-  double average = 0;   // m
+  double end_pose = 0;        // m, mean over trials
+  double average = 0;         // m
+  double target_correct = 0;  // fraction of trials whose forecast names one of the trial's targets
 };
 using Curve = std::map<int, LengthErrors>;  // by input frames
 
@@ -36,7 +37,7 @@ struct Spread {
   double mean = 0, std = 0, min = 0, max = 0;  // over folds (std: population, 0 for one fold)
 };
 struct MethodSummary {
-  std::map<int, Spread> end_pose, average;
+  std::map<int, Spread> end_pose, average, target_correct;
 };
 
 struct SettingResult {

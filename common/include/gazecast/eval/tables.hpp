@@ -11,9 +11,12 @@
 
 namespace gazecast::eval {
 
-// `methods`: rows in order (learned variants and baselines present in the results).
+enum class Metric { kEndPose, kAverage, kTargetCorrect };
+
+// `methods`: rows in order (learned variants and baselines present in the results). Bold: the best gaze
+// fusion of a column (lowest error, highest target fraction).
 std::string MarkdownTable(const std::vector<SettingResult>& settings, const std::vector<std::string>& methods,
-                          bool end_pose, bool with_spread);
+                          Metric metric, bool with_spread);
 
 // The whole report: the run's description, both metrics' tables, the claims.
 std::string MarkdownReport(const std::vector<SettingResult>& settings,
