@@ -1,14 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# gazecast_test(NAME SOURCES...): one GoogleTest binary, its tests registered with ctest.
+# gazecast_test(NAME SOURCES... [DDS]): one GoogleTest binary, its tests registered with ctest. DDS tests
+# hold the lock `dds_bus`, so that `ctest -j` never runs two at once: each uses a domain derived from its
+# pid (UniqueDomain), and two of them on the same domain would receive each other's samples.
 function(gazecast_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(ARG "DDS" "" "" ${ARGN})
+  set(properties TIMEOUT 300)
+  if(ARG_DDS)
+    list(APPEND properties RESOURCE_LOCK dds_bus)
+  endif()
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE gazecast_common GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     GAZECAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     GAZECAST_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 gazecast_test(test_trial_io test_trial_io.cpp)
@@ -24,7 +31,7 @@ add_dependencies(test_cli gazecast)
 gazecast_test(test_msg_idl_agreement test_msg_idl_agreement.cpp)
 gazecast_test(test_server_core test_server_core.cpp)
 target_link_libraries(test_server_core PRIVATE gazecast_server_core)
-gazecast_test(test_dds_service test_dds_service.cpp)
+gazecast_test(test_dds_service test_dds_service.cpp DDS)
 add_dependencies(test_dds_service gazecast-server gazecast-player gazecast-robot gazecast-logger gazecast-viz)
 gazecast_test(test_model_layers test_model_layers.cpp)
 gazecast_test(test_model_optimizer test_model_optimizer.cpp)
@@ -37,7 +44,7 @@ gazecast_test(test_model_training test_model_training.cpp)
 
 # Interop with a second DDS vendor (client/cyclone/): only when Cyclone DDS was found for the client.
 if(TARGET gazecast-cyclone-listener)
-  gazecast_test(test_interop_cyclone test_interop_cyclone.cpp)
+  gazecast_test(test_interop_cyclone test_interop_cyclone.cpp DDS)
   target_link_libraries(test_interop_cyclone PRIVATE gazecast_dds)
   target_compile_definitions(test_interop_cyclone PRIVATE GAZECAST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   add_dependencies(test_interop_cyclone gazecast-server gazecast-cyclone-listener gazecast-cyclone-hands)

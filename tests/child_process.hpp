@@ -117,7 +117,8 @@ inline std::string Bin(const std::string& name) {
   return std::string(GAZECAST_BIN_DIR) + "/" + name;
 }
 
-// A DDS domain of the test's own, so that tests running at the same time do not hear each other.
+// A DDS domain away from the default one and from a killed run's leftovers. Two pids can map to the same
+// domain, so DDS tests also hold ctest's `dds_bus` lock (tests/CMakeLists.txt) and never run at once.
 inline int UniqueDomain(int offset) {
   return 1 + (static_cast<int>(getpid()) * 7 + offset) % 200;
 }
