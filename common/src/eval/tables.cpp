@@ -109,7 +109,8 @@ std::string MarkdownReport(const std::vector<SettingResult>& settings,
       for (const auto& [fusion, v] : c["gaze_vs_no_gaze_end_pose"].items())
         md << " " << fusion << " vs no gaze at " << v["input_frames"].get<int>()
            << " frames: " << Fixed(v["gaze_m"].get<double>()) << " vs " << Fixed(v["no_gaze_m"].get<double>())
-           << " m (" << Fixed(100 * v["reduction"].get<double>(), 1) << " % lower);";
+           << " m (" << Fixed(100 * std::abs(v["reduction"].get<double>()), 1)
+           << (v["reduction"].get<double>() < 0 ? " % higher);" : " % lower);");
     if (c.contains("beats_constant_velocity_end_pose") &&
         c["beats_constant_velocity_end_pose"].contains("linear"))
       md << " linear beats constant velocity at every length: "
