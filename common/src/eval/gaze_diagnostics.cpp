@@ -23,8 +23,7 @@ std::map<int, double> GazeOnTargetFraction(const std::vector<TestTrial>& trials,
       double d = INFINITY;
       for (const auto& o : t.trial->objects)
         if (o.DistanceTo(gazed->gaze) < d) d = o.DistanceTo(gazed->gaze), nearest = o.id;
-      const auto& ids = t.trial->target_ids;
-      if (std::find(ids.begin(), ids.end(), nearest) != ids.end()) ++on_target;
+      if (NamesATarget(t, nearest)) ++on_target;
     }
     if (counted > 0) out[n] = static_cast<double>(on_target) / counted;  // lengths no trial counts at: absent
   }

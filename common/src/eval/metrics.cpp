@@ -25,6 +25,11 @@ double PalmError(const Pose& a, const Pose& b) {
   return sum / 2;
 }
 
+bool NamesATarget(const TestTrial& t, int object_id) {
+  const auto& ids = t.trial->target_ids;
+  return std::find(ids.begin(), ids.end(), object_id) != ids.end();
+}
+
 int FirstFutureFrame(const TestTrial& t, int input_frames, int lead_frames) {
   return t.onset - lead_frames + input_frames;
 }
@@ -51,11 +56,6 @@ LengthErrors ScoreForecast(const TestTrial& t, int first_future, const std::vect
 }
 
 namespace {
-
-bool NamesATarget(const TestTrial& t, int object_id) {
-  const auto& ids = t.trial->target_ids;
-  return std::find(ids.begin(), ids.end(), object_id) != ids.end();
-}
 
 void Accumulate(LengthErrors* sum, const LengthErrors& e, bool target_correct) {
   sum->trials += e.trials, sum->end_pose += e.end_pose, sum->average += e.average;

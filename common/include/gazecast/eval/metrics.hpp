@@ -26,6 +26,8 @@ std::vector<TestTrial> PrepareTestTrials(const std::vector<Trial>& trials);
 
 double PalmError(const Pose& a, const Pose& b);  // m, mean over both hands
 
+bool NamesATarget(const TestTrial& t, int object_id);  // is the object one of the trial's targets
+
 // The first predicted frame of an N-frame input, and whether the trial counts at N.
 int FirstFutureFrame(const TestTrial& t, int input_frames, int lead_frames);
 bool Counts(const TestTrial& t, int input_frames, int lead_frames);
