@@ -2,13 +2,13 @@
 add_executable(bench_latency bench_latency.cpp)
 target_include_directories(bench_latency PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_latency PRIVATE GAZECAST_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(bench_latency PRIVATE gazecast_player_core)
+target_link_libraries(bench_latency PRIVATE gazecast_player_core gazecast_cli)
 add_dependencies(bench_latency gazecast-server)
 
 # The model's speed (docs/model.md): Google Benchmark, built when it is installed.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(bench_model bench_model.cpp)
-  target_link_libraries(bench_model PRIVATE gazecast_common benchmark::benchmark)
+  target_link_libraries(bench_model PRIVATE gazecast_eval gazecast_data benchmark::benchmark)
   target_compile_definitions(bench_model PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

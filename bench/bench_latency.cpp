@@ -10,10 +10,10 @@
 #include <thread>
 
 #include "child_process.hpp"
-#include "gazecast/cli_args.hpp"
+#include "gazecast/cli/program.hpp"
+#include "gazecast/data/synth/generator.hpp"
 #include "gazecast/dds/endpoints.hpp"
 #include "gazecast/dds/topics.hpp"
-#include "gazecast/synth/generator.hpp"
 #include "gazecast_msgs/msg/ForecastPubSubTypes.h"
 #include "gazecast_msgs/msg/GazePubSubTypes.h"
 #include "gazecast_msgs/msg/HandsPubSubTypes.h"
@@ -118,27 +118,25 @@ class LatencyProbe {
   RunResult result_;
 };
 
-int RunBench(int argc, char** argv) {
-  const Args args(argc, argv, {"model", "forecasts", "speed", "every", "domain"}, {"help"});
-  if (args.Has("help")) {
-    std::puts(
-        "usage: bench_latency [--model constant-velocity|default|FILE] [--forecasts N (1000)] [--speed X "
-        "(4)]\n"
-        "                     [--every N: the server forecasts every N input frames (1)]");
-    return 0;
-  }
-  const int wanted = static_cast<int>(args.GetInt("forecasts", 1000));
-  const double speed = args.GetDouble("speed", 4.0);
-  const int domain = static_cast<int>(args.GetInt("domain", testing::UniqueDomain(17)));
+struct BenchArgs {
+  std::string model = "constant-velocity";
+  int forecasts = 1000, every = 1, domain = -1;
+  double speed = 4.0;
+};
+
+int RunBench(const BenchArgs& a) {
+  const int wanted = a.forecasts;
+  const double speed = a.speed;
+  const int domain = a.domain >= 0 ? a.domain : testing::UniqueDomain(17);
   const auto dir = std::filesystem::temp_directory_path() / ("gazecast_bench_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  const long every = args.GetInt("every", 1);
+  const int every = a.every;
   std::ofstream(dir / "server.json") << "{\"forecast_every_frames\": " << every
                                      << ", \"status_period_s\": 5}";
-  testing::ChildProcess server(testing::Bin("gazecast-server"),
-                               {"--config", (dir / "server.json").string(), "--domain",
-                                std::to_string(domain), "--model", args.Get("model", "constant-velocity")},
-                               (dir / "server.txt").string());
+  testing::ChildProcess server(
+      testing::Bin("gazecast-server"),
+      {"--config", (dir / "server.json").string(), "--domain", std::to_string(domain), "--model", a.model},
+      (dir / "server.txt").string());
   dds::DdsOptions options;
   options.domain_id = domain;
   dds::DdsParticipant participant(options);
@@ -148,9 +146,9 @@ int RunBench(int argc, char** argv) {
     return 1;
   }
   std::printf(
-      "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %ld input frame(s), "
+      "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %d input frame(s), "
       "playback x%g\n",
-      args.Get("model", "constant-velocity").c_str(), every, speed);
+      a.model.c_str(), every, speed);
   std::printf("%8s %10s %10s %10s %10s %10s %14s\n", "devices", "forecasts", "p50 ms", "p90 ms", "p99 ms",
               "max ms", "server p50 ms");
   for (int devices : {1, 16}) {
@@ -171,5 +169,21 @@ int RunBench(int argc, char** argv) {
 }  // namespace gazecast::bench
 
 int main(int argc, char** argv) {
-  return gazecast::RunProgram("bench_latency", [&] { return gazecast::bench::RunBench(argc, argv); });
+  gazecast::bench::BenchArgs a;
+  CLI::App app{"End-to-end forecast latency over DDS on loopback, against a gazecast-server it starts.",
+               "bench_latency"};
+  app.add_option("--model", a.model, "the server's predictor: constant-velocity, default or a model file")
+      ->capture_default_str();
+  app.add_option("--forecasts", a.forecasts, "forecasts measured per row")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--speed", a.speed, "playback speed, 1 = real time")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--every", a.every, "the server forecasts every N input frames")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--domain", a.domain, "DDS domain id (default: one derived from the pid)")
+      ->check(CLI::Range(0, 232));
+  return gazecast::cli::RunProgram(app, argc, argv, [&] { return gazecast::bench::RunBench(a); });
 }

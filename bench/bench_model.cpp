@@ -8,11 +8,11 @@
 #include <fstream>
 #include <string>
 
-#include "gazecast/model/evaluate.hpp"
-#include "gazecast/model/learned_predictor.hpp"
+#include "gazecast/data/synth/generator.hpp"
+#include "gazecast/eval/held_out.hpp"
 #include "gazecast/model/model_file.hpp"
-#include "gazecast/model/trainer.hpp"
-#include "gazecast/synth/generator.hpp"
+#include "gazecast/predict/learned_predictor.hpp"
+#include "gazecast/train/trainer.hpp"
 
 namespace {
 
@@ -42,8 +42,8 @@ const std::vector<Trial>& Trials() {
   return trials;
 }
 
-model::LearnedPredictor& Predictor() {
-  static auto predictor = model::LoadLearnedPredictor(g_model_path);
+LearnedPredictor& Predictor() {
+  static auto predictor = LoadLearnedPredictor(g_model_path);
   return *predictor;
 }
 
@@ -51,8 +51,8 @@ void BM_Forecast(benchmark::State& state) {
   const int frames = static_cast<int>(state.range(0));
   auto& predictor = Predictor();
   const Trial& trial = Trials()[0];
-  const PredictorInput input = model::WindowInput(trial, model::DetectedOnsetFrame(trial) - 24, frames);
-  const model::CodeForecast codes = predictor.PredictCodes(input);
+  const PredictorInput input = eval::WindowInput(trial, model::DetectedOnsetFrame(trial) - 24, frames);
+  const CodeForecast codes = predictor.PredictCodes(input);
   for (auto _ : state) benchmark::DoNotOptimize(predictor.Predict(input));
   const double flops = predictor.Flops(static_cast<int>(codes.input_codes.size()),
                                        static_cast<int>(codes.predicted_codes.size()));
@@ -76,14 +76,14 @@ BENCHMARK(BM_ForecastFullHorizonFlops)->Iterations(1);
 
 struct TrainingSetup {
   std::unique_ptr<model::ForecastModel> model;
-  std::vector<model::PreparedTrial> trials;
+  std::vector<train::PreparedTrial> trials;
 };
 
 TrainingSetup& Setup() {
   static TrainingSetup s = [] {
     TrainingSetup t;
     t.model = model::LoadModel(g_model_path);
-    t.trials = model::PrepareTrials(Trials());
+    t.trials = train::PrepareTrials(Trials());
     return t;
   }();
   return s;
@@ -91,24 +91,24 @@ TrainingSetup& Setup() {
 
 void BM_TrainVqVae(benchmark::State& state) {
   auto& s = Setup();
-  model::TrainOptions o;
+  train::TrainOptions o;
   o.vq_steps = 10;
   o.progress = nullptr;
-  for (auto _ : state) model::TrainVqVae(s.model.get(), s.trials, o);
+  for (auto _ : state) train::TrainVqVae(s.model.get(), s.trials, o);
   state.SetItemsProcessed(state.iterations() * o.vq_steps * o.vq_batch * o.vq_window);  // frames
 }
 BENCHMARK(BM_TrainVqVae)->Unit(benchmark::kMillisecond);
 
 void BM_TrainGenerator(benchmark::State& state) {
   auto& s = Setup();
-  model::TrainOptions o;
+  train::TrainOptions o;
   o.generator_steps = 10;
   o.start_offset_step = 100;  // one sequence a trial: the tokenising is not what is timed
   o.progress = nullptr;
   o.log_every = 10;
   double tokens_per_second = 0;
   for (auto _ : state)
-    tokens_per_second = model::TrainGenerator(s.model.get(), s.trials, {}, o)["tokens_per_second"];
+    tokens_per_second = train::TrainGenerator(s.model.get(), s.trials, {}, o)["tokens_per_second"];
   state.counters["tokens_per_second_in_loop"] = tokens_per_second;
 }
 BENCHMARK(BM_TrainGenerator)->Unit(benchmark::kMillisecond);

@@ -11,6 +11,7 @@ set(GAZECAST_IDL_TYPES
   gazecast_msgs/msg/HandPose
   gazecast_msgs/msg/Forecast
   gazecast_msgs/msg/DeviceStatus
+  gazecast_msgs/msg/RejectionCount
   gazecast_msgs/msg/Status
   gazecast_msgs/msg/Assist
   CACHE INTERNAL "IDL types, package/msg/Name")

@@ -1,53 +1,56 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# gazecast_test(NAME SOURCES... [DDS]): one GoogleTest binary, its tests registered with ctest. DDS tests
-# hold the lock `dds_bus`, so that `ctest -j` never runs two at once: each uses a domain derived from its
-# pid (UniqueDomain), and two of them on the same domain would receive each other's samples.
+# gazecast_test(NAME SOURCES... [DDS] LINK LIBRARIES...): one GoogleTest binary linking the layers it tests,
+# its tests registered with ctest. DDS tests hold the lock `dds_bus`, so that `ctest -j` never runs two at once:
+# each uses a domain derived from its pid (UniqueDomain), and two of them on the same domain would receive
+# each other's samples.
 function(gazecast_test name)
-  cmake_parse_arguments(ARG "DDS" "" "" ${ARGN})
+  cmake_parse_arguments(ARG "DDS" "" "LINK" ${ARGN})
   set(properties TIMEOUT 300)
   if(ARG_DDS)
     list(APPEND properties RESOURCE_LOCK dds_bus)
   endif()
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE gazecast_common GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     GAZECAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     GAZECAST_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
-gazecast_test(test_trial_io test_trial_io.cpp)
-gazecast_test(test_aria_csv test_aria_csv.cpp)
-gazecast_test(test_aria_eye_gaze test_aria_eye_gaze.cpp)
-gazecast_test(test_aria_hands test_aria_hands.cpp)
-gazecast_test(test_aria_trajectory test_aria_trajectory.cpp)
-gazecast_test(test_aria_import test_aria_import.cpp)
-gazecast_test(test_synth test_synth.cpp)
-gazecast_test(test_dataset_stats test_dataset_stats.cpp)
-gazecast_test(test_cli test_cli.cpp)
+# No layer includes a header of a layer above it (common/CMakeLists.txt).
+add_test(NAME LayersIncludeOnlyWhatIsBelowThem
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+
+gazecast_test(test_core test_core.cpp LINK gazecast_core)
+gazecast_test(test_trial_io test_trial_io.cpp LINK gazecast_data)
+gazecast_test(test_aria_csv test_aria_csv.cpp LINK gazecast_data)
+gazecast_test(test_aria_eye_gaze test_aria_eye_gaze.cpp LINK gazecast_data)
+gazecast_test(test_aria_hands test_aria_hands.cpp LINK gazecast_data)
+gazecast_test(test_aria_trajectory test_aria_trajectory.cpp LINK gazecast_data)
+gazecast_test(test_aria_import test_aria_import.cpp LINK gazecast_data)
+gazecast_test(test_synth test_synth.cpp LINK gazecast_data)
+gazecast_test(test_dataset_stats test_dataset_stats.cpp LINK gazecast_data)
+gazecast_test(test_cli test_cli.cpp LINK gazecast_core)
 add_dependencies(test_cli gazecast)
-gazecast_test(test_msg_idl_agreement test_msg_idl_agreement.cpp)
-gazecast_test(test_server_core test_server_core.cpp)
-target_link_libraries(test_server_core PRIVATE gazecast_server_core)
-gazecast_test(test_dds_service test_dds_service.cpp DDS)
+gazecast_test(test_msg_idl_agreement test_msg_idl_agreement.cpp LINK gazecast_core)
+gazecast_test(test_server_core test_server_core.cpp LINK gazecast_server_core gazecast_data)
+gazecast_test(test_dds_service test_dds_service.cpp DDS LINK gazecast_core)
 add_dependencies(test_dds_service gazecast-server gazecast-player gazecast-robot gazecast-logger gazecast-viz)
-gazecast_test(test_model_layers test_model_layers.cpp)
-gazecast_test(test_model_optimizer test_model_optimizer.cpp)
-gazecast_test(test_viz_render test_viz_render.cpp)
-target_link_libraries(test_viz_render PRIVATE gazecast_viz_core)
-gazecast_test(test_model_vqvae test_model_vqvae.cpp)
-gazecast_test(test_model_generator test_model_generator.cpp)
-gazecast_test(test_model_file test_model_file.cpp)
-gazecast_test(test_model_training test_model_training.cpp)
+gazecast_test(test_model_layers test_model_layers.cpp LINK gazecast_model)
+gazecast_test(test_model_optimizer test_model_optimizer.cpp LINK gazecast_train)
+gazecast_test(test_viz_render test_viz_render.cpp LINK gazecast_viz_core)
+gazecast_test(test_model_vqvae test_model_vqvae.cpp LINK gazecast_model)
+gazecast_test(test_model_generator test_model_generator.cpp LINK gazecast_model)
+gazecast_test(test_model_file test_model_file.cpp LINK gazecast_model)
+gazecast_test(test_model_training test_model_training.cpp LINK gazecast_train gazecast_predict gazecast_data)
 
 # Interop with a second DDS vendor (client/cyclone/): only when Cyclone DDS was found for the client.
 if(TARGET gazecast-cyclone-listener)
-  gazecast_test(test_interop_cyclone test_interop_cyclone.cpp DDS)
-  target_link_libraries(test_interop_cyclone PRIVATE gazecast_dds)
+  gazecast_test(test_interop_cyclone test_interop_cyclone.cpp DDS LINK gazecast_dds gazecast_data)
   target_compile_definitions(test_interop_cyclone PRIVATE GAZECAST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   add_dependencies(test_interop_cyclone gazecast-server gazecast-cyclone-listener gazecast-cyclone-hands)
 endif()
-gazecast_test(test_eval_quick test_eval_quick.cpp)
+gazecast_test(test_eval_quick test_eval_quick.cpp LINK gazecast_eval)
 add_dependencies(test_eval_quick gazecast)

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "aria_test_util.hpp"
-#include "gazecast/aria/csv_table.hpp"
-#include "gazecast/aria/eye_gaze.hpp"
+#include "gazecast/data/aria/csv_table.hpp"
+#include "gazecast/data/aria/eye_gaze.hpp"
 
 namespace gazecast::aria {
 namespace {

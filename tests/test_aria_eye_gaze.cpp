@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "aria_test_util.hpp"
-#include "gazecast/aria/eye_gaze.hpp"
+#include "gazecast/data/aria/eye_gaze.hpp"
 
 namespace gazecast::aria {
 namespace {

@@ -3,8 +3,8 @@
 #include <set>
 
 #include "aria_test_util.hpp"
-#include "gazecast/aria/hand_tracking.hpp"
-#include "gazecast/aria/wrist_and_palm_poses.hpp"
+#include "gazecast/data/aria/hand_tracking.hpp"
+#include "gazecast/data/aria/wrist_and_palm_poses.hpp"
 
 namespace gazecast::aria {
 namespace {

@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "aria_test_util.hpp"
-#include "gazecast/aria/device_cpf.hpp"
-#include "gazecast/aria/importer.hpp"
-#include "gazecast/trial_io.hpp"
+#include "gazecast/core/trial_io.hpp"
+#include "gazecast/data/aria/device_cpf.hpp"
+#include "gazecast/data/aria/importer.hpp"
 
 namespace gazecast::aria {
 namespace {

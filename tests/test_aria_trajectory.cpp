@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "aria_test_util.hpp"
-#include "gazecast/aria/closed_loop_trajectory.hpp"
+#include "gazecast/data/aria/closed_loop_trajectory.hpp"
 
 namespace gazecast::aria {
 namespace {

@@ -86,9 +86,24 @@ TEST_F(CliTest, BadArgumentsAreExplained) {
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.output.find("unknown command 'fly'"), std::string::npos);
   const ProcessResult bad_seed = Gazecast("synth --out " + dir_.string() + " --seed lots");
-  EXPECT_EQ(bad_seed.exit_code, 1);
-  EXPECT_NE(bad_seed.output.find("--seed expects an integer"), std::string::npos) << bad_seed.output;
-  EXPECT_EQ(Gazecast("synth --help").exit_code, 0);
+  EXPECT_EQ(bad_seed.exit_code, 2);
+  EXPECT_NE(bad_seed.output.find("gazecast synth: --seed: expected an integer, got 'lots'"),
+            std::string::npos)
+      << bad_seed.output;
+  const ProcessResult bad_list =
+      Gazecast("info " + std::string(GAZECAST_BIN_DIR) + "/gazecast --eval --frames 8,x");
+  EXPECT_EQ(bad_list.exit_code, 2);
+  EXPECT_NE(bad_list.output.find("--frames"), std::string::npos) << bad_list.output;
+  const ProcessResult bad_choice = Gazecast("train --out m --fusion sideways");
+  EXPECT_EQ(bad_choice.exit_code, 2);
+  EXPECT_NE(bad_choice.output.find("--fusion: sideways not in {linear,conv,sum,none}"), std::string::npos)
+      << bad_choice.output;
+  const ProcessResult missing = Gazecast("synth --seed 3");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("--out is required"), std::string::npos) << missing.output;
+  const ProcessResult help = Gazecast("synth --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("--subjects"), std::string::npos) << help.output;
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "gazecast/dataset_stats.hpp"
-#include "gazecast/kinematics.hpp"
+#include "gazecast/core/kinematics.hpp"
+#include "gazecast/data/dataset_stats.hpp"
 
 namespace gazecast {
 namespace {

@@ -13,10 +13,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "gazecast/data/synth/generator.hpp"
 #include "gazecast/eval/metrics.hpp"
 #include "gazecast/eval/protocol.hpp"
 #include "gazecast/predict/min_jerk_reach.hpp"
-#include "gazecast/synth/generator.hpp"
 
 namespace {
 

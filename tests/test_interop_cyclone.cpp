@@ -17,11 +17,11 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "gazecast/data/synth/generator.hpp"
+#include "gazecast/data/synth/subject.hpp"
 #include "gazecast/dds/convert.hpp"
 #include "gazecast/dds/endpoints.hpp"
 #include "gazecast/dds/topics.hpp"
-#include "gazecast/synth/generator.hpp"
-#include "gazecast/synth/subject.hpp"
 #include "gazecast_msgs/msg/ForecastPubSubTypes.h"
 #include "gazecast_msgs/msg/GazePubSubTypes.h"
 #include "gazecast_msgs/msg/HandsPubSubTypes.h"

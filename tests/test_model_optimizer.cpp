@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
-#include "gazecast/model/optimizer.hpp"
+#include "gazecast/train/optimizer.hpp"
 
-namespace gazecast::model {
+namespace gazecast::train {
 namespace {
+
+using namespace model;
 
 TEST(ModelOptimizer, ScheduleWarmsUpThenDecaysToFloor) {
   AdamWOptions o;
@@ -51,4 +53,4 @@ TEST(ModelOptimizer, ClipGradNorm) {
 }
 
 }  // namespace
-}  // namespace gazecast::model
+}  // namespace gazecast::train

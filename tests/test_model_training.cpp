@@ -2,12 +2,14 @@
 // and the trained model forecasts through the Predictor interface.
 #include <gtest/gtest.h>
 
-#include "gazecast/model/learned_predictor.hpp"
-#include "gazecast/model/trainer.hpp"
-#include "gazecast/synth/generator.hpp"
+#include "gazecast/data/synth/generator.hpp"
+#include "gazecast/predict/learned_predictor.hpp"
+#include "gazecast/train/trainer.hpp"
 
-namespace gazecast::model {
+namespace gazecast::train {
 namespace {
+
+using namespace model;
 
 struct TrainedRun {
   std::unique_ptr<ForecastModel> model;
@@ -76,5 +78,20 @@ TEST(ModelTraining, LossesFallAndTheSameSeedGivesTheSameModel) {
   EXPECT_THROW(predictor.Predict(input), std::invalid_argument);
 }
 
+TEST(ModelTraining, HeldOutLossAveragesOnlyTheSequencesItMeasured) {
+  const auto prepared = PrepareTrials(Subjects(1));
+  TrainedRun run = Train(prepared, 6);
+  const PreparedTrial& fits = prepared.front();
+  PreparedTrial too_long = fits;  // its sequence from lead before onset to contact exceeds the position table
+  too_long.contact = fits.onset + 4 * run.model->generator_config.max_tokens;
+  const nlohmann::json one = HeldOutGeneratorLoss(run.model.get(), {fits});
+  const nlohmann::json with_skipped = HeldOutGeneratorLoss(run.model.get(), {fits, too_long});
+  EXPECT_EQ(one["held_out_sequences"], 1);
+  EXPECT_EQ(with_skipped["held_out_sequences"], 1);
+  EXPECT_GT(one["held_out_loss"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(with_skipped["held_out_loss"].get<double>(), one["held_out_loss"].get<double>());
+  EXPECT_FALSE(HeldOutGeneratorLoss(run.model.get(), {too_long}).contains("held_out_loss"));
+}
+
 }  // namespace
-}  // namespace gazecast::model
+}  // namespace gazecast::train

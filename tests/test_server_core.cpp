@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
+#include <set>
 
 #include "device_session.hpp"
+#include "gazecast/core/kinematics.hpp"
+#include "gazecast/data/synth/generator.hpp"
 #include "gazecast/dds/convert.hpp"
-#include "gazecast/kinematics.hpp"
-#include "gazecast/synth/generator.hpp"
 #include "sample_checks.hpp"
 #include "server_config.hpp"
 
@@ -34,7 +36,8 @@ TEST(ServerConfig, BadValuesNameTheKeyAndWhatIsAllowed) {
   ExpectConfigError(R"({"frame_rate": -30})", "\"frame_rate\" must be a number in (0, 1000]");
   ExpectConfigError(R"({"domain_id": 400})", "\"domain_id\" must be an integer in 0..232");
   ExpectConfigError(R"({"frame_rat": 30})", "unknown key \"frame_rat\"");
-  ExpectConfigError(R"({"rest_speed": 0.5, "onset_speed": 0.2})", "\"rest_speed\" must be below \"onset_speed\"");
+  ExpectConfigError(R"({"rest_speed": 0.5, "onset_speed": 0.2})",
+                    "\"rest_speed\" must be below \"onset_speed\"");
   ExpectConfigError(R"({"devices": [1]})", "\"devices\" must be a list of non-empty device id strings");
   ExpectConfigError("{", "not valid JSON");
 }
@@ -51,24 +54,39 @@ TEST(SampleChecks, RejectBadHands) {
   EXPECT_FALSE(CheckHands(GoodHands(), config));
   auto nan = GoodHands();
   nan.right()[7] = NAN;
-  EXPECT_EQ(*CheckHands(nan, config), "non-finite right[7]");
+  EXPECT_EQ(CheckHands(nan, config)->detail, "non-finite right[7]");
+  EXPECT_EQ(CheckHands(nan, config)->reason, Reason::kNonFinite);
   nan.right_tracked(false);  // an untracked hand's numbers carry nothing
   EXPECT_FALSE(CheckHands(nan, config));
   auto far = GoodHands();
   far.left()[0] = 12.0;
-  EXPECT_NE(CheckHands(far, config)->find("outside the workspace"), std::string::npos);
+  EXPECT_EQ(CheckHands(far, config)->reason, Reason::kOutsideWorkspace);
+  EXPECT_NE(CheckHands(far, config)->detail.find("outside the workspace"), std::string::npos);
   auto frame = GoodHands();
   frame.header().frame_id("camera");
-  EXPECT_NE(CheckHands(frame, config)->find("unknown frame_id 'camera'"), std::string::npos);
+  EXPECT_EQ(CheckHands(frame, config)->reason, Reason::kUnknownFrameId);
+  EXPECT_NE(CheckHands(frame, config)->detail.find("unknown frame_id 'camera'"), std::string::npos);
   auto nobody = GoodHands();
   nobody.device_id("");
-  EXPECT_EQ(*CheckHands(nobody, config), "empty device_id");
+  EXPECT_EQ(CheckHands(nobody, config)->reason, Reason::kEmptyDeviceId);
   ServerConfig allow;
   allow.devices = {"glasses-02"};
-  EXPECT_NE(CheckHands(GoodHands(), allow)->find("unknown device 'glasses-01'"), std::string::npos);
+  EXPECT_EQ(CheckHands(GoodHands(), allow)->reason, Reason::kUnknownDevice);
+  EXPECT_NE(CheckHands(GoodHands(), allow)->detail.find("unknown device 'glasses-01'"), std::string::npos);
   auto confidence = GoodHands();
   confidence.left_confidence(1.5f);
-  EXPECT_TRUE(CheckHands(confidence, config));
+  EXPECT_EQ(CheckHands(confidence, config)->reason, Reason::kBadConfidence);
+}
+
+TEST(SampleChecks, EveryReasonHasItsOwnStableName) {
+  std::set<std::string> names;
+  for (int r = 0; r < kReasonCount; ++r) {
+    const std::string name = Name(static_cast<Reason>(r));
+    EXPECT_TRUE(std::regex_match(name, std::regex("[a-z_]+"))) << name;
+    EXPECT_NE(name, "unknown");
+    names.insert(name);
+  }
+  EXPECT_EQ(names.size(), static_cast<size_t>(kReasonCount));
 }
 
 TEST(SampleChecks, RejectBadObjects) {
@@ -77,11 +95,13 @@ TEST(SampleChecks, RejectBadObjects) {
   auto m = dds::ToObjectsMessage({pen}, "glasses-01", 1.0);
   EXPECT_FALSE(CheckObjects(m, config));
   m.objects()[0].keypoint_count(5);
-  EXPECT_NE(CheckObjects(m, config)->find("keypoint_count 5 outside 1..4"), std::string::npos);
+  EXPECT_EQ(CheckObjects(m, config)->reason, Reason::kBadKeypointCount);
+  EXPECT_NE(CheckObjects(m, config)->detail.find("keypoint_count 5 outside 1..4"), std::string::npos);
   m.objects()[0].keypoint_count(0);
-  EXPECT_TRUE(CheckObjects(m, config));
+  EXPECT_EQ(CheckObjects(m, config)->reason, Reason::kBadKeypointCount);
   auto twice = dds::ToObjectsMessage({pen, pen}, "glasses-01", 1.0);
-  EXPECT_NE(CheckObjects(twice, config)->find("duplicate object id 1"), std::string::npos);
+  EXPECT_EQ(CheckObjects(twice, config)->reason, Reason::kDuplicateObjectId);
+  EXPECT_NE(CheckObjects(twice, config)->detail.find("duplicate object id 1"), std::string::npos);
 }
 
 Trial QuietTrial(const std::string& motion) {
@@ -123,7 +143,8 @@ TEST(DeviceSession, TimeGoingBackwardsIsRejectedAndAJumpRestarts) {
   EXPECT_EQ(session.clock_jumps, 1u);
   // A clock that was set back for good is believed after enough samples.
   int rejected = 0;
-  for (int i = 0; i < 40 && session.CheckHandsStamp(1.0 + i * 0.03) == StampCheck::kBackwards; ++i) ++rejected;
+  for (int i = 0; i < 40 && session.CheckHandsStamp(1.0 + i * 0.03) == StampCheck::kBackwards; ++i)
+    ++rejected;
   EXPECT_EQ(rejected, 29);
 }
 

@@ -4,10 +4,10 @@
 #include <map>
 #include <set>
 
-#include "gazecast/dataset_stats.hpp"
-#include "gazecast/synth/generator.hpp"
-#include "gazecast/synth/reach.hpp"
-#include "gazecast/trial_io.hpp"
+#include "gazecast/core/trial_io.hpp"
+#include "gazecast/data/dataset_stats.hpp"
+#include "gazecast/data/synth/generator.hpp"
+#include "gazecast/data/synth/reach.hpp"
 
 namespace gazecast::synth {
 namespace {

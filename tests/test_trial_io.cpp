@@ -5,8 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "gazecast/synth/generator.hpp"
-#include "gazecast/trial_io.hpp"
+#include "gazecast/core/trial_io.hpp"
+#include "gazecast/data/synth/generator.hpp"
 
 namespace gazecast {
 namespace {

@@ -5,11 +5,12 @@
 #include <cstdio>
 #include <thread>
 
-#include "gazecast/cli_args.hpp"
+#include "gazecast/cli/dds_options.hpp"
+#include "gazecast/cli/program.hpp"
+#include "gazecast/cli/stop_signals.hpp"
 #include "gazecast/dds/endpoints.hpp"
 #include "gazecast/dds/message_json.hpp"
 #include "gazecast/dds/topics.hpp"
-#include "gazecast/stop_signals.hpp"
 #include "gazecast_msgs/msg/AssistPubSubTypes.h"
 #include "gazecast_msgs/msg/ForecastPubSubTypes.h"
 #include "gazecast_msgs/msg/GazePubSubTypes.h"
@@ -21,10 +22,11 @@
 namespace gazecast::logger {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: gazecast-logger --out FILE.jsonl [--duration S] [--until-idle S] [--qos FILE] [--domain N]\n"
-    "Records rt/gazecast/{hands,gaze,objects,forecast,status,assist}, one JSON line per sample.\n"
-    "  --until-idle S  stop S seconds after the last sample (once one arrived)\n";
+struct LoggerArgs {
+  std::string out;
+  double duration = 0.0, until_idle = 0.0;
+  dds::DdsOptions dds;
+};
 
 template <class PubSubType>
 std::unique_ptr<dds::TopicReader<PubSubType>> Subscribe(dds::DdsParticipant& p, Recorder& recorder,
@@ -40,15 +42,10 @@ std::unique_ptr<dds::TopicReader<PubSubType>> Subscribe(dds::DdsParticipant& p, 
       });
 }
 
-int RunLogger(int argc, char** argv) {
-  const Args args(argc, argv, {"out", "duration", "until-idle", "qos", "domain"}, {"help"});
-  if (args.Has("help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  Recorder recorder(args.Require("out"));
-  const double duration = args.GetDouble("duration", 0.0), until_idle = args.GetDouble("until-idle", 0.0);
-  dds::DdsParticipant participant(dds::DdsOptionsFromArgs(args));
+int RunLogger(const LoggerArgs& a) {
+  Recorder recorder(a.out);
+  const double duration = a.duration, until_idle = a.until_idle;
+  dds::DdsParticipant participant(a.dds);
 
   std::atomic<int64_t> last_sample_ms{0};
   auto hands = Subscribe<gazecast_msgs::msg::HandsPubSubType>(participant, recorder, topic::kHands, "hands",
@@ -64,7 +61,7 @@ int RunLogger(int argc, char** argv) {
   auto assist = Subscribe<gazecast_msgs::msg::AssistPubSubType>(
       participant, recorder, topic::kAssist, "assist", "logger_latched_reader", last_sample_ms);
 
-  const auto& stop = StopRequested();
+  const auto& stop = cli::StopRequested();
   const auto start = std::chrono::steady_clock::now();
   auto last_flush = start;
   while (!stop) {
@@ -82,7 +79,7 @@ int RunLogger(int argc, char** argv) {
               static_cast<unsigned long long>(recorder.Gaps()));
   for (const auto& [topic, n] : recorder.PerTopic())
     std::printf(", %s %llu", topic.c_str(), static_cast<unsigned long long>(n));
-  std::printf(" -> %s\n", args.Require("out").c_str());
+  std::printf(" -> %s\n", a.out.c_str());
   return recorder.Gaps() == 0 ? 0 : 3;
 }
 
@@ -90,5 +87,17 @@ int RunLogger(int argc, char** argv) {
 }  // namespace gazecast::logger
 
 int main(int argc, char** argv) {
-  return gazecast::RunProgram("gazecast-logger", [&] { return gazecast::logger::RunLogger(argc, argv); });
+  using namespace gazecast;
+  logger::LoggerArgs a;
+  CLI::App app{
+      "Records rt/gazecast/{hands,gaze,objects,forecast,status,assist}, one JSON line per sample. Exits 3 "
+      "if it saw a gap in any stream.",
+      "gazecast-logger"};
+  app.add_option("--out", a.out, "the recording (JSON lines)")->required();
+  app.add_option("--duration", a.duration, "stop after S seconds (0: until SIGINT or SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--until-idle", a.until_idle, "stop S seconds after the last sample (once one arrived)")
+      ->check(CLI::NonNegativeNumber);
+  cli::AddDdsOptions(app, &a.dds);
+  return cli::RunProgram(app, argc, argv, [&] { return logger::RunLogger(a); });
 }

@@ -4,17 +4,17 @@
 #include <map>
 #include <string>
 
-#include "gazecast/synth/rng.hpp"
+#include "gazecast/core/rng.hpp"
 #include "schedule.hpp"
 
 namespace gazecast::player {
 
 struct FaultOptions {
-  double drop = 0.0;           // chance a hands or gaze sample is not sent
-  double nan = 0.0;            // chance a hands sample carries a NaN joint
-  double jitter_s = 0.0;       // standard deviation of noise added to stamps
-  int clock_jump_every = 0;    // every this many hands frames a device's clock jumps 30 s forward (0: never)
-  double bad_frame_id = 0.0;   // chance a sample names an unknown frame id
+  double drop = 0.0;          // chance a hands or gaze sample is not sent
+  double nan = 0.0;           // chance a hands sample carries a NaN joint
+  double jitter_s = 0.0;      // standard deviation of noise added to stamps
+  int clock_jump_every = 0;   // every this many hands frames a device's clock jumps 30 s forward (0: never)
+  double bad_frame_id = 0.0;  // chance a sample names an unknown frame id
   uint64_t seed = 1;
 
   bool Any() const { return drop > 0 || nan > 0 || jitter_s > 0 || clock_jump_every > 0 || bad_frame_id > 0; }
@@ -36,7 +36,7 @@ class FaultInjector {
   void Restamp(std_msgs::msg::Header* header, const std::string& device);
 
   FaultOptions options_;
-  synth::Rng rng_;
+  Rng rng_;
   FaultCounts counts_;
   std::map<std::string, double> clock_offset_;
   std::map<std::string, int> hands_frames_;

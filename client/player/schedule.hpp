@@ -5,12 +5,13 @@
 #include <variant>
 #include <vector>
 
+#include "gazecast/core/trial.hpp"
 #include "gazecast/dds/convert.hpp"
-#include "gazecast/trial.hpp"
 
 namespace gazecast::player {
 
-using Message = std::variant<gazecast_msgs::msg::Hands, gazecast_msgs::msg::Gaze, gazecast_msgs::msg::Objects>;
+using Message =
+    std::variant<gazecast_msgs::msg::Hands, gazecast_msgs::msg::Gaze, gazecast_msgs::msg::Objects>;
 
 struct Event {
   double at = 0.0;  // s after playback starts, in stream time
@@ -20,9 +21,9 @@ struct Event {
 struct ScheduleOptions {
   int devices = 1;
   std::string device_prefix = "glasses-";
-  double stamp_base = 0.0;         // stamps are stamp_base + stream time
+  double stamp_base = 0.0;            // stamps are stamp_base + stream time
   double pause_between_trials = 0.5;  // s of silence, which the server reads as the end of a reach
-  int trials_per_device = 0;       // 0: all
+  int trials_per_device = 0;          // 0: all
 };
 
 // Device i plays trials i, i + devices, i + 2 devices, ...; each trial's scene is published at its start.

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "gazecast/trial.hpp"
+#include "gazecast/core/trial.hpp"
 #include "gazecast_msgs/msg/Forecast.h"
 
 namespace gazecast::robot {

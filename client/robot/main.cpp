@@ -7,11 +7,12 @@
 #include <thread>
 
 #include "assist_decision.hpp"
-#include "gazecast/cli_args.hpp"
+#include "gazecast/cli/dds_options.hpp"
+#include "gazecast/cli/program.hpp"
+#include "gazecast/cli/stop_signals.hpp"
 #include "gazecast/dds/convert.hpp"
 #include "gazecast/dds/endpoints.hpp"
 #include "gazecast/dds/topics.hpp"
-#include "gazecast/stop_signals.hpp"
 #include "gazecast_msgs/msg/AssistPubSubTypes.h"
 #include "gazecast_msgs/msg/ForecastPubSubTypes.h"
 #include "gazecast_msgs/msg/ObjectsPubSubTypes.h"
@@ -19,27 +20,16 @@
 namespace gazecast::robot {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: gazecast-robot [--zone-radius M] [--min-probability P] [--duration S] [--until-idle S] [--qos "
-    "FILE] "
-    "[--domain N]\n"
-    "Subscribes rt/gazecast/{forecast,objects}; publishes decisions on rt/gazecast/assist.\n"
-    "  --until-idle S  exit S seconds after the last forecast (once one arrived)\n";
+struct RobotArgs {
+  DecisionOptions decision;
+  double duration = 0.0, until_idle = 0.0;
+  dds::DdsOptions dds;
+};
 
-int RunRobot(int argc, char** argv) {
-  const Args args(argc, argv, {"zone-radius", "min-probability", "duration", "until-idle", "qos", "domain"},
-                  {"help"});
-  if (args.Has("help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  DecisionOptions options;
-  options.zone_radius = args.GetDouble("zone-radius", options.zone_radius);
-  options.min_probability = args.GetDouble("min-probability", options.min_probability);
-  if (options.zone_radius <= 0) throw std::invalid_argument("--zone-radius must be positive");
-  const double duration = args.GetDouble("duration", 0.0), until_idle = args.GetDouble("until-idle", 0.0);
-
-  dds::DdsParticipant participant(dds::DdsOptionsFromArgs(args));
+int RunRobot(const RobotArgs& a) {
+  const DecisionOptions& options = a.decision;
+  const double duration = a.duration, until_idle = a.until_idle;
+  dds::DdsParticipant participant(a.dds);
   dds::TopicWriter<gazecast_msgs::msg::AssistPubSubType> assist(participant, topic::kAssist, "assist_writer");
 
   std::mutex mutex;
@@ -86,7 +76,7 @@ int RunRobot(int argc, char** argv) {
         assist.Write(a);
       });
 
-  const auto& stop = StopRequested();
+  const auto& stop = cli::StopRequested();
   const auto start = std::chrono::steady_clock::now();
   while (!stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -109,5 +99,20 @@ int RunRobot(int argc, char** argv) {
 }  // namespace gazecast::robot
 
 int main(int argc, char** argv) {
-  return gazecast::RunProgram("gazecast-robot", [&] { return gazecast::robot::RunRobot(argc, argv); });
+  using namespace gazecast;
+  robot::RobotArgs a;
+  CLI::App app{"Subscribes rt/gazecast/{forecast,objects}; publishes decisions on rt/gazecast/assist.",
+               "gazecast-robot"};
+  app.add_option("--zone-radius", a.decision.zone_radius, "target zone radius around the object's shape (m)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--min-probability", a.decision.min_probability, "below this the forecast names no target")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--duration", a.duration, "stop after S seconds (0: until SIGINT or SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--until-idle", a.until_idle, "exit S seconds after the last forecast (once one arrived)")
+      ->check(CLI::NonNegativeNumber);
+  cli::AddDdsOptions(app, &a.dds);
+  return cli::RunProgram(app, argc, argv, [&] { return robot::RunRobot(a); });
 }

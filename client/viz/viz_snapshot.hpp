@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "gazecast/predict/predictor.hpp"
-#include "gazecast/trial.hpp"
+#include "gazecast/core/forecast.hpp"
+#include "gazecast/core/trial.hpp"
 
 namespace gazecast::viz {
 

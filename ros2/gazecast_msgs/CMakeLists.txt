@@ -11,6 +11,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/SceneObject.msg"
   "msg/HandPose.msg"
   "msg/DeviceStatus.msg"
+  "msg/RejectionCount.msg"
   "msg/Gaze.msg"
   "msg/Hands.msg"
   "msg/Objects.msg"

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gazecast/core/held_frames.hpp"
+
 namespace gazecast::server {
 namespace {
 
@@ -49,7 +51,8 @@ double DeviceSession::PalmSpeed(const Frame& previous, const Frame& current) con
   double speed = 0.0;
   for (Side side : {Side::kLeft, Side::kRight})
     if (previous.Tracked(side) && current.Tracked(side))
-      speed = std::max(speed, (PalmPosition(current.joints, side) - PalmPosition(previous.joints, side)).norm() / dt);
+      speed = std::max(
+          speed, (PalmPosition(current.joints, side) - PalmPosition(previous.joints, side)).norm() / dt);
   return speed;
 }
 
@@ -119,20 +122,8 @@ PredictorInput DeviceSession::BuildInput() const {
   PredictorInput input;
   input.frame_rate = config_.frame_rate;
   input.objects = objects_;
-  Pose held = Pose::Zero();
-  bool have[2] = {false, false};  // a tracked pose of that hand has been seen
   for (const Frame& source : window_) {
     Frame f = source;
-    for (Side side : {Side::kLeft, Side::kRight}) {
-      const int s = static_cast<int>(side);
-      auto segment = f.joints.segment<kHandDims>(s * kHandDims);
-      if (f.Tracked(side)) {
-        held.segment<kHandDims>(s * kHandDims) = segment;
-        have[s] = true;
-      } else if (have[s]) {
-        segment = held.segment<kHandDims>(s * kHandDims);
-      }
-    }
     // Gaze at the frame's time: interpolated between the samples around it, or the nearest within the gap.
     auto after = std::lower_bound(gaze_.begin(), gaze_.end(), f.t,
                                   [](const GazeSample& g, double t) { return g.t < t; });
@@ -153,14 +144,7 @@ PredictorInput DeviceSession::BuildInput() const {
     }
     input.frames.push_back(f);
   }
-  // Hands untracked since the window began take their first tracked pose.
-  for (Side side : {Side::kLeft, Side::kRight}) {
-    const int s = static_cast<int>(side);
-    auto first = std::find_if(window_.begin(), window_.end(), [side](const Frame& f) { return f.Tracked(side); });
-    if (first == window_.end()) continue;
-    for (long i = 0; i < first - window_.begin(); ++i)
-      input.frames[i].joints.segment<kHandDims>(s * kHandDims) = first->joints.segment<kHandDims>(s * kHandDims);
-  }
+  HoldLastTracked(&input.frames);
   return input;
 }
 

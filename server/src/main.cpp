@@ -1,44 +1,45 @@
+// gazecast-server: subscribes rt/gazecast/{gaze,hands,objects}, publishes rt/gazecast/{forecast,status}.
 #include <cstdio>
-#include <exception>
 
-#include "gazecast/cli_args.hpp"
+#include "gazecast/cli/program.hpp"
+#include "gazecast/cli/stop_signals.hpp"
 #include "gazecast/predict/predictor_factory.hpp"
-#include "gazecast/stop_signals.hpp"
 #include "prediction_server.hpp"
 
-namespace {
-
-constexpr const char* kUsage =
-    "usage: gazecast-server [--config FILE] [--qos FILE] [--domain N] [--model "
-    "default|constant-velocity|FILE]\n"
-    "Subscribes rt/gazecast/{gaze,hands,objects}, publishes rt/gazecast/{forecast,status}.\n"
-    "  --config FILE  server settings (JSON, docs/service.md); default: built-in defaults\n"
-    "  --qos FILE     Fast DDS XML profiles; default: $FASTRTPS_DEFAULT_PROFILES_FILE, else "
-    "config/gazecast_qos.xml\n"
-    "  --domain N     DDS domain id (overrides the config)\n"
-    "  --model M      predictor (overrides the config); default: the shipped model ($GAZECAST_MODEL "
-    "overrides)\n"
-    "Stops cleanly on SIGINT or SIGTERM and prints its counters.\n";
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  return gazecast::RunProgram("gazecast-server", [&] {
-    const gazecast::Args args(argc, argv, {"config", "qos", "domain", "model"}, {"help"});
-    if (args.Has("help")) {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-    gazecast::server::ServerConfig config;
-    if (args.Has("config")) config = gazecast::server::LoadServerConfig(args.Require("config"));
-    config.domain_id = static_cast<int>(args.GetInt("domain", config.domain_id));
-    config.model = args.Get("model", config.model);
+  namespace cli = gazecast::cli;
+  namespace server = gazecast::server;
+  std::string config_file, qos_file, model;
+  int domain = 0;
+  CLI::App app{
+      "The prediction server: subscribes rt/gazecast/{gaze,hands,objects}, publishes "
+      "rt/gazecast/{forecast,status}. Stops cleanly on SIGINT or SIGTERM and prints its counters.",
+      "gazecast-server"};
+  app.add_option("--config", config_file,
+                 "server settings (JSON, docs/service.md); default: built-in defaults")
+      ->check(CLI::ExistingFile);
+  auto* qos = app.add_option("--qos", qos_file,
+                             "Fast DDS XML profiles; default: the config's qos_file, else "
+                             "$FASTRTPS_DEFAULT_PROFILES_FILE, else the installed gazecast_qos.xml")
+                  ->check(CLI::ExistingFile);
+  auto* domain_option =
+      app.add_option("--domain", domain, "DDS domain id (overrides the config)")->check(CLI::Range(0, 232));
+  auto* model_option =
+      app.add_option("--model", model,
+                     "predictor (overrides the config): default (the shipped model, $GAZECAST_MODEL "
+                     "overrides), constant-velocity or a model file");
+  return cli::RunProgram(app, argc, argv, [&] {
+    server::ServerConfig config;
+    if (!config_file.empty()) config = server::LoadServerConfig(config_file);
+    if (domain_option->count()) config.domain_id = domain;
+    if (model_option->count()) config.model = model;
+    if (qos->count()) config.qos_file = qos_file;
     gazecast::dds::DdsOptions dds;
     dds.domain_id = config.domain_id;
-    dds.qos_file = args.Get("qos", config.qos_file);
+    dds.qos_file = config.qos_file;
 
-    const auto& stop = gazecast::StopRequested();
-    gazecast::server::PredictionServer server(config, gazecast::MakePredictor(config.model), dds);
+    const auto& stop = cli::StopRequested();
+    server::PredictionServer server(config, gazecast::MakePredictor(config.model), dds);
     std::fprintf(stderr, "gazecast-server: '%s' on domain %d, model %s\n", config.server_id.c_str(),
                  config.domain_id, config.model.c_str());
     server.Run(stop);

@@ -67,25 +67,32 @@ void PredictionServer::Run(const std::atomic<bool>& stop) {
 }
 
 void PredictionServer::Process(const Arrival& a) {
-  if (auto* hands = std::get_if<gazecast_msgs::msg::Hands>(&a.sample)) ProcessHands(*hands, a.received_at);
-  else if (auto* gaze = std::get_if<gazecast_msgs::msg::Gaze>(&a.sample)) ProcessGaze(*gaze);
-  else ProcessObjects(std::get<gazecast_msgs::msg::Objects>(a.sample));
+  if (auto* hands = std::get_if<gazecast_msgs::msg::Hands>(&a.sample))
+    ProcessHands(*hands, a.received_at);
+  else if (auto* gaze = std::get_if<gazecast_msgs::msg::Gaze>(&a.sample))
+    ProcessGaze(*gaze);
+  else
+    ProcessObjects(std::get<gazecast_msgs::msg::Objects>(a.sample));
 }
 
-void PredictionServer::Reject(const std::string& device, const char* topic_name, const std::string& reason) {
+void PredictionServer::Reject(const std::string& device, const char* topic_name, const Rejection& why) {
   {
     std::lock_guard<std::mutex> lock(totals_mutex_);
     ++totals_.rejected;
+    ++totals_.rejections[static_cast<int>(why.reason)];
   }
-  log_.Report(std::string(topic_name) + "/" + device + "/" + reason.substr(0, reason.find_first_of("[0123456789'")),
-              "rejected " + std::string(topic_name) + " sample from '" + device + "': " + reason);
+  log_.Report(std::string(topic_name) + "/" + Name(why.reason), "rejected " + std::string(topic_name) +
+                                                                    " sample from '" + device + "' (" +
+                                                                    Name(why.reason) + "): " + why.detail);
 }
 
 DeviceSession* PredictionServer::SessionFor(const std::string& device, const char* topic_name) {
   auto it = sessions_.find(device);
   if (it != sessions_.end()) return it->second.get();
   if (static_cast<int>(sessions_.size()) >= config_.max_devices) {
-    Reject(device, topic_name, "too many devices (max_devices " + std::to_string(config_.max_devices) + ")");
+    Reject(device, topic_name,
+           {Reason::kTooManyDevices,
+            "too many devices (max_devices " + std::to_string(config_.max_devices) + ")"});
     return nullptr;
   }
   auto& slot = sessions_[device];
@@ -104,7 +111,8 @@ void PredictionServer::ProcessHands(const gazecast_msgs::msg::Hands& m, double r
   const StampCheck stamp = session->CheckHandsStamp(frame.t);
   if (stamp == StampCheck::kBackwards) {
     ++session->hands.rejected;
-    return Reject(m.device_id(), "hands", "time went backwards (stamp " + std::to_string(frame.t) + ")");
+    return Reject(m.device_id(), "hands",
+                  {Reason::kTimeBackwards, "time went backwards (stamp " + std::to_string(frame.t) + ")"});
   }
   if (stamp == StampCheck::kJumpRestart) {
     std::lock_guard<std::mutex> lock(totals_mutex_);
@@ -129,7 +137,8 @@ void PredictionServer::ProcessGaze(const gazecast_msgs::msg::Gaze& m) {
   const double t = dds::FromStamp(m.header().stamp());
   if (session->CheckGazeStamp(t) == StampCheck::kBackwards) {
     ++session->gaze.rejected;
-    return Reject(m.device_id(), "gaze", "time went backwards (stamp " + std::to_string(t) + ")");
+    return Reject(m.device_id(), "gaze",
+                  {Reason::kTimeBackwards, "time went backwards (stamp " + std::to_string(t) + ")"});
   }
   session->AddGaze({t, Eigen::Vector3d(m.fixation()[0], m.fixation()[1], m.fixation()[2]), m.valid()});
   ++session->gaze.accepted;
@@ -203,6 +212,13 @@ void PredictionServer::PublishStatus(double now) {
   const ServerTotals totals = Totals();
   m.forecasts_published(totals.forecasts);
   m.samples_rejected(totals.rejected);
+  for (int r = 0; r < kReasonCount; ++r) {
+    if (totals.rejections[r] == 0) continue;
+    gazecast_msgs::msg::RejectionCount count;
+    count.reason(Name(static_cast<Reason>(r)));
+    count.count(totals.rejections[r]);
+    m.rejections().push_back(count);
+  }
   m.latency_p50(latency_.Percentile(0.50));
   m.latency_p90(latency_.Percentile(0.90));
   m.latency_p99(latency_.Percentile(0.99));

@@ -21,17 +21,20 @@
 #include "gazecast_msgs/msg/StatusPubSubTypes.h"
 #include "latency_window.hpp"
 #include "rate_limited_log.hpp"
+#include "rejection.hpp"
 #include "server_config.hpp"
 
 namespace gazecast::server {
 
 struct ServerTotals {
   uint64_t accepted = 0, rejected = 0, forecasts = 0, clock_jumps = 0;
+  ReasonCounts rejections{};  // rejected, by reason
 };
 
 class PredictionServer {
  public:
-  PredictionServer(const ServerConfig& config, std::unique_ptr<Predictor> predictor, const dds::DdsOptions& dds);
+  PredictionServer(const ServerConfig& config, std::unique_ptr<Predictor> predictor,
+                   const dds::DdsOptions& dds);
   ~PredictionServer();
 
   // Processes samples and publishes until `stop` becomes true; then publishes a last status.
@@ -39,7 +42,8 @@ class PredictionServer {
   ServerTotals Totals() const;
 
  private:
-  using Sample = std::variant<gazecast_msgs::msg::Hands, gazecast_msgs::msg::Gaze, gazecast_msgs::msg::Objects>;
+  using Sample =
+      std::variant<gazecast_msgs::msg::Hands, gazecast_msgs::msg::Gaze, gazecast_msgs::msg::Objects>;
   struct Arrival {
     Sample sample;
     double received_at;
@@ -53,7 +57,7 @@ class PredictionServer {
   void PublishForecast(DeviceSession& session);
   void PublishStatus(double now);
   DeviceSession* SessionFor(const std::string& device, const char* topic_name);
-  void Reject(const std::string& device, const char* topic_name, const std::string& reason);
+  void Reject(const std::string& device, const char* topic_name, const Rejection& why);
 
   ServerConfig config_;
   std::unique_ptr<Predictor> predictor_;

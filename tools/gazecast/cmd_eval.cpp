@@ -6,47 +6,35 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <memory>
 #include <thread>
 
 #include "commands.hpp"
 #include "eval_plot.hpp"
-#include "gazecast/cli_args.hpp"
+#include "gazecast/core/progress.hpp"
 #include "gazecast/eval/claims.hpp"
 #include "gazecast/eval/protocol.hpp"
 #include "gazecast/eval/runner.hpp"
 #include "gazecast/eval/tables.hpp"
 #include "model_data.hpp"
+#include "training_options.hpp"
 
-namespace gazecast::cli {
+namespace gazecast::tool {
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: gazecast eval --out DIR [--data DIR | --subjects N --synth-seed N] [--folds N] [--run-folds N]\n"
-    "                     [--settings CS,CM,CSM] [--variants linear,conv,sum,none] [--frames 8,12,...,44]\n"
-    "                     [--lead N] [--seed N] [--quick] [--vq-steps N] [--generator-steps N] [--batch N]\n"
-    "                     [--width N] [--code-dim N] [--codes N] [--dim N] [--layers N] [--heads N]\n"
-    "                     [--reach-speed M_PER_S] [--jobs N]\n"
-    "The paper's evaluation (docs/evaluation.md): per setting and fold, trains a VQ-VAE and one generator "
-    "per\n"
-    "fusion variant on the fold's training trials only, and measures them, constant velocity, a "
-    "minimum-jerk\n"
-    "reach to the object nearest the gaze and the VQ-VAE reconstruction floor on the fold's test trials.\n"
-    "Writes DIR/results.json, DIR/tables.md and DIR/figure4.png; progress (fold, variant, ETA) on stderr.\n"
-    "Defaults: 15 synthetic subjects of seed 1, 5 folds, the model's default sizes and `gazecast train`'s\n"
-    "steps (3000 VQ-VAE, 3000 generator). --run-folds N trains only the first N folds of CS and CSM (CM,\n"
-    "one training set, is always tested on every group). --jobs N trains N training sets at once (one "
-    "thread\n"
-    "each; the results do not depend on N). --quick: 4 subjects, 2 folds, tiny models, a few "
-    "steps (for tests).\n";
+struct EvalArgs {
+  std::string out, data;
+  int subjects = 15, folds = 5, run_folds = 0, jobs = 1, batch = 16;
+  long synth_seed = 1;
+  bool quick = false;
+  std::string command;
+  std::vector<std::string> settings = {"CS", "CM", "CSM"};
+  eval::RunConfig run;
+};
 
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
+TrainingSetup Setup(EvalArgs* a) {
+  return {&a->run.vq, &a->run.generator, &a->run.train, &a->batch};
 }
 
 bool AllFinite(const nlohmann::json& j) {
@@ -63,71 +51,29 @@ void Write(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-}  // namespace
-
-int RunEval(int argc, char** argv) {
-  const Args args(
-      argc, argv,
-      {"out",    "data", "subjects", "synth-seed", "folds",           "run-folds", "settings", "variants",
-       "frames", "lead", "seed",     "vq-steps",   "generator-steps", "batch",     "width",    "code-dim",
-       "codes",  "dim",  "layers",   "heads",      "reach-speed",     "jobs"},
-      {"help", "quick"});
-  if (args.Has("help")) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
-  const bool quick = args.Has("quick");
-  const std::filesystem::path out = args.Require("out");
-
-  eval::RunConfig c;
-  c.train.seed = static_cast<uint64_t>(args.GetInt("seed", 1));
-  c.train.log_every = 1000;
-  if (quick) {  // seconds in Release: tiny networks, a handful of steps
-    c.vq.width = 16, c.vq.code_dim = 8, c.vq.codes = 16, c.vq.res_depth = 1;
-    c.generator.dim = 16, c.generator.heads = 2, c.generator.layers = 1;
-    c.train.vq_steps = c.train.generator_steps = 6;
-    c.train.vq_batch = c.train.generator_batch = 2;
-    c.train.vq_window = 16;
-    c.train.warmup_steps = 2;
-    c.train.start_offset_step = 12;
-    c.train.progress = nullptr;
-    c.input_frames = {8, 24, 44};
-  }
-  c.vq.width = static_cast<int>(args.GetInt("width", c.vq.width));
-  c.vq.code_dim = static_cast<int>(args.GetInt("code-dim", c.vq.code_dim));
-  c.vq.codes = static_cast<int>(args.GetInt("codes", c.vq.codes));
-  c.generator.dim = static_cast<int>(args.GetInt("dim", c.generator.dim));
-  c.generator.layers = static_cast<int>(args.GetInt("layers", c.generator.layers));
-  c.generator.heads = static_cast<int>(args.GetInt("heads", c.generator.heads));
-  c.train.vq_steps = static_cast<int>(args.GetInt("vq-steps", c.train.vq_steps));
-  c.train.generator_steps = static_cast<int>(args.GetInt("generator-steps", c.train.generator_steps));
-  c.train.vq_batch = c.train.generator_batch = static_cast<int>(args.GetInt("batch", c.train.vq_batch));
-  c.lead_frames = static_cast<int>(args.GetInt("lead", c.lead_frames));
-  c.reach_peak_speed = args.GetDouble("reach-speed", c.reach_peak_speed);
-  if (args.Has("variants")) c.variants = SplitList(args.Get("variants", ""));
+int Eval(EvalArgs a) {
+  const std::filesystem::path out = a.out;
+  eval::RunConfig& c = a.run;
   for (const auto& v : c.variants) model::ParseFusion(v);  // throws on an unknown name
-  if (args.Has("frames")) {
-    c.input_frames.clear();
-    for (const auto& s : SplitList(args.Get("frames", ""))) c.input_frames.push_back(std::stoi(s));
-  }
-  const std::vector<std::string> settings = SplitList(args.Get("settings", "CS,CM,CSM"));
-  const int folds = static_cast<int>(args.GetInt("folds", quick ? 2 : 5));
-  const int run_folds = static_cast<int>(args.GetInt("run-folds", 0));
+  c.train.vq_batch = c.train.generator_batch = a.batch;
+  const std::vector<std::string>& settings = a.settings;
+  const int folds = a.folds, run_folds = a.run_folds;
 
   const auto start = std::chrono::steady_clock::now();
-  const SubjectSplit data =
-      LoadSplit(args.Get("data", ""), static_cast<int>(args.GetInt("subjects", quick ? 4 : 15)),
-                args.GetInt("synth-seed", 1), 0);
+  const SubjectSplit data = LoadSplit(a.data, a.subjects, a.synth_seed, 0);
   const auto groups = eval::SubjectFolds(data.train, folds);
   std::vector<eval::EvalSplit> splits;
   for (const auto& s : settings)
     for (auto& split : eval::MakeSplits(s, data.train, groups, eval::kHeldOutMotions, run_folds))
       splits.push_back(std::move(split));
 
-  const int jobs = std::clamp(static_cast<int>(args.GetInt("jobs", 1)), 1, static_cast<int>(splits.size()));
+  const int jobs = std::clamp(a.jobs, 1, static_cast<int>(splits.size()));
   const double variants = static_cast<double>(c.variants.size());
-  eval::Progress progress(stderr, static_cast<double>(splits.size()) * c.train.vq_steps,
-                          static_cast<double>(splits.size()) * variants * c.train.generator_steps, jobs);
+  Progress progress(stderr, "eval",
+                    {{"vqvae", static_cast<double>(splits.size()) * c.train.vq_steps},
+                     {"generator", static_cast<double>(splits.size()) * variants * c.train.generator_steps}},
+                    jobs);
+  c.train.progress = &progress;
   progress.Line(std::to_string(data.train.size()) + " trials, " + std::to_string(groups.size()) + " folds, " +
                 std::to_string(splits.size()) + " training sets × (1 VQ-VAE + " +
                 std::to_string(c.variants.size()) + " generators)");
@@ -144,7 +90,7 @@ int RunEval(int argc, char** argv) {
     for (size_t i = next++; i < splits.size(); i = next++) {
       progress.Line("training set " + std::to_string(i + 1) + "/" + std::to_string(splits.size()));
       try {
-        split_results[i] = eval::RunSplit(splits[i], c, &progress);
+        split_results[i] = eval::RunSplit(splits[i], c);
       } catch (...) {
         failures[i] = std::current_exception();
       }
@@ -162,9 +108,7 @@ int RunEval(int argc, char** argv) {
         for (auto& f : split_results[i]) r.folds.push_back(std::move(f));
   for (auto& r : results) eval::Summarise(&r);
 
-  std::string command = "gazecast";
-  for (int i = 0; i < argc; ++i) command += std::string(" ") + argv[i];
-  nlohmann::json run = {{"command", command},
+  nlohmann::json run = {{"command", a.command},
                         {"data", data.description},
                         {"folds", folds},
                         {"run_folds", run_folds},
@@ -183,7 +127,7 @@ int RunEval(int argc, char** argv) {
                           {"vq_window", c.train.vq_window}}},
                         {"reach_peak_speed_m_per_s", c.reach_peak_speed},
                         {"jobs", jobs},
-                        {"quick", quick},
+                        {"quick", a.quick},
                         {"seconds", progress.Elapsed()}};
   run["data"]["trials"] = data.train.size();
   run["data"].erase("train_trials");
@@ -205,4 +149,70 @@ int RunEval(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace gazecast::cli
+}  // namespace
+
+Command AddEval(CLI::App& tool) {
+  auto a = std::make_shared<EvalArgs>();
+  eval::RunConfig& c = a->run;
+  c.train.log_every = 1000;
+  CLI::App* app = tool.add_subcommand(
+      "eval",
+      "The paper's evaluation (docs/evaluation.md): per setting and fold, trains a VQ-VAE and one generator "
+      "per fusion variant on the fold's training trials only, and measures them, constant velocity, a "
+      "minimum-jerk reach to the object nearest the gaze and the VQ-VAE reconstruction floor on the fold's "
+      "test trials. Writes DIR/results.json, DIR/tables.md and DIR/figure4.png; progress (fold, variant, "
+      "ETA) "
+      "on stderr.");
+  app->add_option("--out", a->out, "output folder")->required();
+  app->add_option("--data", a->data, "a data set folder (default: synthetic subjects)")
+      ->check(CLI::ExistingDirectory);
+  app->add_option("--subjects", a->subjects, "synthetic subjects")
+      ->check(CLI::Range(2, 99))
+      ->capture_default_str();
+  app->add_option("--synth-seed", a->synth_seed, "seed of the synthetic subjects")->capture_default_str();
+  app->add_option("--folds", a->folds, "cross-subject folds")
+      ->check(CLI::Range(2, 99))
+      ->capture_default_str();
+  app->add_option(
+         "--run-folds", a->run_folds,
+         "train only the first N folds of CS and CSM (CM, one training set, is always tested on every "
+         "group); 0: all")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app->add_option("--settings", a->settings, "validation settings")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"CS", "CM", "CSM"}))
+      ->capture_default_str();
+  app->add_option("--variants", c.variants, "fusion variants")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"linear", "conv", "sum", "none"}))
+      ->capture_default_str();
+  app->add_option("--frames", c.input_frames, "input lengths")
+      ->delimiter(',')
+      ->check(CLI::Range(4, 400))
+      ->capture_default_str();
+  app->add_option("--lead", c.lead_frames, "input windows start this many frames before the detected onset")
+      ->check(CLI::Range(0, 200))
+      ->capture_default_str();
+  AddTrainingOptions(app, Setup(a.get()));
+  app->add_flag("--quick", a->quick, "4 subjects, 2 folds, tiny models, a few steps (for tests)");
+  app->add_option("--reach-speed", c.reach_peak_speed, "the minimum-jerk baseline's peak speed (m/s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app->add_option("--jobs", a->jobs,
+                  "training sets trained at once, one thread each (results do not depend on it)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  return {app, [a, app](const std::string& command_line) {
+            if (a->quick) {  // seconds in Release
+              ApplyQuick(*app, {16, 8, 16, 16, 2, 1, 6, 2, 16, 2, 12}, Setup(a.get()));
+              if (app->count("--frames") == 0) a->run.input_frames = {8, 24, 44};
+              if (app->count("--subjects") == 0) a->subjects = 4;
+              if (app->count("--folds") == 0) a->folds = 2;
+            }
+            a->command = command_line;
+            return Eval(*a);
+          }};
+}
+
+}  // namespace gazecast::tool

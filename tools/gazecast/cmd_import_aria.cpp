@@ -1,71 +1,40 @@
 // gazecast import-aria: Project Aria MPS outputs + an annotation -> one trial file.
 #include <cstdio>
+#include <memory>
 #include <string>
 
-#include "gazecast/cli_args.hpp"
 #include "commands.hpp"
-#include "gazecast/aria/importer.hpp"
-#include "gazecast/trial_io.hpp"
+#include "gazecast/core/trial_io.hpp"
+#include "gazecast/data/aria/importer.hpp"
 
-namespace gazecast::cli {
+namespace gazecast::tool {
 namespace {
 
-constexpr const char* kUsage = R"(usage: gazecast import-aria --annotation FILE --out FILE
-           [--mps DIR] [--gaze FILE] [--hands FILE] [--wrist-palm FILE] [--trajectory FILE]
-           [--strict] [--device-is-world] [--max-gaze-gap S] [--max-hand-gap S] [--gaze-depth M]
-
-Converts Project Aria MPS outputs into a gazecast trial (docs/aria-import.md).
-  --mps DIR           MPS output folder: eye_gaze/, hand_tracking/, slam/ (or trajectory/) are searched;
-                      --gaze/--hands/--wrist-palm/--trajectory override what is found there
-  --gaze FILE         eye gaze CSV (any of the three MPS layouts)
-  --hands FILE        hand_tracking_results.csv (v1 or v2), required
-  --wrist-palm FILE   wrist_and_palm_poses.csv (v1 or v2), read and checked
-  --trajectory FILE   closed_loop_trajectory.csv, required unless --device-is-world
-  --annotation FILE   the trial annotation JSON (subject, motion, objects, targets, contact)
-  --out FILE          the trial file to write (*.trial.json)
-  --strict            stop at the first malformed row instead of skipping it
-  --device-is-world   no trajectory: keep everything in the device frame
-  --max-gaze-gap S    largest gaze sample gap bridged by interpolation (default 0.2 s)
-  --max-hand-gap S    the same for hand samples when resampling (default 0.2 s)
-  --gaze-depth M      depth for gaze samples without one (default 1.0 m)
-)";
+struct ImportArgs {
+  std::string mps, out;
+  aria::AriaInputPaths paths;
+  aria::ImportOptions options;
+  bool strict = false;
+};
 
 double Percent(size_t part, size_t whole) {
   return whole ? 100.0 * part / whole : 0.0;
 }
 
-}  // namespace
-
-int RunImportAria(int argc, char** argv) {
-  const Args args(argc, argv,
-                  {"mps", "gaze", "hands", "wrist-palm", "trajectory", "annotation", "out", "max-gaze-gap",
-                   "max-hand-gap", "gaze-depth"},
-                  {"help", "strict", "device-is-world"});
-  if (args.Has("help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
+int ImportAria(const ImportArgs& a) {
+  aria::AriaInputPaths paths = a.paths;
+  if (!a.mps.empty()) {  // the files found there, unless named one by one
+    const aria::AriaInputPaths found = aria::FindMpsFiles(a.mps);
+    for (auto [given, in_mps] : {std::pair{&paths.eye_gaze, &found.eye_gaze},
+                                 {&paths.hand_tracking, &found.hand_tracking},
+                                 {&paths.wrist_and_palm, &found.wrist_and_palm},
+                                 {&paths.trajectory, &found.trajectory}})
+      if (given->empty()) *given = *in_mps;
   }
-  if (!args.Positional().empty())
-    throw std::invalid_argument("unexpected argument '" + args.Positional()[0] + "'");
-
-  aria::AriaInputPaths paths;
-  if (args.Has("mps")) paths = aria::FindMpsFiles(args.Require("mps"));
-  paths.eye_gaze = args.Get("gaze", paths.eye_gaze);
-  paths.hand_tracking = args.Get("hands", paths.hand_tracking);
-  paths.wrist_and_palm = args.Get("wrist-palm", paths.wrist_and_palm);
-  paths.trajectory = args.Get("trajectory", paths.trajectory);
-  paths.annotation = args.Require("annotation");
-  const std::string out = args.Require("out");
-
-  aria::ImportOptions options;
-  options.bad_rows = args.Has("strict") ? aria::BadRowPolicy::kFail : aria::BadRowPolicy::kSkip;
-  options.device_is_world = args.Has("device-is-world");
-  if (options.device_is_world && !args.Has("trajectory")) paths.trajectory.clear();
-  options.max_gaze_gap_s = args.GetDouble("max-gaze-gap", options.max_gaze_gap_s);
-  options.max_hand_gap_s = args.GetDouble("max-hand-gap", options.max_hand_gap_s);
-  options.default_gaze_depth_m = args.GetDouble("gaze-depth", options.default_gaze_depth_m);
-  if (!(options.max_gaze_gap_s > 0 && options.max_hand_gap_s > 0 && options.default_gaze_depth_m > 0))
-    throw std::invalid_argument("--max-gaze-gap, --max-hand-gap and --gaze-depth must be positive");
+  aria::ImportOptions options = a.options;
+  options.bad_rows = a.strict ? aria::BadRowPolicy::kFail : aria::BadRowPolicy::kSkip;
+  if (options.device_is_world && a.paths.trajectory.empty()) paths.trajectory.clear();
+  const std::string& out = a.out;
 
   const aria::ImportResult result = aria::ImportAria(paths, options);
   WriteTrial(result.trial, out);
@@ -96,4 +65,44 @@ int RunImportAria(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace gazecast::cli
+}  // namespace
+
+Command AddImportAria(CLI::App& tool) {
+  auto a = std::make_shared<ImportArgs>();
+  CLI::App* app = tool.add_subcommand("import-aria",
+                                      "Converts Project Aria MPS outputs into a gazecast trial "
+                                      "(docs/aria-import.md).");
+  auto file = [&](const char* name, std::string* path, const char* help) {
+    return app->add_option(name, *path, help)->check(CLI::ExistingFile);
+  };
+  app->add_option("--mps", a->mps,
+                  "MPS output folder: eye_gaze/, hand_tracking/, slam/ (or trajectory/) are searched; "
+                  "--gaze/--hands/--wrist-palm/--trajectory override what is found there")
+      ->check(CLI::ExistingDirectory);
+  file("--gaze", &a->paths.eye_gaze, "eye gaze CSV (any of the three MPS layouts)");
+  file("--hands", &a->paths.hand_tracking, "hand_tracking_results.csv (v1 or v2), required");
+  file("--wrist-palm", &a->paths.wrist_and_palm, "wrist_and_palm_poses.csv (v1 or v2), read and checked");
+  file("--trajectory", &a->paths.trajectory, "closed_loop_trajectory.csv, required unless --device-is-world");
+  file("--annotation", &a->paths.annotation,
+       "the trial annotation JSON (subject, motion, objects, targets, "
+       "contact)")
+      ->required();
+  app->add_option("--out", a->out, "the trial file to write (*.trial.json)")->required();
+  app->add_flag("--strict", a->strict, "stop at the first malformed row instead of skipping it");
+  app->add_flag("--device-is-world", a->options.device_is_world,
+                "no trajectory: keep everything in the device frame");
+  app->add_option("--max-gaze-gap", a->options.max_gaze_gap_s,
+                  "largest gaze sample gap bridged by interpolation (s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app->add_option("--max-hand-gap", a->options.max_hand_gap_s,
+                  "the same for hand samples when resampling (s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app->add_option("--gaze-depth", a->options.default_gaze_depth_m, "depth for gaze samples without one (m)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  return {app, [a](const std::string&) { return ImportAria(*a); }};
+}
+
+}  // namespace gazecast::tool

@@ -1,25 +1,23 @@
 #include <cstdio>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "gazecast/cli_args.hpp"
-#include "gazecast/model/evaluate.hpp"
+#include "gazecast/eval/held_out.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "model_data.hpp"
 
-namespace gazecast::cli {
+namespace gazecast::tool {
+namespace {
 
-int RunInfo(int argc, char** argv) {
-  const Args args(argc, argv, {"data", "frames"}, {"help", "eval"});
-  if (args.Has("help") || args.Positional().size() != 1) {
-    std::printf(
-        "usage: gazecast info MODEL [--eval [--data DIR] [--frames 8,44]]\n"
-        "Prints a model file's metadata (architecture, normalisation, variant, data, metrics). --eval\n"
-        "measures it again on the held-out subjects its data description names.\n");
-    return args.Has("help") ? 0 : 2;
-  }
-  const std::string path = args.Positional()[0];
-  for (const auto& [key, value] : model::ReadModelMetadata(path)) {
+struct InfoArgs {
+  std::string model, data;
+  bool eval = false;
+  std::vector<int> frames = {8, 44};
+};
+
+int Info(const InfoArgs& a) {
+  for (const auto& [key, value] : model::ReadModelMetadata(a.model)) {
     const auto parsed = nlohmann::json::parse(value, nullptr, false);
     if (key == "normalisation") {
       std::printf("%s: (per-dimension mean and std of %zu pose dimensions and the world points)\n",
@@ -30,19 +28,29 @@ int RunInfo(int argc, char** argv) {
       std::printf("%s: %s\n", key.c_str(), value.c_str());
     }
   }
-  if (!args.Has("eval")) return 0;
-  const auto m = model::LoadModel(path);
-  std::vector<int> frames;
-  const std::string list = args.Get("frames", "8,44");
-  for (size_t p = 0; p < list.size();) {
-    const size_t comma = std::min(list.find(',', p), list.size());
-    frames.push_back(std::stoi(list.substr(p, comma - p)));
-    p = comma + 1;
-  }
-  const auto trials = HeldOutTrials(m->data, args.Get("data", ""));
-  const auto eval = model::EvaluateHeldOut(*m, trials, frames);
-  std::printf("held-out evaluation (%d trials):\n%s\n", eval.trials, model::ToJson(eval).dump(2).c_str());
+  if (!a.eval) return 0;
+  const auto m = model::LoadModel(a.model);
+  const auto trials = HeldOutTrials(m->data, a.data);
+  const auto eval = eval::EvaluateHeldOut(*m, trials, a.frames);
+  std::printf("held-out evaluation (%d trials):\n%s\n", eval.trials, eval::ToJson(eval).dump(2).c_str());
   return 0;
 }
 
-}  // namespace gazecast::cli
+}  // namespace
+
+Command AddInfo(CLI::App& tool) {
+  auto a = std::make_shared<InfoArgs>();
+  CLI::App* app = tool.add_subcommand(
+      "info", "Prints a model file's metadata (architecture, normalisation, variant, data, metrics).");
+  app->add_option("MODEL", a->model, "model file")->required()->check(CLI::ExistingFile);
+  app->add_flag("--eval", a->eval, "measure it again on the held-out subjects its data description names");
+  app->add_option("--data", a->data, "with --eval: the data set folder to take those subjects from")
+      ->check(CLI::ExistingDirectory);
+  app->add_option("--frames", a->frames, "with --eval: input lengths")
+      ->delimiter(',')
+      ->check(CLI::Range(4, 400))
+      ->capture_default_str();
+  return {app, [a](const std::string&) { return Info(*a); }};
+}
+
+}  // namespace gazecast::tool

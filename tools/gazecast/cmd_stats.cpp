@@ -1,28 +1,26 @@
 #include <cstdio>
+#include <memory>
 
-#include "gazecast/cli_args.hpp"
 #include "commands.hpp"
-#include "gazecast/dataset_stats.hpp"
-#include "gazecast/trial_io.hpp"
+#include "gazecast/core/trial_io.hpp"
+#include "gazecast/data/dataset_stats.hpp"
 
-namespace gazecast::cli {
+namespace gazecast::tool {
 namespace {
+
+struct StatsArgs {
+  std::string dir;
+  bool json = false;
+};
 
 void PrintRange(const char* name, const Range& r, const char* unit) {
   std::printf("  %-24s median %7.3f  min %7.3f  max %7.3f %s (n=%zu)\n", name, r.median, r.min, r.max, unit,
               r.count);
 }
 
-}  // namespace
-
-int RunStats(int argc, char** argv) {
-  const Args args(argc, argv, {}, {"help", "json"});
-  if (args.Has("help") || args.Positional().size() != 1) {
-    std::printf("usage: gazecast stats DIR [--json]\nSummarises the trials of a data set folder.\n");
-    return args.Has("help") ? 0 : 2;
-  }
-  const DatasetSummary s = SummariseDataset(LoadDataset(args.Positional()[0]));
-  if (args.Has("json")) {
+int Stats(const StatsArgs& a) {
+  const DatasetSummary s = SummariseDataset(LoadDataset(a.dir));
+  if (a.json) {
     std::printf("%s\n", SummaryToJson(s).dump(2).c_str());
     return 0;
   }
@@ -40,4 +38,14 @@ int RunStats(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace gazecast::cli
+}  // namespace
+
+Command AddStats(CLI::App& tool) {
+  auto a = std::make_shared<StatsArgs>();
+  CLI::App* app = tool.add_subcommand("stats", "Summarises the trials of a data set folder.");
+  app->add_option("DIR", a->dir, "data set folder")->required()->check(CLI::ExistingDirectory);
+  app->add_flag("--json", a->json, "print the summary as JSON");
+  return {app, [a](const std::string&) { return Stats(*a); }};
+}
+
+}  // namespace gazecast::tool

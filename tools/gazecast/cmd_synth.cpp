@@ -3,52 +3,46 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
-#include "gazecast/cli_args.hpp"
 #include "commands.hpp"
-#include "gazecast/synth/generator.hpp"
-#include "gazecast/trial_io.hpp"
+#include "gazecast/core/trial_io.hpp"
+#include "gazecast/data/synth/generator.hpp"
 
-namespace gazecast::cli {
+namespace gazecast::tool {
+namespace {
 
-int RunSynth(int argc, char** argv) {
-  const Args args(argc, argv, {"out", "seed", "subjects"}, {"help", "quiet"});
-  if (args.Has("help")) {
-    std::printf(
-        "usage: gazecast synth --out DIR [--seed N] [--subjects N] [--quiet]\n"
-        "Writes the synthetic grasp data set (31 trials a subject, docs/synthetic-data.md) as\n"
-        "DIR/<subject>_<motion>_<k>.trial.json plus DIR/dataset.json. Same seed, same files.\n");
-    return 0;
-  }
-  synth::SynthOptions options;
-  const std::string out = args.Require("out");
-  options.seed = static_cast<uint64_t>(args.GetInt("seed", 1));
-  options.subjects = static_cast<int>(args.GetInt("subjects", 15));
-  if (options.subjects < 1 || options.subjects > 99)
-    throw std::invalid_argument("--subjects must be in 1..99");
+struct SynthArgs {
+  std::string out;
+  synth::SynthOptions synth;
+  bool quiet = false;
+};
+
+int Synth(const SynthArgs& a) {
+  const std::string& out = a.out;
   std::filesystem::create_directories(out);
   for (const auto& stale : ListTrialFiles(out)) std::filesystem::remove(stale);
 
   const auto start = std::chrono::steady_clock::now();
   size_t written = 0;
-  for (int s = 0; s < options.subjects; ++s) {
+  for (int s = 0; s < a.synth.subjects; ++s) {
     std::map<std::string, int> repetition;
-    for (const Trial& trial : synth::GenerateSubject(s, options)) {
+    for (const Trial& trial : synth::GenerateSubject(s, a.synth)) {
       WriteTrial(trial, out + "/" + TrialFileName(trial, repetition[trial.motion]++));
       ++written;
     }
-    if (!args.Has("quiet")) {
+    if (!a.quiet) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::fprintf(stderr, "synth: subject %d/%d, %zu trials, %.1f s\n", s + 1, options.subjects, written,
+      std::fprintf(stderr, "synth: subject %d/%d, %zu trials, %.1f s\n", s + 1, a.synth.subjects, written,
                    elapsed);
     }
   }
   const nlohmann::json manifest = {{"generator", "gazecast synth"},
-                                   {"seed", options.seed},
-                                   {"subjects", options.subjects},
-                                   {"grasps_per_object", options.grasps_per_object},
-                                   {"frame_rate", options.frame_rate},
+                                   {"seed", a.synth.seed},
+                                   {"subjects", a.synth.subjects},
+                                   {"grasps_per_object", a.synth.grasps_per_object},
+                                   {"frame_rate", a.synth.frame_rate},
                                    {"trials", written},
                                    {"trial_format_version", kTrialFormatVersion}};
   std::ofstream(out + "/dataset.json") << manifest.dump(2) << '\n';
@@ -56,4 +50,21 @@ int RunSynth(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace gazecast::cli
+}  // namespace
+
+Command AddSynth(CLI::App& tool) {
+  auto a = std::make_shared<SynthArgs>();
+  CLI::App* app = tool.add_subcommand(
+      "synth",
+      "Writes the synthetic grasp data set (31 trials a subject, docs/synthetic-data.md) as "
+      "DIR/<subject>_<motion>_<k>.trial.json plus DIR/dataset.json. Same seed, same files.");
+  app->add_option("--out", a->out, "output folder")->required();
+  app->add_option("--seed", a->synth.seed, "random seed")->capture_default_str();
+  app->add_option("--subjects", a->synth.subjects, "number of subjects")
+      ->check(CLI::Range(1, 99))
+      ->capture_default_str();
+  app->add_flag("--quiet", a->quiet, "no progress lines");
+  return {app, [a](const std::string&) { return Synth(*a); }};
+}
+
+}  // namespace gazecast::tool

@@ -1,13 +1,22 @@
-// The subcommands of the `gazecast` tool, one file each; argv[0] is the subcommand's name.
+// The subcommands of the `gazecast` tool, one file each. Each declares its options on a CLI11 subcommand
+// of the tool and returns what to run once the command line has been parsed.
 #pragma once
 
-namespace gazecast::cli {
+#include <CLI/CLI.hpp>
+#include <functional>
 
-int RunSynth(int argc, char** argv);
-int RunStats(int argc, char** argv);
-int RunImportAria(int argc, char** argv);
-int RunTrain(int argc, char** argv);
-int RunInfo(int argc, char** argv);
-int RunEval(int argc, char** argv);
+namespace gazecast::tool {
 
-}  // namespace gazecast::cli
+struct Command {
+  CLI::App* app;
+  std::function<int(const std::string& command_line)> run;  // the whole command line, for records
+};
+
+Command AddSynth(CLI::App& tool);
+Command AddStats(CLI::App& tool);
+Command AddImportAria(CLI::App& tool);
+Command AddTrain(CLI::App& tool);
+Command AddInfo(CLI::App& tool);
+Command AddEval(CLI::App& tool);
+
+}  // namespace gazecast::tool

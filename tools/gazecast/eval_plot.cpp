@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-namespace gazecast::cli {
+namespace gazecast::tool {
 
 namespace {
 
@@ -127,4 +127,4 @@ void WriteFigure4(const std::vector<eval::SettingResult>& settings, const std::s
   if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
 }
 
-}  // namespace gazecast::cli
+}  // namespace gazecast::tool

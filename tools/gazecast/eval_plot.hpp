@@ -9,9 +9,9 @@
 
 #include "gazecast/eval/results.hpp"
 
-namespace gazecast::cli {
+namespace gazecast::tool {
 
 // Writes a PNG; throws std::runtime_error if it cannot be written.
 void WriteFigure4(const std::vector<eval::SettingResult>& settings, const std::string& path);
 
-}  // namespace gazecast::cli
+}  // namespace gazecast::tool

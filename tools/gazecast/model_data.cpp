@@ -4,10 +4,10 @@
 #include <set>
 #include <stdexcept>
 
-#include "gazecast/synth/generator.hpp"
-#include "gazecast/trial_io.hpp"
+#include "gazecast/core/trial_io.hpp"
+#include "gazecast/data/synth/generator.hpp"
 
-namespace gazecast::cli {
+namespace gazecast::tool {
 
 namespace {
 
@@ -44,7 +44,8 @@ SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_see
     options.subjects = subjects + extra_train_subjects;
     for (int s = subjects; s < subjects + extra_train_subjects; ++s)
       for (auto& t : synth::GenerateSubject(s, options)) {
-        if (held.count(t.subject)) throw std::logic_error("extra training subject " + t.subject + " is held out");
+        if (held.count(t.subject))
+          throw std::logic_error("extra training subject " + t.subject + " is held out");
         split.train.push_back(std::move(t));
       }
   }
@@ -71,4 +72,4 @@ std::vector<Trial> HeldOutTrials(const nlohmann::json& d, const std::string& dat
   return out;
 }
 
-}  // namespace gazecast::cli
+}  // namespace gazecast::tool

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "gazecast/trial.hpp"
+#include "gazecast/core/trial.hpp"
 
-namespace gazecast::cli {
+namespace gazecast::tool {
 
 struct SubjectSplit {
   std::vector<Trial> train, held_out;
@@ -24,4 +24,4 @@ SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_see
 // The held-out trials a model's data description names.
 std::vector<Trial> HeldOutTrials(const nlohmann::json& description, const std::string& data_dir_override);
 
-}  // namespace gazecast::cli
+}  // namespace gazecast::tool

@@ -6,6 +6,7 @@ string variant
 DeviceStatus[] devices
 uint64 forecasts_published
 uint64 samples_rejected  # all devices, all topics, including unknown frame ids
+RejectionCount[] rejections  # samples_rejected by reason (non-zero ones)
 float64 latency_p50      # s, server latency over the recent forecasts
 float64 latency_p90
 float64 latency_p99

@@ -1,0 +1,25 @@
+// Measurements on a hand's trajectory within a trial: smoothed positions and speeds, motion onset.
+#pragma once
+
+#include <vector>
+
+#include "gazecast/core/trial.hpp"
+
+namespace gazecast {
+
+// A joint's (or the palm's) position per frame, with untracked frames filled by linear interpolation
+// between the nearest tracked ones, then smoothed by a centred moving average of `window` frames.
+std::vector<Eigen::Vector3d> SmoothedTrack(const Trial& trial, Side side, int joint_index, int window = 5);
+std::vector<Eigen::Vector3d> SmoothedPalmTrack(const Trial& trial, Side side, int window = 5);
+
+// Speed per frame (m/s) by central differences.
+std::vector<double> Speeds(const std::vector<Eigen::Vector3d>& track, double frame_rate);
+
+// The frame at which the hand starts the movement whose speed peaks at `peak_frame`: walking back from the
+// peak, the first frame after the last one below `rest_speed`.
+int MotionOnsetFrame(const std::vector<double>& speeds, int peak_frame, double rest_speed = 0.08);
+
+// Index of the largest value in [begin, end).
+int ArgMax(const std::vector<double>& values, int begin, int end);
+
+}  // namespace gazecast

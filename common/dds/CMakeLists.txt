@@ -1,0 +1,5 @@
+# The DDS side: participants from the XML QoS profiles, typed endpoints, conversions to and from the wire types.
+gazecast_layer(dds
+  SOURCES src/participant.cpp src/convert.cpp src/message_json.cpp
+  DEPENDS gazecast_core gazecast_msgs)
+target_compile_definitions(gazecast_dds PRIVATE GAZECAST_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

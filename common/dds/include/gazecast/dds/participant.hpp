@@ -1,0 +1,50 @@
+// One DDS domain participant with its publisher and subscriber, created from the XML QoS profiles.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <string>
+
+namespace gazecast::dds {
+
+struct DdsOptions {
+  int domain_id = 0;
+  std::string qos_file;  // empty: FASTRTPS_DEFAULT_PROFILES_FILE if set, else DefaultQosFile()
+  std::string participant_profile = "gazecast_participant";
+};
+
+// The repo's config/gazecast_qos.xml, or $GAZECAST_CONFIG_DIR/gazecast_qos.xml when that is set.
+std::string DefaultQosFile();
+
+// Loads the QoS profiles once per process; throws std::runtime_error naming the file on failure.
+// Returns the file that was loaded (or the environment's, which Fast DDS loads itself).
+std::string LoadQosProfiles(const std::string& qos_file);
+
+class DdsParticipant {
+ public:
+  explicit DdsParticipant(const DdsOptions& options);
+  ~DdsParticipant();
+  DdsParticipant(const DdsParticipant&) = delete;
+  DdsParticipant& operator=(const DdsParticipant&) = delete;
+
+  // The topic of that name, created on first use with its type registered.
+  eprosima::fastdds::dds::Topic* GetTopic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
+
+  eprosima::fastdds::dds::DomainParticipant* Participant() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* Publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* Subscriber() const { return subscriber_; }
+  const std::string& QosFile() const { return qos_file_; }
+
+ private:
+  std::string qos_file_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace gazecast::dds

@@ -1,0 +1,45 @@
+// DESIGN.md's metrics on the evaluation's input windows. An input of N frames starts `lead` frames before
+// the detected motion onset (as the model's training sequences do; frames before the trial's first hold
+// the first) and a trial counts at N when its first predicted frame, start + N, is not after contact.
+// The forecast is compared with the ground truth over the horizon first predicted frame … contact frame; a
+// forecast shorter than that holds its last frame. Palm = mean of joints 0, 5, 9, 13, 17; the error of a
+// frame is the palm distance averaged over both hands (untracked ground truth holds its last tracked
+// values). End-pose error: at the contact frame. Average error: mean over the horizon.
+#pragma once
+
+#include <vector>
+
+#include "gazecast/eval/results.hpp"
+#include "gazecast/model/forecast_model.hpp"
+#include "gazecast/model/sequence.hpp"
+#include "gazecast/predict/predictor.hpp"
+
+namespace gazecast::eval {
+
+// A test trial with what every method's scoring needs, computed once.
+struct TestTrial {
+  const Trial* trial = nullptr;
+  model::FrameArrays truth;
+  int onset = 0;
+};
+std::vector<TestTrial> PrepareTestTrials(const std::vector<Trial>& trials);
+
+bool NamesATarget(const TestTrial& t, int object_id);  // is the object one of the trial's targets
+
+// The first predicted frame of an N-frame input, and whether the trial counts at N.
+int FirstFutureFrame(const TestTrial& t, int input_frames, int lead_frames);
+bool Counts(const TestTrial& t, int input_frames, int lead_frames);
+
+// End-pose and average error of `predicted` (frames after the input, oldest first; at least one).
+LengthErrors ScoreForecast(const TestTrial& t, int first_future, const std::vector<Pose>& predicted);
+
+// Mean errors of a predictor over the trials that count, per input length.
+Curve EvaluateCurve(const Predictor& predictor, const std::vector<TestTrial>& trials,
+                    const std::vector<int>& input_frames, int lead_frames);
+
+// The VQ-VAE reconstruction floor: every trial encoded and decoded whole (its first 4·⌊n/4⌋ frames, the
+// rest holding the last decoded frame), scored on the same windows as the forecasts.
+Curve ReconstructionFloor(const model::ForecastModel& model, const std::vector<TestTrial>& trials,
+                          const std::vector<int>& input_frames, int lead_frames);
+
+}  // namespace gazecast::eval

@@ -1,0 +1,28 @@
+// One split of the evaluation: its models trained on the split's training trials only (normalisation, one
+// VQ-VAE shared by the variants, one generator per variant), then every method measured on each test group.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gazecast/eval/protocol.hpp"
+#include "gazecast/eval/results.hpp"
+#include "gazecast/model/config.hpp"
+#include "gazecast/train/trainer.hpp"
+
+namespace gazecast::eval {
+
+struct RunConfig {
+  model::VqConfig vq;
+  model::GeneratorConfig generator;  // its fusion is set per variant
+  train::TrainOptions train;
+  std::vector<std::string> variants = kLearnedVariants;
+  std::vector<int> input_frames = {8, 12, 16, 20, 24, 28, 32, 36, 40, 44};
+  int lead_frames = 24;            // input windows start this many frames before the detected onset
+  double reach_peak_speed = 0.85;  // m/s, the minimum-jerk baseline's
+};
+
+// One FoldResult per test group of the split; progress goes to config.train.progress.
+std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& config);
+
+}  // namespace gazecast::eval

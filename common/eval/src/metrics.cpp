@@ -1,0 +1,112 @@
+#include "gazecast/eval/metrics.hpp"
+
+#include <algorithm>
+
+#include "gazecast/eval/held_out.hpp"
+#include "gazecast/model/config.hpp"
+
+namespace gazecast::eval {
+
+std::vector<TestTrial> PrepareTestTrials(const std::vector<Trial>& trials) {
+  std::vector<TestTrial> out;
+  for (const auto& t : trials) {
+    TestTrial p;
+    p.trial = &t;
+    p.truth = model::PrepareFrames(t.frames);
+    p.onset = model::DetectedOnsetFrame(t);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+bool NamesATarget(const TestTrial& t, int object_id) {
+  const auto& ids = t.trial->target_ids;
+  return std::find(ids.begin(), ids.end(), object_id) != ids.end();
+}
+
+int FirstFutureFrame(const TestTrial& t, int input_frames, int lead_frames) {
+  return t.onset - lead_frames + input_frames;
+}
+
+bool Counts(const TestTrial& t, int input_frames, int lead_frames) {
+  return FirstFutureFrame(t, input_frames, lead_frames) <= t.trial->contact_frame;
+}
+
+LengthErrors ScoreForecast(const TestTrial& t, int first_future, const std::vector<Pose>& predicted) {
+  const int contact = t.trial->contact_frame;
+  const int rows = static_cast<int>(t.truth.poses.rows());
+  const int horizon = contact - first_future + 1;
+  LengthErrors e;
+  e.trials = 1;
+  for (int k = 0; k < horizon; ++k) {
+    const Pose& p = predicted[std::min<size_t>(k, predicted.size() - 1)];
+    const Pose truth = t.truth.poses.row(std::clamp(first_future + k, 0, rows - 1)).transpose();
+    const double d = PalmError(p, truth);
+    e.average += d;
+    if (k == horizon - 1) e.end_pose = d;
+  }
+  e.average /= horizon;
+  return e;
+}
+
+namespace {
+
+void Accumulate(LengthErrors* sum, const LengthErrors& e, bool target_correct) {
+  sum->trials += e.trials, sum->end_pose += e.end_pose, sum->average += e.average;
+  sum->target_correct += target_correct ? 1 : 0;
+}
+
+void Finish(Curve* curve) {
+  for (auto& [n, e] : *curve)
+    if (e.trials > 0) e.end_pose /= e.trials, e.average /= e.trials, e.target_correct /= e.trials;
+}
+
+}  // namespace
+
+Curve EvaluateCurve(const Predictor& predictor, const std::vector<TestTrial>& trials,
+                    const std::vector<int>& input_frames, int lead_frames) {
+  Curve curve;
+  for (int n : input_frames) {
+    LengthErrors& sum = curve[n];
+    for (const auto& t : trials) {
+      if (!Counts(t, n, lead_frames)) continue;
+      const int start = t.onset - lead_frames;
+      Forecast f = predictor.Predict(WindowInput(*t.trial, start, n));
+      if (f.frames.empty())  // nothing predicted: the last input frame holds
+        f.frames.push_back(
+            t.truth.poses.row(std::clamp(start + n - 1, 0, int(t.truth.poses.rows()) - 1)).transpose());
+      Accumulate(&sum, ScoreForecast(t, start + n, f.frames), NamesATarget(t, f.target_object_id));
+    }
+  }
+  Finish(&curve);
+  return curve;
+}
+
+Curve ReconstructionFloor(const model::ForecastModel& m, const std::vector<TestTrial>& trials,
+                          const std::vector<int>& input_frames, int lead_frames) {
+  Curve curve;
+  for (const auto& t : trials) {
+    const int n = static_cast<int>(t.truth.poses.rows()) / model::kFramesPerCode * model::kFramesPerCode;
+    if (n == 0) continue;
+    const auto codes = m.vqvae->Encode(m.normalizer.Poses(t.truth.poses.topRows(n)));
+    const Eigen::MatrixXd recon = m.normalizer.Denormalise(m.vqvae->Decode(codes));
+    const Side moving_hand = MovingHand(t.trial->frames);
+    for (int frames : input_frames) {
+      if (!Counts(t, frames, lead_frames)) continue;
+      const int first = FirstFutureFrame(t, frames, lead_frames);
+      std::vector<Pose> predicted;
+      for (int k = first; k <= t.trial->contact_frame; ++k)
+        predicted.push_back(recon.row(std::clamp(k, 0, static_cast<int>(recon.rows()) - 1)).transpose());
+      Forecast decoded;
+      decoded.end_pose = predicted.back(), decoded.moving_hand = moving_hand;
+      ChooseTarget(t.trial->objects, &decoded);
+      Accumulate(&curve[frames], ScoreForecast(t, first, predicted),
+                 NamesATarget(t, decoded.target_object_id));
+    }
+  }
+  for (int frames : input_frames) curve[frames];  // every length present, possibly with no trials
+  Finish(&curve);
+  return curve;
+}
+
+}  // namespace gazecast::eval

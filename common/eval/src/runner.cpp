@@ -1,0 +1,95 @@
+#include "gazecast/eval/runner.hpp"
+
+#include <chrono>
+#include <memory>
+
+#include "gazecast/eval/gaze_diagnostics.hpp"
+#include "gazecast/eval/metrics.hpp"
+#include "gazecast/predict/constant_velocity.hpp"
+#include "gazecast/predict/learned_predictor.hpp"
+#include "gazecast/predict/min_jerk_reach.hpp"
+#include "gazecast/train/training_data.hpp"
+
+namespace gazecast::eval {
+
+namespace {
+
+double Since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::string Label(const EvalSplit& s) {
+  return s.setting == "CM" ? std::string("CM") : s.setting + " fold " + std::to_string(s.index + 1);
+}
+
+}  // namespace
+
+std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
+  Progress* progress = c.train.progress;
+  CheckNoLeak(split, kHeldOutMotions);
+  const std::string label = Label(split);
+  std::vector<FoldResult> out;
+  std::vector<std::vector<TestTrial>> tests;
+  for (const auto& g : split.tests) {
+    FoldResult f;
+    f.setting = split.setting, f.fold = g.fold;
+    f.train_subjects = split.train_subjects, f.test_subjects = g.subjects;
+    f.train_trials = static_cast<int>(split.train.size()), f.test_trials = static_cast<int>(g.trials.size());
+    out.push_back(std::move(f));
+    tests.push_back(PrepareTestTrials(g.trials));
+    out.back().gaze_on_target = GazeOnTargetFraction(tests.back(), c.input_frames, c.lead_frames);
+  }
+  auto measure = [&](const std::string& method, auto&& curve_of) {
+    for (size_t i = 0; i < out.size(); ++i) out[i].methods[method] = curve_of(tests[i]);
+  };
+
+  const ConstantVelocityPredictor cv(60);
+  const MinJerkReachPredictor reach(60, c.reach_peak_speed);
+  measure("constant_velocity",
+          [&](const auto& t) { return EvaluateCurve(cv, t, c.input_frames, c.lead_frames); });
+  measure("min_jerk_reach",
+          [&](const auto& t) { return EvaluateCurve(reach, t, c.input_frames, c.lead_frames); });
+
+  // Only the split's training trials reach training: normalisation, VQ-VAE, generators.
+  const std::vector<train::PreparedTrial> train = train::PrepareTrials(split.train);
+  model::GeneratorConfig gen = c.generator;
+  std::shared_ptr<model::ForecastModel> m = model::ForecastModel::Create(c.vq, gen, c.train.seed);
+  train::FitNormalizer(m.get(), train);
+  if (progress)
+    progress->Line(label + ": training the VQ-VAE on " + std::to_string(train.size()) + " trials of " +
+                   std::to_string(split.train_subjects.size()) + " subjects");
+  auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json training = {{"vqvae", train::TrainVqVae(m.get(), train, c.train)}};
+  const double vq_seconds = Since(t0);
+  training["vqvae_seconds"] = vq_seconds;
+  training["codebook_train"] = train::MeasureCodebook(*m, train);
+  measure("vqvae_floor",
+          [&](const auto& t) { return ReconstructionFloor(*m, t, c.input_frames, c.lead_frames); });
+
+  for (const auto& variant : c.variants) {
+    gen.fusion = model::ParseFusion(variant);
+    m->generator = std::move(model::ForecastModel::Create(c.vq, gen, c.train.seed)->generator);
+    m->generator_config = gen;
+    if (progress) progress->Line(label + ": training generator '" + variant + "'");
+    t0 = std::chrono::steady_clock::now();
+    nlohmann::json g = train::TrainGenerator(m.get(), train, {}, c.train);
+    const double seconds = Since(t0);
+    g["seconds"] = seconds;
+    t0 = std::chrono::steady_clock::now();
+    const LearnedPredictor learned(m);
+    measure(variant, [&](const auto& t) { return EvaluateCurve(learned, t, c.input_frames, c.lead_frames); });
+    g["eval_seconds"] = Since(t0);
+    training["generator_" + variant] = g;
+    if (progress && !out.empty() && out[0].methods[variant].count(c.input_frames.front())) {
+      const auto& e = out[0].methods[variant].at(c.input_frames.front());
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s: '%s' end-pose error at %d input frames %.4f m (%d trials)",
+                    label.c_str(), variant.c_str(), c.input_frames.front(), e.end_pose, e.trials);
+      progress->Line(buf);
+    }
+  }
+  for (auto& f : out) f.training = training;
+  return out;
+}
+
+}  // namespace gazecast::eval

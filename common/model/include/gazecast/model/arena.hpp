@@ -1,0 +1,66 @@
+// A flat parameter arena (the llm.c layout): every weight of a model lives in one contiguous value array
+// with a gradient array beside it, so that the optimiser, gradient clipping and the model file walk one
+// buffer. Layers keep offsets into it, never pointers, so the arena may grow while a model is built.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "gazecast/core/rng.hpp"
+
+namespace gazecast::model {
+
+// Sequences are (time × channels), row-major: one row per step, as the layers consume them.
+template <class S>
+using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+template <class S>
+using Vec = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+template <class S>
+using RowVec = Eigen::Matrix<S, 1, Eigen::Dynamic>;
+template <class S>
+using MatMap = Eigen::Map<Mat<S>>;
+template <class S>
+using RowVecMap = Eigen::Map<RowVec<S>>;
+
+struct ParamInfo {
+  std::string name;
+  std::vector<int> shape;
+  size_t offset = 0;
+  size_t size = 0;
+  bool decay = true;  // AdamW weight decay applies (matrices), not to biases, norms and embeddings' scales
+};
+
+template <class S>
+class ParamArena {
+ public:
+  // Adds a zero-initialised tensor and returns its offset.
+  size_t Add(const std::string& name, const std::vector<int>& shape, bool decay);
+
+  S* Value(size_t offset) { return values_.data() + offset; }
+  const S* Value(size_t offset) const { return values_.data() + offset; }
+  S* Grad(size_t offset) { return grads_.data() + offset; }
+  MatMap<S> ValueMat(size_t offset, int rows, int cols) { return MatMap<S>(Value(offset), rows, cols); }
+  MatMap<S> GradMat(size_t offset, int rows, int cols) { return MatMap<S>(Grad(offset), rows, cols); }
+  RowVecMap<S> ValueRow(size_t offset, int n) { return RowVecMap<S>(Value(offset), n); }
+  RowVecMap<S> GradRow(size_t offset, int n) { return RowVecMap<S>(Grad(offset), n); }
+
+  void ZeroGrad();
+  void FillNormal(size_t offset, size_t size, double sd, Rng& rng);
+  void Fill(size_t offset, size_t size, S value);
+
+  std::vector<S>& values() { return values_; }
+  const std::vector<S>& values() const { return values_; }
+  std::vector<S>& grads() { return grads_; }
+  const std::vector<ParamInfo>& params() const { return params_; }
+  const ParamInfo* Find(const std::string& name) const;
+  size_t size() const { return values_.size(); }
+
+ private:
+  std::vector<S> values_;
+  std::vector<S> grads_;
+  std::vector<ParamInfo> params_;
+};
+
+}  // namespace gazecast::model

@@ -1,0 +1,46 @@
+// 1-D convolution over time with kernel, stride, dilation and zero padding, computed as im2col + GEMM.
+// Input (T × C_in), output (T_out × C_out), T_out = (T + pad + pad_right − dilation·(k − 1) − 1) / stride +
+// 1: `pad` zeros before the first frame, `pad_right` (default: the same as `pad`) after the last. A causal
+// convolution pads only on the left, so output t depends on inputs up to t·stride + … only (vq_codec).
+// The weight is stored (C_out × k × C_in) — PyTorch's (C_out × C_in × k) transposed in its last two axes.
+#pragma once
+
+#include <string>
+
+#include "gazecast/model/arena.hpp"
+
+namespace gazecast::model {
+
+struct ConvShape {
+  int in = 0, out = 0, kernel = 1, stride = 1, dilation = 1, pad = 0;
+  int pad_right = -1;  // < 0: the same as pad
+  int RightPad() const { return pad_right < 0 ? pad : pad_right; }
+  int OutLength(int t) const { return (t + pad + RightPad() - dilation * (kernel - 1) - 1) / stride + 1; }
+};
+
+template <class S>
+class Conv1d {
+ public:
+  Conv1d() = default;
+  Conv1d(ParamArena<S>* arena, const std::string& name, const ConvShape& shape, Rng& rng);
+
+  Mat<S> Forward(const Mat<S>& x);
+  Mat<S> Backward(const Mat<S>& dy);
+  Mat<S> Apply(const Mat<S>& x) const;
+
+  const ConvShape& shape() const { return shape_; }
+  double Flops(int t_in) const {
+    return 2.0 * shape_.OutLength(t_in) * shape_.kernel * shape_.in * shape_.out;
+  }
+
+ private:
+  Mat<S> Columns(const Mat<S>& x) const;
+
+  ParamArena<S>* arena_ = nullptr;
+  size_t w_ = 0, b_ = 0;
+  ConvShape shape_;
+  int t_in_ = 0;
+  Mat<S> cols_;
+};
+
+}  // namespace gazecast::model

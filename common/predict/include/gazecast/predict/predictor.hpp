@@ -1,0 +1,30 @@
+// What the prediction server asks of a forecasting model, learned or baseline.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gazecast/core/forecast.hpp"
+
+namespace gazecast {
+
+class Predictor {
+ public:
+  virtual ~Predictor() = default;
+  // Needs at least MinInputFrames() frames; throws std::invalid_argument otherwise.
+  virtual Forecast Predict(const PredictorInput& input) const = 0;
+  virtual std::string ModelId() const = 0;  // names the model, e.g. "constant-velocity" or a file's id
+  virtual std::string Variant() const = 0;  // fusion variant ("linear", "conv", "sum", "none") or "baseline"
+  virtual int MinInputFrames() const { return 2; }
+  virtual int MaxHorizonFrames() const = 0;
+};
+
+// The object nearest the moving hand's end palm, with a probability from the distances (softmax of
+// -distance / scale). Shared by every predictor so that they decide targets alike.
+void ChooseTarget(const std::vector<SceneObject>& objects, Forecast* forecast, double scale = 0.05);
+
+// The hand that moved more over the input frames (palm path length).
+Side MovingHand(const std::vector<Frame>& frames);
+
+}  // namespace gazecast

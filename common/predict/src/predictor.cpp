@@ -1,0 +1,41 @@
+#include "gazecast/predict/predictor.hpp"
+
+#include <cmath>
+
+namespace gazecast {
+
+void ChooseTarget(const std::vector<SceneObject>& objects, Forecast* forecast, double scale) {
+  forecast->target_object_id = -1;
+  forecast->target_probability = 0.0;
+  if (objects.empty()) return;
+  const Eigen::Vector3d palm = PalmPosition(forecast->end_pose, forecast->moving_hand);
+  std::vector<double> distance;
+  double nearest = INFINITY;
+  for (const auto& o : objects) {
+    distance.push_back(o.DistanceTo(palm));
+    if (distance.back() < nearest) {
+      nearest = distance.back();
+      forecast->target_object_id = o.id;
+    }
+  }
+  double total = 0.0;
+  for (double d : distance) total += std::exp(-(d - nearest) / scale);
+  forecast->target_probability = 1.0 / total;
+}
+
+Side MovingHand(const std::vector<Frame>& frames) {
+  double path[2] = {0.0, 0.0};
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const Frame* previous = nullptr;
+    for (const auto& f : frames) {
+      if (!f.Tracked(side)) continue;
+      if (previous)
+        path[static_cast<int>(side)] +=
+            (PalmPosition(f.joints, side) - PalmPosition(previous->joints, side)).norm();
+      previous = &f;
+    }
+  }
+  return path[0] > path[1] ? Side::kLeft : Side::kRight;
+}
+
+}  // namespace gazecast
