@@ -8,8 +8,9 @@
 #include <fstream>
 #include <string>
 
+#include "gazecast/core/reach_tracker.hpp"
+#include "gazecast/core/trial_window.hpp"
 #include "gazecast/data/synth/generator.hpp"
-#include "gazecast/eval/held_out.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/predict/learned_predictor.hpp"
 #include "gazecast/train/trainer.hpp"
@@ -51,8 +52,8 @@ void BM_Forecast(benchmark::State& state) {
   const int frames = static_cast<int>(state.range(0));
   auto& predictor = Predictor();
   const Trial& trial = Trials()[0];
-  const PredictorInput input = eval::WindowInput(trial, model::DetectedOnsetFrame(trial) - 24, frames);
-  const CodeForecast codes = predictor.PredictCodes(input);
+  const PredictorInput input = TrialWindow(trial, DetectedOnset(trial, predictor.Model().onset), frames);
+  const CodeForecast codes = predictor.Run(input).codes;
   for (auto _ : state) benchmark::DoNotOptimize(predictor.Predict(input));
   const double flops = predictor.Flops(static_cast<int>(codes.input_codes.size()),
                                        static_cast<int>(codes.predicted_codes.size()));
@@ -83,7 +84,7 @@ TrainingSetup& Setup() {
   static TrainingSetup s = [] {
     TrainingSetup t;
     t.model = model::LoadModel(g_model_path);
-    t.trials = train::PrepareTrials(Trials());
+    t.trials = train::PrepareTrials(Trials(), t.model->onset);
     return t;
   }();
   return s;
@@ -103,7 +104,6 @@ void BM_TrainGenerator(benchmark::State& state) {
   auto& s = Setup();
   train::TrainOptions o;
   o.generator_steps = 10;
-  o.start_offset_step = 100;  // one sequence a trial: the tokenising is not what is timed
   o.progress = nullptr;
   o.log_every = 10;
   double tokens_per_second = 0;

@@ -106,4 +106,33 @@ TEST_F(CliTest, BadArgumentsAreExplained) {
   EXPECT_NE(help.output.find("--subjects"), std::string::npos) << help.output;
 }
 
+TEST_F(CliTest, EvaluateMeasuresAModelOnAFolderBesideTheRules) {
+  const std::string model = (dir_ / "m.safetensors").string(), data = (dir_ / "d").string();
+  const std::string out = (dir_ / "eval").string();
+  fs::create_directories(dir_);
+  const ProcessResult trained = Gazecast("train --quick --out " + model);
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  EXPECT_NE(trained.output.find("served"), std::string::npos) << trained.output;
+  ASSERT_EQ(Gazecast("synth --out " + data + " --seed 7 --subjects 1 --quiet").exit_code, 0);
+  const ProcessResult r =
+      Gazecast("evaluate " + model + " --data " + data + " --frames 8,16,60 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(ReadFile(fs::path(out) / "results.json"));
+  EXPECT_EQ(j["trials"], 31);
+  for (const char* method : {"served", "learned", "constant_velocity", "gaze_reach"})
+    for (const char* n : {"8", "16"}) {
+      const auto& row = j["methods"][method][n];
+      EXPECT_GT(row["trials"].get<int>(), 0) << method << " " << n;
+      EXPECT_GT(row["end_pose_error_m"].get<double>(), 0) << method << " " << n;
+      EXPECT_GT(row["average_error_m"].get<double>(), 0) << method << " " << n;
+    }
+  EXPECT_FALSE(j["methods"]["served"].contains("60"))
+      << "no reach lasts 60 frames after onset: the length is absent";
+  for (const char* file : {"table.md", "errors.png", "reliability.png"})
+    EXPECT_GT(fs::file_size(fs::path(out) / file), 100u) << file;
+  EXPECT_NE(ReadFile(fs::path(out) / "table.md").find("ECE"), std::string::npos);
+  const ProcessResult missing = Gazecast("evaluate " + model + " --data " + (dir_ / "nowhere").string());
+  EXPECT_EQ(missing.exit_code, 2);
+}
+
 }  // namespace

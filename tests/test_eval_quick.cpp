@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "gazecast/data/synth/generator.hpp"
@@ -56,12 +57,20 @@ TEST(EvalProtocol, SplitsKeepTestSubjectsAndHeldOutMotionsOutOfTraining) {
   EXPECT_EQ(folds[0].size(), 2u);
   for (const auto& setting : kSettings) {
     const auto splits = MakeSplits(setting, trials, folds, kHeldOutMotions, 0);
-    ASSERT_EQ(splits.size(), setting == "CM" ? 1u : 2u) << setting;
+    // LOSO: an in-style and an out-of-style split per source (the four subjects are of two styles).
+    ASSERT_EQ(splits.size(), setting == "CM" ? 1u : setting == "LOSO" ? 4u : 2u) << setting;
     for (const auto& s : splits) {
       EXPECT_NO_THROW(CheckNoLeak(s, kHeldOutMotions));
       EXPECT_FALSE(s.train.empty());
       for (const auto& g : s.tests) EXPECT_FALSE(g.trials.empty()) << setting;
     }
+  }
+  for (const auto& s : MakeSplits("LOSO", trials, folds, kHeldOutMotions, 0)) {
+    std::set<std::string> test_sources;
+    for (const auto& t : s.tests[0].trials) test_sources.insert(t.source);
+    ASSERT_EQ(test_sources.size(), 1u);
+    for (const auto& t : s.train)
+      EXPECT_EQ(t.source == *test_sources.begin(), s.setting == "LOSO-in") << s.setting << " " << t.source;
   }
   auto cs = MakeSplits("CS", trials, folds, kHeldOutMotions, 1);
   cs[0].train.push_back(cs[0].tests[0].trials[0]);  // a test subject's trial in training
@@ -75,13 +84,13 @@ TEST(EvalMetrics, ScoreHoldsTheLastFrameAndTheReachEndsAtTheGazedObject) {
   using namespace gazecast;
   const auto trials = FourSubjects();
   const std::vector<Trial> one = {trials[0]};
-  const auto test = eval::PrepareTestTrials(one);
+  const auto test = eval::PrepareTestTrials(one, OnsetConfig{});
+  ASSERT_EQ(test.size(), 1u);
   const auto& t = test[0];
   // A perfect forecast scores zero; a one-frame forecast of the end pose holds it over the horizon.
   const int first = eval::FirstFutureFrame(t, 8, 24);
   std::vector<Pose> exact;
-  for (int k = first; k <= t.trial->contact_frame; ++k)
-    exact.push_back(t.truth.poses.row(std::max(0, k)).transpose());
+  for (int k = first; k <= t.trial->contact_frame; ++k) exact.push_back(t.truth[std::max(0, k)].joints);
   const auto e = eval::ScoreForecast(t, first, exact);
   EXPECT_NEAR(e.end_pose, 0, 1e-12);
   EXPECT_NEAR(e.average, 0, 1e-12);
@@ -122,7 +131,7 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
   const auto j = nlohmann::json::parse(ReadFile(out / "results.json"));
   ExpectFinite(j, "results.json");
   const std::vector<std::string> methods = {
-      "linear", "conv", "sum", "none", "constant_velocity", "min_jerk_reach", "vqvae_floor"};
+      "linear", "conv", "sum", "none", "served", "constant_velocity", "min_jerk_reach", "vqvae_floor"};
   const std::vector<int> frames = j.at("run").at("input_frames").get<std::vector<int>>();
   ASSERT_FALSE(frames.empty());
   for (const char* setting : {"CS", "CM", "CSM"}) {

@@ -24,6 +24,12 @@ std::unique_ptr<ForecastModel> TinyModel() {
   m->id = "tiny";
   m->data = {{"source", "synthetic"}};
   m->metrics = {{"loss", 0.5}};
+  m->onset.onset_speed = 0.15;
+  m->serving.fitted = true;
+  m->serving.weights.assign(m->serving.length_edges.size(), {});
+  m->serving.weights[1][static_cast<int>(GazeAgreement::kAgrees)][0] = {0.1, 0.2, 0.3, 0.4};
+  m->serving.ood_threshold_m = 0.07;
+  m->serving.calibration = {0.5, 1.0, 2.0, -1.0, 0.25, -3.0};
   return m;
 }
 
@@ -77,6 +83,11 @@ TEST(ModelFile, RoundTripKeepsWeightsAndMetadata) {
   EXPECT_EQ(back->vq_config.codes, 6);
   EXPECT_EQ(back->id, "tiny");
   EXPECT_EQ(back->metrics["loss"], 0.5);
+  EXPECT_EQ(back->onset, m->onset);
+  EXPECT_TRUE(back->serving.fitted);
+  EXPECT_EQ(back->serving.Weights(12, GazeAgreement::kAgrees, false), (BlendWeights{0.1, 0.2, 0.3, 0.4}));
+  EXPECT_EQ(back->serving.ood_threshold_m, 0.07);
+  EXPECT_EQ(back->serving.calibration, m->serving.calibration);
   const auto meta = ReadModelMetadata(path);
   EXPECT_EQ(meta.at("variant"), "conv");
   EXPECT_EQ(meta.at("format"), kModelFormat);
@@ -103,7 +114,7 @@ TEST(ModelFile, RefusesDamagedFiles) {
   Spit(bad, EditHeader(bytes, [](nlohmann::json* h) { (*h)["vq.enc.in.bias"]["shape"] = {9}; }));
   ExpectRefused(bad, "wrong shape");
   Spit(bad, EditHeader(bytes, [](nlohmann::json* h) { (*h)["__metadata__"]["format"] = "other"; }));
-  ExpectRefused(bad, "not a gazecast-model-1 file");
+  ExpectRefused(bad, "not a gazecast-model-2 file");
   Spit(bad, EditHeader(bytes, [](nlohmann::json* h) { (*h)["__metadata__"].erase("architecture"); }));
   ExpectRefused(bad, "architecture");
   std::filesystem::remove(good);

@@ -34,7 +34,6 @@ TrainedRun Train(const std::vector<PreparedTrial>& train, int steps) {
   o.vq_batch = o.generator_batch = 4;
   o.vq_window = 32;
   o.warmup_steps = 3;
-  o.start_offset_step = 12;
   o.progress = nullptr;
   TrainedRun r;
   r.model = ForecastModel::Create(vq, gen, o.seed);
@@ -47,7 +46,7 @@ TrainedRun Train(const std::vector<PreparedTrial>& train, int steps) {
 
 TEST(ModelTraining, LossesFallAndTheSameSeedGivesTheSameModel) {
   const auto trials = Subjects(1);
-  const auto train = PrepareTrials(trials);
+  const auto train = PrepareTrials(trials, OnsetConfig{});
   const TrainedRun after = Train(train, 150);
   // Mean loss over the last third of the steps against the first third.
   EXPECT_LT(after.vq["final_loss"].get<double>(), 0.8 * after.vq["first_loss"].get<double>());
@@ -79,11 +78,11 @@ TEST(ModelTraining, LossesFallAndTheSameSeedGivesTheSameModel) {
 }
 
 TEST(ModelTraining, HeldOutLossAveragesOnlyTheSequencesItMeasured) {
-  const auto prepared = PrepareTrials(Subjects(1));
+  const auto prepared = PrepareTrials(Subjects(1), OnsetConfig{});
   TrainedRun run = Train(prepared, 6);
   const PreparedTrial& fits = prepared.front();
   PreparedTrial too_long = fits;  // its sequence from lead before onset to contact exceeds the position table
-  too_long.contact = fits.onset + 4 * run.model->generator_config.max_tokens;
+  too_long.trial.contact_frame = fits.onset + 4 * run.model->generator_config.max_tokens;
   const nlohmann::json one = HeldOutGeneratorLoss(run.model.get(), {fits});
   const nlohmann::json with_skipped = HeldOutGeneratorLoss(run.model.get(), {fits, too_long});
   EXPECT_EQ(one["held_out_sequences"], 1);

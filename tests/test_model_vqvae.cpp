@@ -23,7 +23,7 @@ VqConfig TinyConfig(bool ema) {
 void CheckWholeVqVae(bool ema, bool causal = true) {
   VqConfig config = TinyConfig(ema);
   config.causal_encoder = causal;
-  VqVae<double> vq(config, 7, 3);
+  VqVae<double> vq(config, 7, 5, 3);
   Rng rng(4);
   // Small random biases: with the zero initial biases, a causal convolution whose real inputs are all
   // ReLU-zeroed outputs exactly 0, on a ReLU's kink, where central differences disagree with any gradient.
@@ -31,12 +31,14 @@ void CheckWholeVqVae(bool ema, bool causal = true) {
     if (p.name.size() > 5 && p.name.compare(p.name.size() - 5, 5, ".bias") == 0)
       vq.arena().FillNormal(p.offset, p.size, 0.1, rng);
   MatD x = RandomMat(8, 7, rng);
-  vq.Forward(x);
+  const MatD target = RandomMat(8, 5, rng);  // the input's channels need not be what is reconstructed
+  vq.Forward(x, target);
   vq.quantizer().FreezeStopGradients();
-  auto loss = [&] { return vq.Forward(x).total; };
-  const VqLoss<double> base = vq.Forward(x);
+  auto loss = [&] { return vq.Forward(x, target).total; };
+  const VqLoss<double> base = vq.Forward(x, target);
   EXPECT_EQ(base.codes.size(), 2u);  // 8 frames → 2 codes
   EXPECT_EQ(base.reconstruction.rows(), 8);
+  EXPECT_EQ(base.reconstruction.cols(), 5);
   vq.arena().ZeroGrad();
   const MatD dx = vq.Backward(1.0);
   CheckParams(&vq.arena(), loss, rng, 12);
@@ -62,7 +64,7 @@ TEST(ModelVqVae, CausalEncoderCodesDependOnPastFramesOnly) {
   const MatD x = RandomMat(32, 7, rng);
   VqConfig config = TinyConfig(true);
   config.width = 8, config.code_dim = 6;
-  VqVae<double> vq(config, 7, 12);
+  VqVae<double> vq(config, 7, 7, 12);
   const MatD full = vq.encoder().Apply(x);
   for (int n = 1; n <= 8; ++n) {
     const MatD prefix = vq.encoder().Apply(x.topRows(4 * n));
@@ -76,13 +78,13 @@ TEST(ModelVqVae, CausalEncoderCodesDependOnPastFramesOnly) {
   EXPECT_GT((after.row(3) - full.row(3)).cwiseAbs().maxCoeff(), 1e-9);
 
   config.causal_encoder = false;
-  VqVae<double> future(config, 7, 12);
+  VqVae<double> future(config, 7, 7, 12);
   const MatD seen = future.encoder().Apply(x).topRows(3);
   EXPECT_GT((future.encoder().Apply(changed).topRows(3) - seen).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(ModelVqVae, QuantizesToTheNearestCode) {
-  VqVae<double> vq(TinyConfig(false), 7, 5);
+  VqVae<double> vq(TinyConfig(false), 7, 7, 5);
   Rng rng(6);
   const MatD e = RandomMat(10, 4, rng);
   const auto codes = vq.quantizer().Nearest(e);
@@ -94,7 +96,7 @@ TEST(ModelVqVae, QuantizesToTheNearestCode) {
 }
 
 TEST(ModelVqVae, EmaResetsDeadCodesToEncoderOutputs) {
-  VqVae<double> vq(TinyConfig(true), 7, 7);
+  VqVae<double> vq(TinyConfig(true), 7, 7, 7);
   Rng rng(8);
   const MatD e = RandomMat(6, 4, rng);
   const std::vector<int> all_zero(6, 0);  // every row on code 0: codes 1..4 die after enough updates

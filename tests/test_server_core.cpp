@@ -113,7 +113,12 @@ Trial QuietTrial(const std::string& motion) {
 
 TEST(DeviceSession, FindsTheReachInALiveStreamAndEndsItAfterContact) {
   const ServerConfig config;
-  const Trial trial = QuietTrial("pick_bottle");
+  Trial trial = QuietTrial("pick_bottle");
+  for (int k = 1; k <= 12; ++k) {  // the hand stays where it grasped
+    Frame still = trial.frames.back();
+    still.t += 1.0 / trial.frame_rate;
+    trial.frames.push_back(still);
+  }
   DeviceSession session("glasses-01", config);
   int first_forecast = -1, onset_window = -1;
   for (size_t i = 0; i < trial.frames.size(); ++i) {

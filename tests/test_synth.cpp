@@ -28,7 +28,8 @@ TEST(Synth, EachSubjectFollowsThePaperProtocol) {
   int earphone_pairs = 0, earphone_singles = 0;
   std::set<Side> dominant_hands;
   for (int s = 0; s < options.subjects; ++s) {
-    const Subject subject = MakeSubject(s, options.seed);
+    const Subject subject = MakeSubject(s, options.seed, StyleOf(s, options));
+    EXPECT_EQ(subject.style, s % 2 == 0 ? Style::kReference : Style::kVaried) << "mixed: every other subject";
     dominant_hands.insert(subject.dominant);
     EXPECT_GE(subject.bones.hand_length, 0.17);
     EXPECT_LE(subject.bones.hand_length, 0.20);
@@ -109,15 +110,22 @@ TEST(MinimumJerk, StartsAndEndsAtRestWithAnEarlyVelocityPeak) {
   }
 }
 
-// The data set summary holds the motor-control facts of DESIGN.md, measured from the trials alone.
-TEST(Synth, DatasetSummaryHoldsTheKinematicRanges) {
-  SynthOptions options;
+std::vector<Trial> AllTrials(const SynthOptions& options) {
   std::vector<Trial> trials;
   for (int s = 0; s < options.subjects; ++s)
     for (auto& t : GenerateSubject(s, options)) trials.push_back(std::move(t));
-  const DatasetSummary summary = SummariseDataset(trials);
+  return trials;
+}
+
+// The data set summary holds the motor-control facts of DESIGN.md, measured from the trials alone; the
+// reference style keeps the ordering "gaze first, then the hand" and straight paths.
+TEST(Synth, DatasetSummaryHoldsTheKinematicRanges) {
+  SynthOptions options;
+  options.styles = "reference";
+  const DatasetSummary summary = SummariseDataset(AllTrials(options));
   EXPECT_EQ(summary.trials, 465u);
   EXPECT_EQ(summary.subjects, 15u);
+  EXPECT_EQ(summary.trials_per_source.at("synthetic/reference"), 465u);
   constexpr double kFrame = 1.0 / 30.0;  // measurements are quantised to frames
   EXPECT_GE(summary.reach_duration.min, 0.6 - kFrame);
   EXPECT_LE(summary.reach_duration.max, 1.2 + kFrame);
@@ -133,6 +141,29 @@ TEST(Synth, DatasetSummaryHoldsTheKinematicRanges) {
   EXPECT_GT(summary.tracked_fraction, 0.9);
   EXPECT_LT(summary.tracked_fraction, 1.0);
   EXPECT_GT(summary.gaze_valid_fraction, 0.9);
+  EXPECT_LT(summary.path_bow.median, 0.03);
+  EXPECT_LT(summary.peak_fraction.median, 0.46) << "the velocity peak comes early";
+}
+
+// The varied style widens what the reference one keeps narrow (docs/synthetic-data.md), within DESIGN.md's
+// reach durations and speeds.
+TEST(Synth, TheVariedStyleCurvesPathsMovesThePeakAndLetsGazeArriveLate) {
+  SynthOptions options;
+  options.styles = "reference";
+  const DatasetSummary reference = SummariseDataset(AllTrials(options));
+  options.styles = "varied";
+  const DatasetSummary varied = SummariseDataset(AllTrials(options));
+  EXPECT_EQ(varied.trials_per_source.at("synthetic/varied"), 465u);
+  constexpr double kFrame = 1.0 / 30.0;
+  EXPECT_GE(varied.reach_duration.min, 0.6 - kFrame);
+  EXPECT_LE(varied.reach_duration.max, 1.2 + kFrame);
+  EXPECT_LE(varied.peak_wrist_speed.max, 1.2);
+  EXPECT_GT(varied.path_bow.median, 2 * reference.path_bow.median) << "curved paths";
+  EXPECT_GT(varied.peak_fraction.median, reference.peak_fraction.median + 0.04) << "later velocity peaks";
+  EXPECT_GT(varied.reaches_without_gaze, varied.reach_duration.count / 10) << "gaze that arrives late";
+  EXPECT_GT(varied.gaze_after_onset.count, 0u);
+  EXPECT_GT(varied.rest_height.median, reference.rest_height.median + 0.02) << "hands held above the table";
+  EXPECT_LT(varied.gaze_valid_fraction, reference.gaze_valid_fraction) << "more blinks";
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ add_executable(gazecast
   gazecast/cmd_info.cpp
   gazecast/model_data.cpp
   gazecast/cmd_eval.cpp
+  gazecast/cmd_evaluate.cpp
   gazecast/training_options.cpp
   gazecast/eval_plot.cpp
 )

@@ -1,6 +1,6 @@
 # Every predictor behind one interface, the learned one included, and the factory that picks one by name.
 gazecast_layer(predict
-  SOURCES src/predictor.cpp src/constant_velocity.cpp src/min_jerk_reach.cpp src/learned_predictor.cpp
+  SOURCES src/predictor.cpp src/constant_velocity.cpp src/min_jerk_reach.cpp src/learned_predictor.cpp src/served_predictor.cpp
           src/predictor_factory.cpp
   DEPENDS gazecast_model)
 set_source_files_properties(src/predictor_factory.cpp PROPERTIES

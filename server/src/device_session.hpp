@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/predict/predictor.hpp"
 #include "server_config.hpp"
 
@@ -27,7 +28,8 @@ enum class StampCheck { kAccept, kBackwards, kJumpRestart };
 
 class DeviceSession {
  public:
-  DeviceSession(std::string device_id, const ServerConfig& config) : id_(std::move(device_id)), config_(config) {}
+  DeviceSession(std::string device_id, const ServerConfig& config)
+      : id_(std::move(device_id)), config_(config), tracker_(config.onset) {}
 
   // Time checks before a sample is accepted: backwards samples are rejected (until so many arrive in a row
   // that the device's clock must have been reset), a forward jump restarts the reach.
@@ -44,32 +46,24 @@ class DeviceSession {
   // Ends the reach when the device has been silent for stale_after_s.
   void CheckStale(double now);
 
-  bool Reaching() const { return reaching_; }
+  bool Reaching() const { return tracker_.Reaching(); }
   bool Stale(double now) const { return last_received_ > 0 && now - last_received_ > config_.stale_after_s; }
-  int WindowFrames() const { return static_cast<int>(window_.size()); }
-  double NewestStamp() const { return window_.empty() ? 0.0 : window_.back().t; }
+  int WindowFrames() const { return static_cast<int>(tracker_.Window().size()); }
+  double NewestStamp() const { return tracker_.Window().empty() ? 0.0 : tracker_.Window().back().t; }
   double NewestReceivedAt() const { return newest_received_at_; }
   const std::string& Id() const { return id_; }
   uint64_t Reaches() const { return reaches_; }
 
   TopicCounters hands, gaze, objects;
-  uint64_t forecasts = 0;
+  uint64_t forecasts = 0, forecasts_out_of_distribution = 0;
   uint64_t clock_jumps = 0;
 
  private:
-  void EndReach();
-  double PalmSpeed(const Frame& previous, const Frame& current) const;
-
   std::string id_;
   const ServerConfig& config_;
-  std::deque<Frame> recent_;          // the last frames before onset, to find where the reach began
-  std::deque<double> recent_speeds_;  // smoothed palm speed of each frame in recent_
-  std::deque<Frame> window_;          // frames since onset, while reaching
-  std::deque<double> raw_speeds_;     // the last few unsmoothed speeds
+  ReachTracker tracker_;
   std::deque<GazeSample> gaze_;
   std::vector<SceneObject> objects_;
-  bool reaching_ = false;
-  int fast_run_ = 0, still_run_ = 0;
   double last_hands_t_ = -1e300, last_gaze_t_ = -1e300;
   int backwards_hands_ = 0, backwards_gaze_ = 0;
   double newest_received_at_ = 0.0, last_received_ = 0.0;

@@ -39,7 +39,15 @@ int main(int argc, char** argv) {
     dds.qos_file = config.qos_file;
 
     const auto& stop = cli::StopRequested();
-    server::PredictionServer server(config, gazecast::MakePredictor(config.model), dds);
+    auto predictor = gazecast::MakePredictor(config.model);
+    if (const gazecast::OnsetConfig* trained = predictor->TrainedOnset();
+        trained && !(*trained == config.onset))
+      std::fprintf(
+          stderr,
+          "gazecast-server: warning: the reach tracker settings (%s) differ from the ones the model was "
+          "trained with (%s); its windows will start elsewhere than in training\n",
+          gazecast::ToJson(config.onset).dump().c_str(), gazecast::ToJson(*trained).dump().c_str());
+    server::PredictionServer server(config, std::move(predictor), dds);
     std::fprintf(stderr, "gazecast-server: '%s' on domain %d, model %s\n", config.server_id.c_str(),
                  config.domain_id, config.model.c_str());
     server.Run(stop);

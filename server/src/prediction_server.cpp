@@ -183,9 +183,11 @@ void PredictionServer::PublishForecast(DeviceSession& session) {
   m.variant(predictor_->Variant());
   const double latency = dds::WallClockSeconds() - session.NewestReceivedAt();
   m.server_latency(latency);
+  m.out_of_distribution(forecast.out_of_distribution);
   forecast_writer_.Write(m);
   latency_.Add(latency);
   ++session.forecasts;
+  session.forecasts_out_of_distribution += forecast.out_of_distribution ? 1 : 0;
   std::lock_guard<std::mutex> lock(totals_mutex_);
   ++totals_.forecasts;
 }
@@ -207,6 +209,7 @@ void PredictionServer::PublishStatus(double now) {
     d.objects_accepted(s->objects.accepted);
     d.objects_rejected(s->objects.rejected);
     d.forecasts(s->forecasts);
+    d.forecasts_out_of_distribution(s->forecasts_out_of_distribution);
     m.devices().push_back(d);
   }
   const ServerTotals totals = Totals();

@@ -90,14 +90,14 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   r.Read("model", &c.model);
   r.Read("frame_rate", &c.frame_rate, 0.0, 1000.0);
   r.Read("min_input_frames", &c.min_input_frames, 2, 1000);
-  r.Read("max_input_frames", &c.max_input_frames, 2, 10000);
+  r.Read("max_input_frames", &c.onset.max_frames, 2, 10000);
   r.Read("forecast_every_frames", &c.forecast_every_frames, 1, 1000);
-  r.Read("onset_speed", &c.onset_speed, 0.0, 10.0);
-  r.Read("onset_frames", &c.onset_frames, 1, 100);
-  r.Read("rest_speed", &c.rest_speed, 0.0, 10.0);
-  r.Read("rest_frames", &c.rest_frames, 1, 1000);
+  r.Read("onset_speed", &c.onset.onset_speed, 0.0, 10.0);
+  r.Read("onset_frames", &c.onset.onset_frames, 1, 100);
+  r.Read("rest_speed", &c.onset.rest_speed, 0.0, 10.0);
+  r.Read("rest_frames", &c.onset.rest_frames, 1, 1000);
   r.Read("stale_after_s", &c.stale_after_s, 0.0, 3600.0);
-  r.Read("gap_reset_s", &c.gap_reset_s, 0.0, 3600.0);
+  r.Read("gap_reset_s", &c.onset.gap_reset_s, 0.0, 3600.0);
   r.Read("status_period_s", &c.status_period_s, 0.0, 3600.0);
   r.Read("max_devices", &c.max_devices, 1, 100000);
   r.Read("devices", &c.devices);
@@ -111,9 +111,9 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   if (c.model.empty())
     throw std::invalid_argument(origin +
                                 ": \"model\" must be \"default\", \"constant-velocity\" or a model file");
-  if (c.max_input_frames < c.min_input_frames)
+  if (c.onset.max_frames < c.min_input_frames)
     throw std::invalid_argument(origin + ": \"max_input_frames\" must be at least \"min_input_frames\"");
-  if (c.rest_speed >= c.onset_speed)
+  if (c.onset.rest_speed >= c.onset.onset_speed)
     throw std::invalid_argument(origin + ": \"rest_speed\" must be below \"onset_speed\"");
   return c;
 }

@@ -77,12 +77,14 @@ int Eval(EvalArgs a) {
   progress.Line(std::to_string(data.train.size()) + " trials, " + std::to_string(groups.size()) + " folds, " +
                 std::to_string(splits.size()) + " training sets × (1 VQ-VAE + " +
                 std::to_string(c.variants.size()) + " generators)");
-  std::vector<eval::SettingResult> results;
-  for (const auto& s : settings) {
-    eval::SettingResult r;
-    r.setting = s;
-    results.push_back(r);
-  }
+  std::vector<eval::SettingResult> results;  // one per split setting name, in the order they come
+  for (const auto& split : splits)
+    if (std::none_of(results.begin(), results.end(),
+                     [&](const auto& r) { return r.setting == split.setting; })) {
+      eval::SettingResult r;
+      r.setting = split.setting;
+      results.push_back(r);
+    }
   std::vector<std::vector<eval::FoldResult>> split_results(splits.size());
   std::vector<std::exception_ptr> failures(splits.size());
   std::atomic<size_t> next{0};
@@ -181,7 +183,7 @@ Command AddEval(CLI::App& tool) {
       ->capture_default_str();
   app->add_option("--settings", a->settings, "validation settings")
       ->delimiter(',')
-      ->check(CLI::IsMember({"CS", "CM", "CSM"}))
+      ->check(CLI::IsMember({"CS", "CM", "CSM", "LOSO"}))
       ->capture_default_str();
   app->add_option("--variants", c.variants, "fusion variants")
       ->delimiter(',')
@@ -205,8 +207,8 @@ Command AddEval(CLI::App& tool) {
       ->capture_default_str();
   return {app, [a, app](const std::string& command_line) {
             if (a->quick) {  // seconds in Release
-              ApplyQuick(*app, {16, 8, 16, 16, 2, 1, 6, 2, 16, 2, 12}, Setup(a.get()));
-              if (app->count("--frames") == 0) a->run.input_frames = {8, 24, 44};
+              ApplyQuick(*app, {16, 8, 16, 16, 2, 1, 6, 2, 16, 2}, Setup(a.get()));
+              if (app->count("--frames") == 0) a->run.input_frames = {8, 16, 24};
               if (app->count("--subjects") == 0) a->subjects = 4;
               if (app->count("--folds") == 0) a->folds = 2;
             }

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "gazecast/eval/held_out.hpp"
+#include "gazecast/eval/model_evaluation.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "model_data.hpp"
 
@@ -31,7 +31,7 @@ int Info(const InfoArgs& a) {
   if (!a.eval) return 0;
   const auto m = model::LoadModel(a.model);
   const auto trials = HeldOutTrials(m->data, a.data);
-  const auto eval = eval::EvaluateHeldOut(*m, trials, a.frames);
+  const auto eval = eval::EvaluateModel(*m, trials, a.frames);
   std::printf("held-out evaluation (%d trials):\n%s\n", eval.trials, eval::ToJson(eval).dump(2).c_str());
   return 0;
 }

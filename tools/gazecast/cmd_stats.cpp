@@ -26,11 +26,17 @@ int Stats(const StatsArgs& a) {
   }
   std::printf("%zu trials, %zu subjects, %zu frames\n", s.trials, s.subjects, s.frames);
   for (const auto& [motion, n] : s.trials_per_motion) std::printf("  %-24s %zu trials\n", motion.c_str(), n);
+  for (const auto& [source, n] : s.trials_per_source)
+    std::printf("  source %-17s %zu trials\n", source.c_str(), n);
   PrintRange("reach duration", s.reach_duration, "s");
   PrintRange("peak wrist speed", s.peak_wrist_speed, "m/s");
   PrintRange("gaze lead", s.gaze_lead, "s");
   PrintRange("gaze on target to onset", s.gaze_to_onset, "s");
   std::printf("  reaches to an unseen target: %zu\n", s.reaches_without_gaze);
+  PrintRange("  gaze arrives after onset", s.gaze_after_onset, "s");
+  PrintRange("velocity peak at", s.peak_fraction, "of reach");
+  PrintRange("path bow", s.path_bow, "m");
+  PrintRange("wrist height at onset", s.rest_height, "m");
   PrintRange("bone length spread", s.bone_length_spread, "m");
   PrintRange("widest grip at", s.aperture_peak_fraction, "of reach");
   std::printf("  hands tracked %.1f %%, gaze valid %.1f %%\n", 100 * s.tracked_fraction,

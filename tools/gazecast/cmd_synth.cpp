@@ -41,6 +41,7 @@ int Synth(const SynthArgs& a) {
   const nlohmann::json manifest = {{"generator", "gazecast synth"},
                                    {"seed", a.synth.seed},
                                    {"subjects", a.synth.subjects},
+                                   {"styles", a.synth.styles},
                                    {"grasps_per_object", a.synth.grasps_per_object},
                                    {"frame_rate", a.synth.frame_rate},
                                    {"trials", written},
@@ -62,6 +63,11 @@ Command AddSynth(CLI::App& tool) {
   app->add_option("--seed", a->synth.seed, "random seed")->capture_default_str();
   app->add_option("--subjects", a->synth.subjects, "number of subjects")
       ->check(CLI::Range(1, 99))
+      ->capture_default_str();
+  app->add_option(
+         "--styles", a->synth.styles,
+         "reach and gaze styles (docs/synthetic-data.md): reference, varied, or mixed (every other subject)")
+      ->check(CLI::IsMember({"reference", "varied", "mixed"}))
       ->capture_default_str();
   app->add_flag("--quiet", a->quiet, "no progress lines");
   return {app, [a](const std::string&) { return Synth(*a); }};

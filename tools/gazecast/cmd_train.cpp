@@ -1,10 +1,12 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <tuple>
 
 #include "commands.hpp"
 #include "gazecast/core/progress.hpp"
-#include "gazecast/eval/held_out.hpp"
+#include "gazecast/eval/model_evaluation.hpp"
+#include "gazecast/eval/serving_fit.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/train/trainer.hpp"
 #include "model_data.hpp"
@@ -16,7 +18,8 @@ namespace {
 
 struct TrainArgs {
   std::string out, data, stage = "all", init, fusion = "linear";
-  int subjects = 15, held_out = 3, train_subjects = 0, batch = 16;
+  int subjects = 15, held_out = 3, train_subjects = 0, validation = 2, batch = 16;
+  bool no_augment = false;
   long synth_seed = 1;
   bool quick = false, no_ema = false;
   model::VqConfig vq;
@@ -28,57 +31,83 @@ TrainingSetup Setup(TrainArgs* a) {
   return {&a->vq, &a->generator, &a->train, &a->batch};
 }
 
-void PrintHeldOut(const eval::HeldOutMetrics& m) {
-  std::printf("held-out subjects: %d trials\n", m.trials);
-  std::printf("  VQ-VAE reconstruction palm error  %.4f m\n", m.recon_palm_error);
-  for (const auto& [n, v] : m.learned) {
-    const auto& cv = m.constant_velocity.at(n);
-    std::printf(
-        "  %2d input frames (%d trials): end-pose error %.4f m, average %.4f m"
-        "   [constant velocity %.4f / %.4f]\n",
-        n, v.trials, v.end_pose_error, v.average_error, cv.end_pose_error, cv.average_error);
+void PrintHeldOut(const eval::ModelEvaluation& e) {
+  std::printf("held-out subjects: %d trials (%d without a detected reach)\n", e.trials,
+              e.trials_without_reach);
+  std::printf("  VQ-VAE reconstruction palm error  %.4f m\n", e.reconstruction_palm_error);
+  std::printf(
+      "  end-pose / average error (m)      served           learned          const. velocity  gaze reach\n");
+  for (const auto& [n, served] : e.methods.at("served")) {
+    std::printf("  %2d input frames (%3d trials)    ", n, served.trials);
+    for (const auto& method : eval::kServingMethods) {
+      const auto& v = e.methods.at(method).at(n);
+      std::printf(" %.3f / %.3f  ", v.end_pose, v.average);
+    }
+    std::printf("\n");
   }
+  std::printf("  served target: right in %.0f %% of forecasts, mean probability %.2f, ECE %.3f\n",
+              100 * e.calibration.all.accuracy, e.calibration.all.mean_probability,
+              e.calibration.all.expected_calibration_error);
 }
 
 int Train(TrainArgs a) {
-  if (a.stage == "generator" && a.init.empty())
-    throw std::invalid_argument("--stage generator needs --init MODEL");
+  const bool networks = a.stage != "serving";
+  if ((a.stage == "generator" || !networks) && a.init.empty())
+    throw std::invalid_argument("--stage " + a.stage + " needs --init MODEL");
   a.vq.ema = !a.no_ema;
   a.generator.fusion = model::ParseFusion(a.fusion);
   a.train.vq_batch = a.train.generator_batch = a.batch;
 
-  Progress progress(stderr, "train",
-                    {{"vqvae", a.stage == "generator" ? 0.0 : a.train.vq_steps},
-                     {"generator", a.stage == "vqvae" ? 0.0 : a.train.generator_steps}});
+  Progress progress(
+      stderr, "train",
+      {{"vqvae", a.stage == "all" || a.stage == "vqvae" ? a.train.vq_steps : 0.0},
+       {"generator", a.stage == "all" || a.stage == "generator" ? a.train.generator_steps : 0.0}});
   a.train.progress = &progress;
   const auto start = std::chrono::steady_clock::now();
-  const SubjectSplit split = LoadSplit(a.data, a.subjects, a.synth_seed, a.held_out, a.train_subjects);
-  const auto train = train::PrepareTrials(split.train);
-  const auto held_out = train::PrepareTrials(split.held_out);
-  std::fprintf(stderr, "training on %zu trials, %zu held out\n", train.size(), held_out.size());
+  if (a.no_augment) a.train.augment.SetAll(false);
+  const SubjectSplit split =
+      LoadSplit(a.data, a.subjects, a.synth_seed, a.held_out, a.train_subjects, a.validation);
+  const OnsetConfig onset;
+  int without_reach = 0;
+  const auto train = train::PrepareTrials(split.train, onset, &without_reach);
+  const auto held_out = train::PrepareTrials(split.held_out, onset);
+  if (train.empty()) throw std::invalid_argument("no training trial has a reach the onset tracker finds");
+  std::fprintf(
+      stderr, "training on %zu trials (%d without a detected reach left out), %zu validation, %zu held out\n",
+      train.size(), without_reach, split.validation.size(), split.held_out.size());
 
   std::unique_ptr<model::ForecastModel> m;
-  if (a.stage == "generator") {
+  if (a.stage == "generator" || !networks) {
     m = model::LoadModel(a.init);
-    m->generator =
-        std::move(model::ForecastModel::Create(m->vq_config, a.generator, a.train.seed)->generator);
-    m->generator_config = a.generator;
+    if (networks) {
+      m->generator =
+          std::move(model::ForecastModel::Create(m->vq_config, a.generator, a.train.seed)->generator);
+      m->generator_config = a.generator;
+    }
   } else {
     m = model::ForecastModel::Create(a.vq, a.generator, a.train.seed);
     train::FitNormalizer(m.get(), train);
   }
-  nlohmann::json metrics = a.stage == "generator" ? m->metrics : nlohmann::json::object();
-  if (a.stage != "generator") metrics["vqvae"] = train::TrainVqVae(m.get(), train, a.train);
-  if (a.stage != "vqvae") metrics["generator"] = train::TrainGenerator(m.get(), train, held_out, a.train);
+  nlohmann::json metrics = a.stage == "all" ? nlohmann::json::object() : m->metrics;
+  if (a.stage == "all" || a.stage == "vqvae") metrics["vqvae"] = train::TrainVqVae(m.get(), train, a.train);
+  if (a.stage == "all" || a.stage == "generator")
+    metrics["generator"] = train::TrainGenerator(m.get(), train, held_out, a.train);
+  if (networks) metrics["augment"] = train::ToJson(a.train.augment);
   metrics["codebook_held_out"] = train::MeasureCodebook(*m, held_out);
-  const eval::HeldOutMetrics eval = eval::EvaluateHeldOut(*m, split.held_out, {8, 44});
+  if (!split.validation.empty()) {
+    progress.Line("fitting the served blend on " + std::to_string(split.validation.size()) +
+                  " validation trials");
+    m->serving = eval::FitServing(*m, split.validation);
+  }
+  const eval::ModelEvaluation eval = eval::EvaluateModel(*m, split.held_out, {8, 16, 24, 32, 44});
   metrics["held_out"] = eval::ToJson(eval);
   metrics["train_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   m->metrics = metrics;
   m->data = split.description;
   m->data["train_seed"] = a.train.seed;
-  m->id =
-      "gazecast-" + std::string(model::ToString(a.generator.fusion)) + "-seed" + std::to_string(a.train.seed);
+  if (networks)
+    m->id = "gazecast-" + std::string(model::ToString(a.generator.fusion)) + "-seed" +
+            std::to_string(a.train.seed);
   model::SaveModel(*m, a.out);
 
   PrintHeldOut(eval);
@@ -95,8 +124,10 @@ Command AddTrain(CLI::App& tool) {
   auto a = std::make_shared<TrainArgs>();
   CLI::App* app = tool.add_subcommand(
       "train",
-      "Trains the hand-motion VQ-VAE, then the gaze-fused transformer on its codes (or one stage: the "
-      "generator stage takes the VQ-VAE of --init), on a data set folder or on synthetic subjects made in "
+      "Trains the hand-motion VQ-VAE, then the gaze-fused transformer on its codes, then fits the served "
+      "blend "
+      "on the validation subjects (or one stage: the generator stage takes the VQ-VAE of --init, the serving "
+      "stage its networks), on a data set folder or on synthetic subjects made in "
       "memory. The last --held-out subjects are kept out of training and measured at the end. Progress goes "
       "to stderr; same seed, same model.");
   app->add_option("--out", a->out, "the model file to write")->required();
@@ -114,9 +145,12 @@ Command AddTrain(CLI::App& tool) {
       ->check(CLI::Range(0, 900))
       ->capture_default_str();
   app->add_option("--stage", a->stage, "what to train")
-      ->check(CLI::IsMember({"all", "vqvae", "generator"}))
+      ->check(CLI::IsMember({"all", "vqvae", "generator", "serving"}))
       ->capture_default_str();
-  app->add_option("--init", a->init, "the model whose VQ-VAE the generator stage keeps")
+  app->add_option(
+         "--init", a->init,
+         "the model whose VQ-VAE the generator stage keeps, or whose networks the serving stage keeps "
+         "(it fits only the served blend)")
       ->check(CLI::ExistingFile);
   AddTrainingOptions(app, Setup(a.get()));
   app->add_flag("--quick", a->quick, "a tiny model and a few steps, for tests");
@@ -130,11 +164,31 @@ Command AddTrain(CLI::App& tool) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app->add_flag("--no-ema", a->no_ema, "learn the codebook by its embedding loss instead of EMA updates");
+  app->add_option(
+         "--validation", a->validation,
+         "the last training-side subjects kept from the networks to fit the served blend on (0: none, "
+         "then the server serves the rules)")
+      ->check(CLI::Range(0, 500))
+      ->capture_default_str();
+  app->add_flag("--no-augment", a->no_augment, "no augmentation at all");
+  train::AugmentOptions& aug = a->train.augment;
+  for (auto [flag, field, what] :
+       {std::tuple{"--no-hand-size", &aug.hand_size, "hand size ±15 %"},
+        {"--no-time-warp", &aug.time_warp, "reach speed ±25 % (time warping)"},
+        {"--no-mirror", &aug.mirror, "left/right mirroring"},
+        {"--no-gaze-noise", &aug.gaze_noise, "gaze offsets of 1–3° and jitter"},
+        {"--no-gaze-latency", &aug.gaze_latency, "gaze delayed by up to 150 ms"},
+        {"--no-gaze-dropout", &aug.gaze_dropout, "blinks and gaze losses"},
+        {"--no-tracking-dropout", &aug.tracking_dropout, "hands lost for a few frames"},
+        {"--no-keypoint-noise", &aug.keypoint_noise, "object key point and joint noise"}})
+    app->add_flag_callback(
+        flag, [field = field] { *field = false; }, std::string("no augmentation by ") + what);
   return {app, [a, app](const std::string&) {
             if (a->quick) {  // seconds, not minutes
-              ApplyQuick(*app, {32, 16, 32, 32, 2, 1, 40, 4, 32, 5, 8}, Setup(a.get()));
-              if (app->count("--subjects") == 0) a->subjects = 3;
+              ApplyQuick(*app, {32, 16, 32, 32, 2, 1, 40, 4, 32, 5}, Setup(a.get()));
+              if (app->count("--subjects") == 0) a->subjects = 4;
               if (app->count("--held-out") == 0) a->held_out = 1;
+              if (app->count("--validation") == 0) a->validation = 1;
               a->train.log_every = 10;
             }
             return Train(*a);

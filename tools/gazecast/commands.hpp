@@ -18,5 +18,6 @@ Command AddImportAria(CLI::App& tool);
 Command AddTrain(CLI::App& tool);
 Command AddInfo(CLI::App& tool);
 Command AddEval(CLI::App& tool);
+Command AddEvaluate(CLI::App& tool);
 
 }  // namespace gazecast::tool

@@ -23,8 +23,11 @@ struct Series {
 const std::vector<Series> kSeries = {{"vqvae_floor", {150, 150, 150}, 2, true, false},
                                      {"constant_velocity", {200, 120, 30}, 1, false, false},
                                      {"min_jerk_reach", {0, 140, 255}, 1, false, false},
+                                     {"gaze_reach", {0, 140, 255}, 1, false, false},
                                      {"none", {40, 160, 40}, 2, false, true},
-                                     {"linear", {30, 30, 220}, 2, false, true}};
+                                     {"linear", {30, 30, 220}, 2, false, true},
+                                     {"learned", {30, 30, 220}, 2, false, true},
+                                     {"served", {140, 20, 120}, 3, false, true}};
 
 void DashedLine(cv::Mat& img, cv::Point2d a, cv::Point2d b, const cv::Scalar& c, int thickness) {
   const double length = cv::norm(b - a);
@@ -107,15 +110,21 @@ void Panel(cv::Mat& img, cv::Rect area, const eval::SettingResult& r, bool end_p
 
 void WriteFigure4(const std::vector<eval::SettingResult>& settings, const std::string& path) {
   const int columns = std::max<int>(1, static_cast<int>(settings.size()));
-  cv::Mat img(kLegendH + 2 * kPanelH, columns * kPanelW, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat img(kLegendH + 2 * kPanelH, std::max(columns * kPanelW, 1100), CV_8UC3, cv::Scalar(255, 255, 255));
   int x = 10;
   for (const auto& s : kSeries) {
+    const bool shown = std::any_of(settings.begin(), settings.end(), [&](const eval::SettingResult& r) {
+      return r.summary.count(s.method) > 0;
+    });
+    if (!shown) continue;
     const cv::Point a(x, 22), b(x + 30, 22);
     if (s.dashed)
       DashedLine(img, a, b, s.color, s.thickness);
     else
       cv::line(img, a, b, s.color, s.thickness, cv::LINE_AA);
-    const std::string label = s.method == "linear" ? "gaze (linear fusion)" : eval::MethodLabel(s.method);
+    const std::string label = s.method == "linear" || s.method == "learned" ? "gaze (linear fusion)"
+                              : s.method == "served"                        ? "served (blend)"
+                                                                            : eval::MethodLabel(s.method);
     Text(img, label, {x + 36, 27});
     int baseline = 0;
     x += 36 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline).width + 25;
@@ -124,6 +133,51 @@ void WriteFigure4(const std::vector<eval::SettingResult>& settings, const std::s
     for (int row = 0; row < 2; ++row)
       Panel(img, cv::Rect(static_cast<int>(c) * kPanelW, kLegendH + row * kPanelH, kPanelW, kPanelH),
             settings[c], row == 0);
+  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
+}
+
+void WriteCurves(const std::map<std::string, eval::Curve>& methods, const std::string& title,
+                 const std::string& path) {
+  eval::SettingResult r;
+  r.setting = title.size() > 40 ? title.substr(0, 40) + "..." : title;
+  eval::FoldResult f;
+  f.methods = methods;
+  r.folds.push_back(f);
+  eval::Summarise(&r);
+  WriteFigure4({r}, path);
+}
+
+void WriteReliabilityDiagram(const eval::Calibration& c, const std::string& path) {
+  constexpr int kSize = 520, kMargin = 70;
+  cv::Mat img(kSize + 40, kSize, CV_8UC3, cv::Scalar(255, 255, 255));
+  const cv::Rect plot(kMargin, kMargin, kSize - kMargin - 20, kSize - kMargin - 20);
+  auto at = [&](double x, double y) {
+    return cv::Point2d(plot.x + x * plot.width, plot.y + plot.height * (1 - y));
+  };
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "served target: reliability (ECE %.3f, %d forecasts)",
+                c.all.expected_calibration_error, c.all.forecasts);
+  Text(img, buf, {kMargin - 40, 30}, 0.5, 1);
+  for (int i = 0; i <= 10; i += 2) {
+    std::snprintf(buf, sizeof buf, "%.1f", i / 10.0);
+    Text(img, buf, {static_cast<int>(at(i / 10.0, 0).x) - 10, plot.y + plot.height + 20}, 0.4);
+    Text(img, buf, {plot.x - 35, static_cast<int>(at(0, i / 10.0).y) + 4}, 0.4);
+    cv::line(img, at(0, i / 10.0), at(1, i / 10.0), {235, 235, 235}, 1);
+  }
+  Text(img, "predicted probability", {plot.x + plot.width / 2 - 80, plot.y + plot.height + 45}, 0.45);
+  Text(img, "right", {10, plot.y + plot.height / 2}, 0.45);
+  const int bins = static_cast<int>(c.bins.size());
+  for (int b = 0; b < bins; ++b) {
+    const eval::ReliabilityBin& bin = c.bins[b];
+    if (bin.forecasts == 0) continue;
+    const double share = static_cast<double>(bin.forecasts) / std::max(1, c.all.forecasts);
+    const double lo = static_cast<double>(b) / bins, hi = static_cast<double>(b + 1) / bins;
+    const double pad = 0.5 * (hi - lo) * (1 - std::sqrt(std::min(1.0, 4 * share)));
+    cv::rectangle(img, at(lo + pad, 0), at(hi - pad, bin.accuracy), {220, 160, 90}, cv::FILLED);
+    cv::circle(img, at(bin.mean_probability, bin.accuracy), 4, {140, 20, 120}, cv::FILLED, cv::LINE_AA);
+  }
+  cv::line(img, at(0, 0), at(1, 1), {0, 0, 0}, 1, cv::LINE_AA);
+  cv::rectangle(img, plot, {0, 0, 0}, 1);
   if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
 }
 

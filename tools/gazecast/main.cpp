@@ -11,9 +11,9 @@ int main(int argc, char** argv) {
   namespace tool = gazecast::tool;
   CLI::App app{"Data, training and evaluation of the gaze-guided hand-motion forecaster.", "gazecast"};
   app.require_subcommand(1);
-  const std::vector<tool::Command> commands = {tool::AddSynth(app),      tool::AddStats(app),
-                                               tool::AddImportAria(app), tool::AddTrain(app),
-                                               tool::AddInfo(app),       tool::AddEval(app)};
+  const std::vector<tool::Command> commands = {
+      tool::AddSynth(app), tool::AddStats(app), tool::AddImportAria(app), tool::AddTrain(app),
+      tool::AddInfo(app),  tool::AddEval(app),  tool::AddEvaluate(app)};
   const auto known = [&](const char* name) {
     return std::any_of(commands.begin(), commands.end(),
                        [name](const auto& c) { return c.app->get_name() == name; });

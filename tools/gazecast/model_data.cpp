@@ -25,7 +25,7 @@ std::vector<Trial> LoadTrials(const std::string& data_dir, int subjects, long sy
 }  // namespace
 
 SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_seed, int held_out,
-                       int extra_train_subjects) {
+                       int extra_train_subjects, int validation) {
   if (extra_train_subjects > 0 && !data_dir.empty())
     throw std::invalid_argument("--train-subjects needs synthetic data (no --data)");
   const std::vector<Trial> trials = LoadTrials(data_dir, subjects, synth_seed);
@@ -49,10 +49,25 @@ SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_see
         split.train.push_back(std::move(t));
       }
   }
-  split.description = {{"source", data_dir.empty() ? "synthetic" : data_dir},
-                       {"train_trials", split.train.size()},
-                       {"held_out_trials", split.held_out.size()},
-                       {"held_out_subjects", std::vector<std::string>(held.begin(), held.end())}};
+  std::vector<std::string> train_order;
+  for (const auto& t : split.train)
+    if (std::find(train_order.begin(), train_order.end(), t.subject) == train_order.end())
+      train_order.push_back(t.subject);
+  if (validation > 0) {
+    if (static_cast<int>(train_order.size()) <= validation)
+      throw std::invalid_argument("need more training subjects (" + std::to_string(train_order.size()) +
+                                  ") than validation ones (" + std::to_string(validation) + ")");
+    const std::set<std::string> kept(train_order.end() - validation, train_order.end());
+    std::vector<Trial> rest;
+    for (auto& t : split.train) (kept.count(t.subject) ? split.validation : rest).push_back(std::move(t));
+    split.train = std::move(rest);
+    split.description["validation_subjects"] = std::vector<std::string>(kept.begin(), kept.end());
+  }
+  split.description["source"] = data_dir.empty() ? "synthetic" : data_dir;
+  split.description.update({{"train_trials", split.train.size()},
+                            {"validation_trials", split.validation.size()},
+                            {"held_out_trials", split.held_out.size()},
+                            {"held_out_subjects", std::vector<std::string>(held.begin(), held.end())}});
   if (data_dir.empty())
     split.description["synth_seed"] = synth_seed, split.description["subjects"] = subjects,
     split.description["extra_train_subjects"] = extra_train_subjects;

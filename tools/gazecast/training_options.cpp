@@ -49,7 +49,6 @@ void ApplyQuick(const CLI::App& app, const QuickSizes& q, const TrainingSetup& s
   s.vq->res_depth = 1;
   s.train->vq_window = q.vq_window;
   s.train->warmup_steps = q.warmup_steps;
-  s.train->start_offset_step = q.start_offset_step;
 }
 
 }  // namespace gazecast::tool

@@ -19,7 +19,7 @@ void AddTrainingOptions(CLI::App* app, const TrainingSetup& setup);
 
 // Sizes for tests: tiny networks, a few steps.
 struct QuickSizes {
-  int width, code_dim, codes, dim, heads, layers, steps, batch, vq_window, warmup_steps, start_offset_step;
+  int width, code_dim, codes, dim, heads, layers, steps, batch, vq_window, warmup_steps;
 };
 // Applies `quick` to every size the command line did not give.
 void ApplyQuick(const CLI::App& app, const QuickSizes& quick, const TrainingSetup& setup);

@@ -50,6 +50,23 @@ double BoneSpread(const Trial& trial, Side side) {
   return std::sqrt(sum_var / 20.0);
 }
 
+double GazeAfterOnset(const Trial& trial, const SceneObject& target, int onset) {
+  for (int i = onset; i <= trial.contact_frame; ++i)
+    if (GazeOn(trial.frames[i], target)) return (i - onset) / trial.frame_rate;
+  return -1.0;
+}
+
+// The largest horizontal distance of the track between `from` and `to` from the chord joining them.
+double Bow(const std::vector<Eigen::Vector3d>& track, int from, int to) {
+  const Eigen::Vector2d a = track[from].head<2>(), b = track[to].head<2>();
+  const Eigen::Vector2d chord = b - a;
+  if (chord.norm() < 1e-6) return 0.0;
+  const Eigen::Vector2d normal = Eigen::Vector2d(-chord.y(), chord.x()).normalized();
+  double bow = 0.0;
+  for (int i = from; i <= to; ++i) bow = std::max(bow, std::abs((track[i].head<2>() - a).dot(normal)));
+  return bow;
+}
+
 double GazeToOnset(const Trial& trial, const SceneObject& target, int onset) {
   const int first = std::max(0, onset - static_cast<int>(kGazeLookback * trial.frame_rate));
   for (int i = first; i <= onset; ++i)
@@ -68,13 +85,20 @@ TrialMeasures MeasureTrial(const Trial& trial) {
   const double fps = trial.frame_rate;
   for (Side side : {Side::kLeft, Side::kRight}) {
     if (!UsesHand(trial.hands, side)) continue;
-    const auto wrist_speed = Speeds(SmoothedTrack(trial, side, joint::kWrist), fps);
+    const auto wrist = SmoothedTrack(trial, side, joint::kWrist);
+    const auto wrist_speed = Speeds(wrist, fps);
     const int peak = ArgMax(wrist_speed, 0, trial.contact_frame + 1);
     const int onset = MotionOnsetFrame(wrist_speed, peak);
     ReachMeasures r;
     r.duration = (trial.contact_frame - onset) / fps;
     r.peak_wrist_speed = wrist_speed[peak];
-    r.gaze_to_onset = GazeToOnset(trial, *trial.FindObject(TargetOf(trial, side)), onset);
+    const SceneObject& target = *trial.FindObject(TargetOf(trial, side));
+    r.gaze_to_onset = GazeToOnset(trial, target, onset);
+    if (r.gaze_to_onset < 0) r.gaze_after_onset = GazeAfterOnset(trial, target, onset);
+    r.peak_fraction =
+        trial.contact_frame > onset ? static_cast<double>(peak - onset) / (trial.contact_frame - onset) : 0.0;
+    r.path_bow = Bow(wrist, onset, trial.contact_frame);
+    r.rest_height = wrist[onset].z();
     if (HasPinchGrip(trial.motion) && trial.contact_frame > onset) {
       const auto thumb = SmoothedTrack(trial, side, joint::kThumbTip, 3);
       const auto index = SmoothedTrack(trial, side, joint::kIndexTip, 3);
@@ -113,13 +137,15 @@ Range Summarise(std::vector<double> values) {
 DatasetSummary SummariseDataset(const std::vector<Trial>& trials) {
   DatasetSummary s;
   std::set<std::string> subjects;
-  std::vector<double> duration, speed, lead, to_onset, spread, aperture;
+  std::vector<double> duration, speed, lead, to_onset, after_onset, spread, aperture, peak_fraction, bow,
+      rest;
   size_t hand_frames = 0, tracked_hand_frames = 0, valid_gaze = 0;
   for (const Trial& t : trials) {
     ++s.trials;
     subjects.insert(t.subject);
     ++s.trials_per_motion[t.motion];
     ++s.trials_per_hands[ToString(t.hands)];
+    ++s.trials_per_source[t.source];
     s.frames += t.frames.size();
     for (const auto& f : t.frames) {
       hand_frames += 2;
@@ -131,10 +157,14 @@ DatasetSummary SummariseDataset(const std::vector<Trial>& trials) {
       duration.push_back(r.duration);
       speed.push_back(r.peak_wrist_speed);
       if (r.aperture_peak_fraction >= 0.0) aperture.push_back(r.aperture_peak_fraction);
+      peak_fraction.push_back(r.peak_fraction);
+      bow.push_back(r.path_bow);
+      rest.push_back(r.rest_height);
       if (r.gaze_to_onset >= 0.0)
         to_onset.push_back(r.gaze_to_onset);
       else
         ++s.reaches_without_gaze;
+      if (r.gaze_after_onset >= 0.0) after_onset.push_back(r.gaze_after_onset);
     }
     if (m.gaze_lead >= 0.0) lead.push_back(m.gaze_lead);
     spread.push_back(m.bone_length_spread);
@@ -146,6 +176,10 @@ DatasetSummary SummariseDataset(const std::vector<Trial>& trials) {
   s.gaze_to_onset = Summarise(to_onset);
   s.bone_length_spread = Summarise(spread);
   s.aperture_peak_fraction = Summarise(aperture);
+  s.gaze_after_onset = Summarise(after_onset);
+  s.peak_fraction = Summarise(peak_fraction);
+  s.path_bow = Summarise(bow);
+  s.rest_height = Summarise(rest);
   s.tracked_fraction = hand_frames ? static_cast<double>(tracked_hand_frames) / hand_frames : 0.0;
   s.gaze_valid_fraction = s.frames ? static_cast<double>(valid_gaze) / s.frames : 0.0;
   return s;
@@ -160,11 +194,16 @@ nlohmann::json SummaryToJson(const DatasetSummary& s) {
                         {"frames", s.frames},
                         {"trials_per_motion", s.trials_per_motion},
                         {"trials_per_hands", s.trials_per_hands},
+                        {"trials_per_source", s.trials_per_source},
                         {"reach_duration_s", range(s.reach_duration)},
                         {"peak_wrist_speed_mps", range(s.peak_wrist_speed)},
                         {"gaze_lead_s", range(s.gaze_lead)},
                         {"gaze_to_onset_s", range(s.gaze_to_onset)},
                         {"reaches_without_gaze", s.reaches_without_gaze},
+                        {"gaze_after_onset_s", range(s.gaze_after_onset)},
+                        {"velocity_peak_fraction", range(s.peak_fraction)},
+                        {"path_bow_m", range(s.path_bow)},
+                        {"rest_height_m", range(s.rest_height)},
                         {"bone_length_spread_m", range(s.bone_length_spread)},
                         {"aperture_peak_fraction", range(s.aperture_peak_fraction)},
                         {"tracked_fraction", s.tracked_fraction},

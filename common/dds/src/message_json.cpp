@@ -76,7 +76,8 @@ json ToJson(const gazecast_msgs::msg::Forecast& m) {
           {"time_to_contact", m.time_to_contact()},
           {"model_id", m.model_id()},
           {"variant", m.variant()},
-          {"server_latency", m.server_latency()}};
+          {"server_latency", m.server_latency()},
+          {"out_of_distribution", m.out_of_distribution()}};
 }
 
 json ToJson(const gazecast_msgs::msg::Status& m) {
@@ -90,7 +91,8 @@ json ToJson(const gazecast_msgs::msg::Status& m) {
                        {"gaze_rejected", d.gaze_rejected()},
                        {"objects_accepted", d.objects_accepted()},
                        {"objects_rejected", d.objects_rejected()},
-                       {"forecasts", d.forecasts()}});
+                       {"forecasts", d.forecasts()},
+                       {"forecasts_out_of_distribution", d.forecasts_out_of_distribution()}});
   json rejections = json::object();
   for (const auto& r : m.rejections()) rejections[r.reason()] = r.count();
   return {{"header", HeaderJson(m.header())},

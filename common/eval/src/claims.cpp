@@ -68,6 +68,23 @@ nlohmann::json CheckClaims(const std::vector<SettingResult>& settings) {
       if (!arg.empty()) best[std::to_string(n)] = arg;
     }
     j["best_fusion_end_pose"] = best;
+    // The served forecast against the better of the two rules, per length and metric (issue 10's aims: never
+    // worse; 15 % lower at 8-20 frames).
+    nlohmann::json served = nlohmann::json::object();
+    for (int n : lengths)
+      for (bool end : {true, false}) {
+        const Spread* s = Find(r, "served", n, end);
+        const Spread* cv = Find(r, "constant_velocity", n, end);
+        const Spread* reach = Find(r, "min_jerk_reach", n, end);
+        if (!s || !cv || !reach) continue;
+        const double rule = std::min(cv->mean, reach->mean);
+        served[end ? "end_pose" : "average"][std::to_string(n)] = {
+            {"served_m", s->mean},
+            {"better_rule_m", rule},
+            {"reduction", rule > 0 ? 1.0 - s->mean / rule : 0.0},
+            {"not_worse", s->mean <= rule}};
+      }
+    if (!served.empty()) j["served_vs_rules"] = served;
     out[r.setting] = j;
   }
   return out;

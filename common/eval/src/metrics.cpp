@@ -2,20 +2,29 @@
 
 #include <algorithm>
 
-#include "gazecast/eval/held_out.hpp"
+#include "gazecast/core/held_frames.hpp"
+#include "gazecast/core/trial_window.hpp"
 #include "gazecast/model/config.hpp"
+#include "gazecast/model/features.hpp"
 
 namespace gazecast::eval {
 
-std::vector<TestTrial> PrepareTestTrials(const std::vector<Trial>& trials) {
+std::vector<TestTrial> PrepareTestTrials(const std::vector<Trial>& trials, const OnsetConfig& onset,
+                                         int* without_reach) {
   std::vector<TestTrial> out;
+  int missing = 0;
   for (const auto& t : trials) {
     TestTrial p;
     p.trial = &t;
-    p.truth = model::PrepareFrames(t.frames);
-    p.onset = model::DetectedOnsetFrame(t);
+    p.truth = HeldLastTracked(t.frames);
+    p.onset = DetectedOnset(t, onset);
+    if (p.onset < 0) {
+      ++missing;
+      continue;
+    }
     out.push_back(std::move(p));
   }
+  if (without_reach) *without_reach = missing;
   return out;
 }
 
@@ -34,13 +43,13 @@ bool Counts(const TestTrial& t, int input_frames, int lead_frames) {
 
 LengthErrors ScoreForecast(const TestTrial& t, int first_future, const std::vector<Pose>& predicted) {
   const int contact = t.trial->contact_frame;
-  const int rows = static_cast<int>(t.truth.poses.rows());
+  const int rows = static_cast<int>(t.truth.size());
   const int horizon = contact - first_future + 1;
   LengthErrors e;
   e.trials = 1;
   for (int k = 0; k < horizon; ++k) {
     const Pose& p = predicted[std::min<size_t>(k, predicted.size() - 1)];
-    const Pose truth = t.truth.poses.row(std::clamp(first_future + k, 0, rows - 1)).transpose();
+    const Pose& truth = t.truth[std::clamp(first_future + k, 0, rows - 1)].joints;
     const double d = PalmError(p, truth);
     e.average += d;
     if (k == horizon - 1) e.end_pose = d;
@@ -64,18 +73,20 @@ void Finish(Curve* curve) {
 }  // namespace
 
 Curve EvaluateCurve(const Predictor& predictor, const std::vector<TestTrial>& trials,
-                    const std::vector<int>& input_frames, int lead_frames) {
+                    const std::vector<int>& input_frames, int lead_frames, std::vector<TargetCall>* calls) {
   Curve curve;
   for (int n : input_frames) {
     LengthErrors& sum = curve[n];
     for (const auto& t : trials) {
       if (!Counts(t, n, lead_frames)) continue;
       const int start = t.onset - lead_frames;
-      Forecast f = predictor.Predict(WindowInput(*t.trial, start, n));
+      Forecast f = predictor.Predict(TrialWindow(*t.trial, start, n));
       if (f.frames.empty())  // nothing predicted: the last input frame holds
         f.frames.push_back(
-            t.truth.poses.row(std::clamp(start + n - 1, 0, int(t.truth.poses.rows()) - 1)).transpose());
-      Accumulate(&sum, ScoreForecast(t, start + n, f.frames), NamesATarget(t, f.target_object_id));
+            t.truth[std::clamp(start + n - 1, 0, static_cast<int>(t.truth.size()) - 1)].joints);
+      const bool correct = NamesATarget(t, f.target_object_id);
+      Accumulate(&sum, ScoreForecast(t, start + n, f.frames), correct);
+      if (calls && f.target_object_id >= 0) calls->push_back({n, f.target_probability, correct});
     }
   }
   Finish(&curve);
@@ -86,17 +97,20 @@ Curve ReconstructionFloor(const model::ForecastModel& m, const std::vector<TestT
                           const std::vector<int>& input_frames, int lead_frames) {
   Curve curve;
   for (const auto& t : trials) {
-    const int n = static_cast<int>(t.truth.poses.rows()) / model::kFramesPerCode * model::kFramesPerCode;
+    const int start = t.onset - lead_frames;
+    const int n = (static_cast<int>(t.truth.size()) - start) / model::kFramesPerCode * model::kFramesPerCode;
     if (n == 0) continue;
-    const auto codes = m.vqvae->Encode(m.normalizer.Poses(t.truth.poses.topRows(n)));
-    const Eigen::MatrixXd recon = m.normalizer.Denormalise(m.vqvae->Decode(codes));
+    const PredictorInput window = TrialWindow(*t.trial, start, n);
+    const model::CanonicalWindow w = model::MakeCanonicalWindow(window.frames, window.objects);
+    const Eigen::MatrixXd recon = m.normalizer.Denormalise(
+        m.vqvae->Decode(m.vqvae->Encode(model::PoseFeatures(m.normalizer, w, 0, n))));
     const Side moving_hand = MovingHand(t.trial->frames);
     for (int frames : input_frames) {
       if (!Counts(t, frames, lead_frames)) continue;
       const int first = FirstFutureFrame(t, frames, lead_frames);
       std::vector<Pose> predicted;
       for (int k = first; k <= t.trial->contact_frame; ++k)
-        predicted.push_back(recon.row(std::clamp(k, 0, static_cast<int>(recon.rows()) - 1)).transpose());
+        predicted.push_back(w.frame.ToWorld(Pose(recon.row(std::clamp(k - start, 0, n - 1)).transpose())));
       Forecast decoded;
       decoded.end_pose = predicted.back(), decoded.moving_hand = moving_hand;
       ChooseTarget(t.trial->objects, &decoded);

@@ -13,6 +13,9 @@ std::string MethodLabel(const std::string& m) {
   if (m == "constant_velocity") return "Constant velocity";
   if (m == "min_jerk_reach") return "Min-jerk reach to gaze";
   if (m == "vqvae_floor") return "VQ-VAE floor";
+  if (m == "served") return "Served (blend)";
+  if (m == "learned") return "Learned (linear)";
+  if (m == "gaze_reach") return "Min-jerk reach to gaze";
   return m;
 }
 

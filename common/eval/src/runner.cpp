@@ -2,12 +2,15 @@
 
 #include <chrono>
 #include <memory>
+#include <set>
 
 #include "gazecast/eval/gaze_diagnostics.hpp"
 #include "gazecast/eval/metrics.hpp"
+#include "gazecast/eval/serving_fit.hpp"
 #include "gazecast/predict/constant_velocity.hpp"
 #include "gazecast/predict/learned_predictor.hpp"
 #include "gazecast/predict/min_jerk_reach.hpp"
+#include "gazecast/predict/served_predictor.hpp"
 #include "gazecast/train/training_data.hpp"
 
 namespace gazecast::eval {
@@ -36,7 +39,7 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
     f.train_subjects = split.train_subjects, f.test_subjects = g.subjects;
     f.train_trials = static_cast<int>(split.train.size()), f.test_trials = static_cast<int>(g.trials.size());
     out.push_back(std::move(f));
-    tests.push_back(PrepareTestTrials(g.trials));
+    tests.push_back(PrepareTestTrials(g.trials, OnsetConfig{}));
     out.back().gaze_on_target = GazeOnTargetFraction(tests.back(), c.input_frames, c.lead_frames);
   }
   auto measure = [&](const std::string& method, auto&& curve_of) {
@@ -50,10 +53,19 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
   measure("min_jerk_reach",
           [&](const auto& t) { return EvaluateCurve(reach, t, c.input_frames, c.lead_frames); });
 
-  // Only the split's training trials reach training: normalisation, VQ-VAE, generators.
-  const std::vector<train::PreparedTrial> train = train::PrepareTrials(split.train);
+  // Only the split's training trials reach training: normalisation, VQ-VAE, generators; its last
+  // validation subjects are kept from the networks to fit the served blend on.
+  std::vector<Trial> fit_trials, validation;
+  const size_t subjects = split.train_subjects.size();
+  const size_t kept = subjects - std::min(subjects - 1, static_cast<size_t>(c.validation_subjects));
+  const std::set<std::string> network_subjects(split.train_subjects.begin(),
+                                               split.train_subjects.begin() + kept);
+  for (const Trial& t : split.train)
+    (network_subjects.count(t.subject) ? fit_trials : validation).push_back(t);
   model::GeneratorConfig gen = c.generator;
   std::shared_ptr<model::ForecastModel> m = model::ForecastModel::Create(c.vq, gen, c.train.seed);
+  m->lead_frames = std::max(m->lead_frames, c.lead_frames);
+  const std::vector<train::PreparedTrial> train = train::PrepareTrials(fit_trials, m->onset);
   train::FitNormalizer(m.get(), train);
   if (progress)
     progress->Line(label + ": training the VQ-VAE on " + std::to_string(train.size()) + " trials of " +
@@ -78,6 +90,13 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
     t0 = std::chrono::steady_clock::now();
     const LearnedPredictor learned(m);
     measure(variant, [&](const auto& t) { return EvaluateCurve(learned, t, c.input_frames, c.lead_frames); });
+    if (variant == c.served_variant && !validation.empty()) {
+      m->serving = FitServing(*m, validation);
+      const ServedPredictor served(m);
+      measure("served",
+              [&](const auto& t) { return EvaluateCurve(served, t, c.input_frames, c.lead_frames); });
+      g["serving"] = model::ToJson(m->serving);
+    }
     g["eval_seconds"] = Since(t0);
     training["generator_" + variant] = g;
     if (progress && !out.empty() && out[0].methods[variant].count(c.input_frames.front())) {

@@ -100,6 +100,26 @@ std::string MarkdownReport(const std::vector<SettingResult>& settings,
     for (const auto& [n, v] : sum) md << " " << n << ": " << Fixed(v.first / v.second, 2) << ";";
     md << "\n";
   }
+  const SettingResult* in = nullptr;
+  const SettingResult* out = nullptr;
+  for (const auto& r : settings) {
+    if (r.setting == "LOSO-in") in = &r;
+    if (r.setting == "LOSO-out") out = &r;
+  }
+  if (in && out) {
+    md << "\n## Leave one style out: end-pose error trained on other styles / trained on the same style\n\n"
+       << "| method | input frames: ratio |\n| --- | --- |\n";
+    for (const auto& method : methods) {
+      const auto* a = Rows(*in, method, Metric::kEndPose);
+      const auto* b = Rows(*out, method, Metric::kEndPose);
+      if (!a || !b) continue;
+      md << "| " << MethodLabel(method) << " |";
+      for (const auto& [n, s] : *a)
+        if (auto it = b->find(n); it != b->end() && s.folds > 0 && it->second.folds > 0 && s.mean > 0)
+          md << " " << n << ": ×" << Fixed(it->second.mean / s.mean, 2) << ";";
+      md << " |\n";
+    }
+  }
   md << "\n## Claims\n\n";
   for (const auto& r : settings) {
     if (!claims.contains(r.setting)) continue;
@@ -116,6 +136,15 @@ std::string MarkdownReport(const std::vector<SettingResult>& settings,
       md << " linear beats constant velocity at every length: "
          << (c["beats_constant_velocity_end_pose"]["linear"]["at_every_length"].get<bool>() ? "yes" : "no")
          << " (loses at " << c["beats_constant_velocity_end_pose"]["linear"]["loses_at"].dump() << ");";
+    if (c.contains("served_vs_rules"))
+      for (const char* metric : {"end_pose", "average"}) {
+        if (!c["served_vs_rules"].contains(metric)) continue;
+        md << " served vs the better rule (" << metric << "):";
+        for (const auto& [n, v] : c["served_vs_rules"][metric].items())
+          md << " " << n << ": " << Fixed(100 * v["reduction"].get<double>(), 0) << " %"
+             << (v["not_worse"].get<bool>() ? "" : " (worse)") << ",";
+        md << ";";
+      }
     if (c.contains("falls_with_input_frames") && c["falls_with_input_frames"].contains("linear"))
       md << " linear end-pose error falls from fewest to most frames: "
          << (c["falls_with_input_frames"]["linear"]["end_pose"]["falls"].get<bool>() ? "yes" : "no") << ".";

@@ -9,7 +9,7 @@ std::unique_ptr<ForecastModel> ForecastModel::Create(const VqConfig& vq, const G
   auto m = std::make_unique<ForecastModel>();
   m->vq_config = vq;
   m->generator_config = generator;
-  m->vqvae = std::make_unique<VqVae<float>>(vq, kPoseDims, seed);
+  m->vqvae = std::make_unique<VqVae<float>>(vq, kPoseFeatureDims, kPoseDims, seed);
   m->generator = std::make_unique<Generator<float>>(generator, vq.codes, seed + 1);
   return m;
 }

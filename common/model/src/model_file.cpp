@@ -139,12 +139,14 @@ void SaveModel(const ForecastModel& model, const std::string& path) {
   const nlohmann::json architecture = {{"vqvae", ToJson(model.vq_config)},
                                        {"generator", ToJson(model.generator_config)},
                                        {"lead_frames", model.lead_frames},
-                                       {"max_horizon_frames", model.max_horizon_frames}};
+                                       {"max_horizon_frames", model.max_horizon_frames},
+                                       {"onset", ToJson(model.onset)}};
   header["__metadata__"] = {{"format", kModelFormat},
                             {"model_id", model.id},
                             {"architecture", architecture.dump()},
                             {"normalisation", NormalizerToJson(model.normalizer).dump()},
                             {"variant", ToString(model.generator_config.fusion)},
+                            {"serving", ToJson(model.serving).dump()},
                             {"data", model.data.dump()},
                             {"metrics", model.metrics.dump()}};
   std::string header_text = header.dump();
@@ -169,9 +171,13 @@ std::map<std::string, std::string> ReadModelMetadata(const std::string& path) {
 std::unique_ptr<ForecastModel> LoadModel(const std::string& path) {
   const std::string bytes = ReadAll(path);
   const ParsedFile f = Parse(path, bytes);
-  if (Require(path, f.metadata, "format") != kModelFormat)
-    throw ModelFileError(path + ": not a " + std::string(kModelFormat) + " file (format '" +
-                         f.metadata.at("format") + "')");
+  const std::string& format = Require(path, f.metadata, "format");
+  if (format == "gazecast-model-1")
+    throw ModelFileError(path +
+                         ": a gazecast-model-1 file (world-frame inputs), which this version no longer "
+                         "runs; retrain it (scripts/train-default-model.sh makes the shipped one)");
+  if (format != kModelFormat)
+    throw ModelFileError(path + ": not a " + std::string(kModelFormat) + " file (format '" + format + "')");
   std::unique_ptr<ForecastModel> m;
   try {
     const auto arch = nlohmann::json::parse(Require(path, f.metadata, "architecture"));
@@ -179,6 +185,8 @@ std::unique_ptr<ForecastModel> LoadModel(const std::string& path) {
                               GeneratorConfigFromJson(arch.at("generator")), 0);
     m->lead_frames = arch.at("lead_frames");
     m->max_horizon_frames = arch.at("max_horizon_frames");
+    m->onset = OnsetConfigFromJson(arch.at("onset"));
+    m->serving = ServingParamsFromJson(nlohmann::json::parse(Require(path, f.metadata, "serving")));
     const auto norm = nlohmann::json::parse(Require(path, f.metadata, "normalisation"));
     m->normalizer.pose_mean = VectorFrom(norm, "pose_mean", kPoseDims);
     m->normalizer.pose_std = VectorFrom(norm, "pose_std", kPoseDims);

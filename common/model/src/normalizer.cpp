@@ -7,25 +7,39 @@ constexpr double kMinPoseStd = 1e-3;   // m
 constexpr double kMinPointStd = 0.05;  // m
 }  // namespace
 
-Normalizer Normalizer::Fit(const std::vector<FrameArrays>& trials) {
+Normalizer Normalizer::Fit(const std::vector<CanonicalWindow>& windows) {
   Normalizer n;
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(kPoseDims), sq = sum;
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(kPoseDims), sq = sum, count = sum;
   Eigen::Vector3d gsum = Eigen::Vector3d::Zero(), gsq = gsum;
-  double frames = 0;
-  for (const auto& t : trials) {
-    sum += t.poses.colwise().sum().transpose();
-    sq += t.poses.array().square().matrix().colwise().sum().transpose();
-    gsum += t.gaze.colwise().sum().transpose();
-    gsq += t.gaze.array().square().matrix().colwise().sum().transpose();
-    frames += static_cast<double>(t.poses.rows());
+  double gaze_count = 0;
+  for (const auto& w : windows)
+    for (int t = 0; t < w.Frames(); ++t) {
+      for (int s = 0; s < 2; ++s) {
+        if (w.tracked(t, s) == 0) continue;
+        const auto hand = w.poses.row(t).segment(s * kHandDims, kHandDims).transpose();
+        sum.segment(s * kHandDims, kHandDims) += hand;
+        sq.segment(s * kHandDims, kHandDims) += hand.cwiseProduct(hand);
+        count.segment(s * kHandDims, kHandDims).array() += 1;
+      }
+      if (w.gaze_valid(t) == 0) continue;
+      gsum += w.gaze.row(t).transpose();
+      gsq += w.gaze.row(t).transpose().cwiseProduct(w.gaze.row(t).transpose());
+      ++gaze_count;
+    }
+  if (count.minCoeff() > 0) {
+    n.pose_mean = sum.cwiseQuotient(count);
+    n.pose_std = (sq.cwiseQuotient(count) - n.pose_mean.cwiseProduct(n.pose_mean))
+                     .cwiseMax(0)
+                     .cwiseSqrt()
+                     .cwiseMax(kMinPoseStd);
   }
-  if (frames == 0) return n;
-  n.pose_mean = sum / frames;
-  n.pose_std =
-      (sq / frames - n.pose_mean.cwiseProduct(n.pose_mean)).cwiseMax(0).cwiseSqrt().cwiseMax(kMinPoseStd);
-  n.point_mean = gsum / frames;
-  n.point_std =
-      (gsq / frames - n.point_mean.cwiseProduct(n.point_mean)).cwiseMax(0).cwiseSqrt().cwiseMax(kMinPointStd);
+  if (gaze_count > 0) {
+    n.point_mean = gsum / gaze_count;
+    n.point_std = (gsq / gaze_count - n.point_mean.cwiseProduct(n.point_mean))
+                      .cwiseMax(0)
+                      .cwiseSqrt()
+                      .cwiseMax(kMinPointStd);
+  }
   return n;
 }
 

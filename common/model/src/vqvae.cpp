@@ -5,20 +5,20 @@
 namespace gazecast::model {
 
 template <class S>
-VqVae<S>::VqVae(const VqConfig& c, int pose_dims, uint64_t seed) : config_(c), pose_dims_(pose_dims) {
+VqVae<S>::VqVae(const VqConfig& c, int input_dims, int output_dims, uint64_t seed) : config_(c) {
   Rng rng(seed);
-  encoder_ = VqEncoder<S>(&arena_, c, pose_dims, rng);
+  encoder_ = VqEncoder<S>(&arena_, c, input_dims, rng);
   quantizer_ = Quantizer<S>(&arena_, "quantizer", c, rng);
-  decoder_ = VqDecoder<S>(&arena_, c, pose_dims, rng);
+  decoder_ = VqDecoder<S>(&arena_, c, output_dims, rng);
 }
 
 template <class S>
-VqLoss<S> VqVae<S>::Forward(const Mat<S>& x) {
+VqLoss<S> VqVae<S>::Forward(const Mat<S>& x, const Mat<S>& target) {
   VqLoss<S> loss;
   loss.encoded = encoder_.Forward(x);
   QuantizeResult<S> q = quantizer_.Forward(loss.encoded);
   loss.reconstruction = decoder_.Forward(q.quantized);
-  loss.recon = SmoothL1(loss.reconstruction, x, S(config_.recon_beta), &dreconstruction_);
+  loss.recon = SmoothL1(loss.reconstruction, target, S(config_.recon_beta), &dreconstruction_);
   loss.embedding = q.embedding_loss;
   loss.commitment = q.commitment_loss;
   loss.total = loss.recon + loss.embedding + loss.commitment;
@@ -29,8 +29,7 @@ VqLoss<S> VqVae<S>::Forward(const Mat<S>& x) {
 template <class S>
 Mat<S> VqVae<S>::Backward(S loss_scale) {
   const Mat<S> dq = decoder_.Backward(loss_scale * dreconstruction_);
-  // x is both the encoder's input and the reconstruction's target.
-  return encoder_.Backward(quantizer_.Backward(dq, loss_scale)) - loss_scale * dreconstruction_;
+  return encoder_.Backward(quantizer_.Backward(dq, loss_scale));
 }
 
 template <class S>

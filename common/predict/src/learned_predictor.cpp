@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "gazecast/model/features.hpp"
 #include "gazecast/model/model_file.hpp"
 
 namespace gazecast {
@@ -29,60 +30,67 @@ std::string LearnedPredictor::Variant() const {
   return ToString(model_->generator_config.fusion);
 }
 
-CodeForecast LearnedPredictor::PredictCodes(const PredictorInput& input) const {
+LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
   const int n = static_cast<int>(input.frames.size());
   if (n < MinInputFrames())
     throw std::invalid_argument("learned predictor needs at least " + std::to_string(MinInputFrames()) +
                                 " input frames, got " + std::to_string(n));
   const ForecastModel& m = *model_;
+  const CanonicalWindow w = MakeCanonicalWindow(input.frames, input.objects);
   const int codes_in = std::min(n / kFramesPerCode, m.MaxInputCodes());
-  const int used = codes_in * kFramesPerCode;
-  const FrameArrays arrays = PrepareFrames(input.frames);
-  const Mat<float> poses = m.normalizer.Poses(arrays.poses.bottomRows(used));
-  const Eigen::MatrixXf gaze = GazeFeatures(m.normalizer.Points(arrays.gaze.bottomRows(used)));
-  const Mat<float> objects = m.normalizer.Points(ObjectKeypoints(input.objects));
+  const int begin = (n / kFramesPerCode - codes_in) * kFramesPerCode;  // the newest whole codes
 
-  CodeForecast out;
-  out.input_codes = m.vqvae->Encode(poses);
+  LearnedForecast out;
+  CodeForecast& codes = out.codes;
+  codes.input_codes = m.vqvae->Encode(PoseFeatures(m.normalizer, w, begin, codes_in * kFramesPerCode));
+  const Mat<float> gaze = GazeFeatures(m.normalizer, w, begin, codes_in);
   const Generator<float>& gen = *m.generator;
   Mat<float> logits;
-  DecodeState<float> state = gen.Begin(objects, &logits);
-  for (int t = 0; t < codes_in; ++t) logits = gen.Step(out.input_codes[t], gaze.row(t), &state);
+  DecodeState<float> state = gen.Begin(ObjectFeatures(m.normalizer, w), &logits);
+  for (int t = 0; t < codes_in; ++t) logits = gen.Step(codes.input_codes[t], gaze.row(t), &state);
   Mat<float> held(1, kGazeFeatureDims);
   for (int f = 0; f < kFramesPerCode; ++f)
-    held.block<1, 3>(0, 3 * f) = gaze.block<1, 3>(codes_in - 1, kGazeFeatureDims - 3);
+    held.block<1, kGazeFrameDims>(0, kGazeFrameDims * f) =
+        gaze.block<1, kGazeFrameDims>(codes_in - 1, kGazeFeatureDims - kGazeFrameDims);
   const int horizon_codes = (m.max_horizon_frames + kFramesPerCode - 1) / kFramesPerCode;
   for (int k = 0; k < horizon_codes; ++k) {
     Eigen::Index best;
     logits.row(0).maxCoeff(&best);
     if (best == gen.end_token()) {
-      out.ended = true;
-      out.end_probability = Probability(logits, static_cast<int>(best));
+      codes.ended = true;
+      codes.end_probability = Probability(logits, static_cast<int>(best));
       break;
     }
-    out.predicted_codes.push_back(static_cast<int>(best));
+    codes.predicted_codes.push_back(static_cast<int>(best));
     if (k + 1 < horizon_codes) logits = gen.Step(static_cast<int>(best), held, &state);
   }
-  return out;
-}
 
-Forecast LearnedPredictor::Predict(const PredictorInput& input) const {
-  const CodeForecast codes = PredictCodes(input);
-  const ForecastModel& m = *model_;
   std::vector<int> all = codes.input_codes;
   all.insert(all.end(), codes.predicted_codes.begin(), codes.predicted_codes.end());
-  const Eigen::MatrixXd frames = m.normalizer.Denormalise(m.vqvae->Decode(all));
-  const int first = static_cast<int>(codes.input_codes.size()) * kFramesPerCode;
-  const int count = std::min(static_cast<int>(frames.rows()) - first, m.max_horizon_frames);
+  const Eigen::MatrixXd decoded = m.normalizer.Denormalise(m.vqvae->Decode(all));  // canonical, from `begin`
+  double recon = 0;
+  int hands = 0;
+  for (int r = 0; r < codes_in * kFramesPerCode; ++r)
+    for (Side side : {Side::kLeft, Side::kRight})
+      if (w.tracked(begin + r, static_cast<int>(side)) > 0) {
+        recon += (PalmPosition(decoded.row(r).transpose(), side) -
+                  PalmPosition(w.poses.row(begin + r).transpose(), side))
+                     .norm();
+        ++hands;
+      }
+  out.input_reconstruction_error = hands > 0 ? recon / hands : 0.0;
 
-  Forecast forecast;
+  Forecast& forecast = out.forecast;
   forecast.moving_hand = MovingHand(input.frames);
-  for (int k = 0; k < count; ++k) forecast.frames.push_back(frames.row(first + k).transpose());
+  const int first = n - begin;  // the first decoded row after the newest input frame
+  const int count = std::min(static_cast<int>(decoded.rows()) - first, m.max_horizon_frames);
+  for (int k = 0; k < count; ++k)
+    forecast.frames.push_back(w.frame.ToWorld(Pose(decoded.row(first + k).transpose())));
   if (forecast.frames.empty()) forecast.frames.push_back(input.frames.back().joints);  // End at once: here
   forecast.end_pose = forecast.frames.back();
   forecast.time_to_contact = static_cast<double>(forecast.frames.size()) / input.frame_rate;
   ChooseTarget(input.objects, &forecast);
-  return forecast;
+  return out;
 }
 
 double LearnedPredictor::Flops(int input_codes, int predicted_codes) const {

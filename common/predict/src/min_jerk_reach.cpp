@@ -8,26 +8,88 @@
 
 namespace gazecast {
 
+namespace {
+
+constexpr int kVelocityFrames = 4;
+constexpr double kMovedPath = 0.02;  // m of palm path over the input: that hand is the moving one
+
+// Palm position along x(t) = p0 + v0 t + b3 u³ + b4 u⁴ + b5 u⁵, u = t / T, with x(T) = goal and zero
+// velocity and acceleration at T (and zero acceleration at 0).
+struct Quintic {
+  Eigen::Vector3d p0, v0, b3, b4, b5;
+  double duration;
+
+  Quintic(const Eigen::Vector3d& from, const Eigen::Vector3d& velocity, const Eigen::Vector3d& goal, double T)
+      : p0(from), v0(velocity), duration(T) {
+    const Eigen::Vector3d h = goal - p0 - v0 * T, r = -v0 * T;
+    b3 = 10 * h - 4 * r, b4 = 7 * r - 15 * h, b5 = 6 * h - 3 * r;
+  }
+  Eigen::Vector3d At(double t) const {
+    t = std::min(t, duration);
+    const double u = t / duration;
+    return p0 + v0 * t + b3 * std::pow(u, 3) + b4 * std::pow(u, 4) + b5 * std::pow(u, 5);
+  }
+};
+
+}  // namespace
+
+std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate,
+                                 const std::vector<ReachGoal>& goals, int horizon) {
+  const int n = static_cast<int>(held.size());
+  const Pose& now = held.back().joints;
+  const int back = std::min(kVelocityFrames, n - 1);
+  std::vector<Quintic> paths;
+  long longest = 1;
+  for (const ReachGoal& g : goals) {
+    const Eigen::Vector3d p0 = PalmPosition(now, g.hand);
+    const Eigen::Vector3d v0 =
+        back > 0 ? Eigen::Vector3d((p0 - PalmPosition(held[n - 1 - back].joints, g.hand)) * frame_rate / back)
+                 : Eigen::Vector3d::Zero();
+    paths.emplace_back(p0, v0, g.palm_goal, g.duration);
+    longest = std::max(longest, std::lround(g.duration * frame_rate));
+  }
+  const int frames = static_cast<int>(std::min<long>(longest, horizon));
+  std::vector<Pose> out;
+  for (int k = 1; k <= frames; ++k) {
+    // The longest reach's last frame is its end (at rest on the goal) unless the horizon cuts it short.
+    const double t = k == longest ? INFINITY : k / frame_rate;
+    Pose pose = now;
+    for (size_t i = 0; i < goals.size(); ++i) {
+      const int offset = static_cast<int>(goals[i].hand) * kHandDims;
+      const Eigen::Vector3d shift = paths[i].At(t) - paths[i].p0;
+      for (int j = 0; j < kJointsPerHand; ++j) pose.segment<3>(offset + 3 * j) += shift;
+    }
+    out.push_back(pose);
+  }
+  return out;
+}
+
+const SceneObject* GazedObject(const PredictorInput& input) {
+  const Frame* gazed = nullptr;
+  for (const Frame& f : input.frames)
+    if (f.gaze_valid) gazed = &f;
+  if (!gazed) return nullptr;
+  const SceneObject* nearest = nullptr;
+  double best = INFINITY;
+  for (const auto& o : input.objects) {
+    const double d = o.DistanceTo(gazed->gaze);
+    if (d < best) best = d, nearest = &o;
+  }
+  return nearest;
+}
+
 Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
   const int n = static_cast<int>(input.frames.size());
   if (n < MinInputFrames())
     throw std::invalid_argument("the minimum-jerk reach needs at least 2 input frames");
   const std::vector<Frame> held = HeldLastTracked(input.frames);
-  const Frame& now = held.back();
+  const Pose& now = held.back().joints;
   Forecast forecast;
   forecast.moving_hand = MovingHand(input.frames);
-
-  const SceneObject* target = nullptr;
-  if (std::any_of(held.begin(), held.end(), [](const Frame& f) { return f.gaze_valid; })) {
-    double nearest = INFINITY;
-    for (const auto& o : input.objects) {
-      const double d = o.DistanceTo(now.gaze);
-      if (d < nearest) nearest = d, target = &o;
-    }
-  }
+  const SceneObject* target = GazedObject(input);
   if (!target) {
-    forecast.frames.push_back(now.joints);
-    forecast.end_pose = now.joints;
+    forecast.frames.push_back(now);
+    forecast.end_pose = now;
     forecast.time_to_contact = 1.0 / input.frame_rate;
     ChooseTarget(input.objects, &forecast);
     return forecast;
@@ -45,41 +107,19 @@ Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
                 .norm();
   }
   Side hand;
-  if (std::max(path[0], path[1]) > 0.02) {
+  if (std::max(path[0], path[1]) > kMovedPath) {
     hand = path[0] > path[1] ? Side::kLeft : Side::kRight;
   } else {
-    const double dl = (PalmPosition(now.joints, Side::kLeft) - goal).norm();
-    const double dr = (PalmPosition(now.joints, Side::kRight) - goal).norm();
+    const double dl = (PalmPosition(now, Side::kLeft) - goal).norm();
+    const double dr = (PalmPosition(now, Side::kRight) - goal).norm();
     hand = dl < dr ? Side::kLeft : Side::kRight;
   }
   forecast.moving_hand = hand;
-
-  // Palm position and velocity (m/s) at the last input frame, over the last few frames.
-  const Eigen::Vector3d p0 = PalmPosition(now.joints, hand);
-  const int back = std::min(4, n - 1);
-  const Eigen::Vector3d v0 = (p0 - PalmPosition(held[n - 1 - back].joints, hand)) * input.frame_rate / back;
-
-  const double distance = (goal - p0).norm();
+  const double distance = (goal - PalmPosition(now, hand)).norm();
   const double duration = std::max(min_duration_, 1.875 * distance / peak_speed_);
-  // x(t) = p0 + v0 t + b3 u³ + b4 u⁴ + b5 u⁵, u = t / T, with x(T) = goal and zero velocity and
-  // acceleration at T (and zero acceleration at 0).
-  const Eigen::Vector3d h = goal - p0 - v0 * duration;
-  const Eigen::Vector3d r = -v0 * duration;
-  const Eigen::Vector3d b3 = 10 * h - 4 * r, b4 = 7 * r - 15 * h, b5 = 6 * h - 3 * r;
-  const long whole = std::max(1L, std::lround(duration * input.frame_rate));
-  const int frames = static_cast<int>(std::min<long>(whole, horizon_));
-  const int offset = static_cast<int>(hand) * kHandDims;
-  for (int k = 1; k <= frames; ++k) {
-    // The reach's last frame is its end (at rest on the goal) unless the horizon cuts it short.
-    const double t = k == whole ? duration : std::min(duration, k / input.frame_rate);
-    const double u = t / duration;
-    const Eigen::Vector3d p = p0 + v0 * t + b3 * std::pow(u, 3) + b4 * std::pow(u, 4) + b5 * std::pow(u, 5);
-    Pose pose = now.joints;
-    for (int j = 0; j < kJointsPerHand; ++j) pose.segment<3>(offset + 3 * j) += p - p0;
-    forecast.frames.push_back(pose);
-  }
+  forecast.frames = MinJerkReaches(held, input.frame_rate, {{hand, goal, duration}}, horizon_);
   forecast.end_pose = forecast.frames.back();
-  forecast.time_to_contact = frames / input.frame_rate;
+  forecast.time_to_contact = forecast.frames.size() / input.frame_rate;
   ChooseTarget(input.objects, &forecast);
   return forecast;
 }

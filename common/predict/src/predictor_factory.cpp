@@ -4,8 +4,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "gazecast/model/model_file.hpp"
 #include "gazecast/predict/constant_velocity.hpp"
-#include "gazecast/predict/learned_predictor.hpp"
+#include "gazecast/predict/served_predictor.hpp"
 
 namespace gazecast {
 
@@ -16,11 +17,15 @@ std::string DefaultModelFile() {
 
 std::unique_ptr<Predictor> MakePredictor(const std::string& spec) {
   if (spec == "constant-velocity") return std::make_unique<ConstantVelocityPredictor>();
-  if (spec == "default") return LoadLearnedPredictor(DefaultModelFile());
-  if (!std::filesystem::is_regular_file(spec))
-    throw std::invalid_argument("model must be \"default\", \"constant-velocity\" or a model file; no file " +
-                                spec);
-  return LoadLearnedPredictor(spec);
+  const bool learned_only = spec.rfind("learned:", 0) == 0;
+  std::string file = learned_only ? spec.substr(8) : spec;
+  if (file == "default") file = DefaultModelFile();
+  if (!std::filesystem::is_regular_file(file))
+    throw std::invalid_argument(
+        "model must be \"default\", \"constant-velocity\", a model file or learned:FILE; no file " + file);
+  std::shared_ptr<const model::ForecastModel> m = model::LoadModel(file);
+  if (learned_only) return std::make_unique<LearnedPredictor>(m);
+  return std::make_unique<ServedPredictor>(m);
 }
 
 }  // namespace gazecast

@@ -49,46 +49,29 @@ AdamWOptions Schedule(double lr, double decay, const TrainOptions& o, int steps)
   return a;
 }
 
-// A random window of the trial's normalised poses (held past the ends if the trial is shorter).
-Mat<float> RandomWindow(const ForecastModel& m, const PreparedTrial& t, int window, Rng& rng) {
-  const int n = static_cast<int>(t.frames.poses.rows());
-  const int start = n > window ? rng.Int(0, n - window) : 0;
-  return m.normalizer.Poses(RowsHeld(t.frames.poses, start, window));
+// A training trial as a sample sees it: augmented, with its onset found again (time warping moves it).
+const PreparedTrial& Pick(const std::vector<PreparedTrial>& trials, Rng& rng) {
+  return trials[rng.Int(0, static_cast<int>(trials.size()) - 1)];
 }
 
-struct TokenSequence {
-  std::vector<int> codes;
-  Mat<float> gaze;  // (T × 12), normalised
-  const PreparedTrial* trial = nullptr;
-};
-
-TokenSequence Tokenise(const ForecastModel& m, const PreparedTrial& t, int start) {
-  const CodeSequenceFrames s = SequenceFrames(t, start);
-  TokenSequence seq;
-  seq.trial = &t;
-  seq.codes = m.vqvae->Encode(m.normalizer.Poses(s.poses));
-  seq.gaze = GazeFeatures(m.normalizer.Points(s.gaze));
-  return seq;
-}
-
-std::vector<TokenSequence> TokeniseAll(const ForecastModel& m, const std::vector<PreparedTrial>& trials,
-                                       int offset_step) {
-  std::vector<TokenSequence> out;
-  const int max_codes = m.generator_config.max_tokens - 1;
-  for (const auto& t : trials)
-    for (int r = 0; r <= m.lead_frames; r += std::max(1, offset_step)) {
-      TokenSequence s = Tokenise(m, t, t.onset - r);
-      if (static_cast<int>(s.codes.size()) <= max_codes) out.push_back(std::move(s));
-    }
-  return out;
+PreparedTrial Augmented(const ForecastModel& m, const std::vector<PreparedTrial>& trials,
+                        const AugmentOptions& o, Rng& rng) {
+  for (int attempt = 0;; ++attempt) {
+    const PreparedTrial& p = Pick(trials, rng);
+    if (!o.Any()) return p;
+    PreparedTrial out{Augment(p.trial, o, rng), -1};
+    out.onset = DetectedOnset(out.trial, m.onset);
+    if (out.onset >= 0) return out;
+    if (attempt == 20) return p;  // augmentation that hides every reach: take the trial as it is
+  }
 }
 
 // Gaze past token `cut` (1-based count of observed tokens) is replaced by the last observed gaze point.
 Mat<float> HoldGazeAfter(const Mat<float>& gaze, int cut) {
   Mat<float> held = gaze;
-  const auto last = gaze.block<1, 3>(cut - 1, kGazeFeatureDims - 3);
+  const auto last = gaze.block<1, kGazeFrameDims>(cut - 1, kGazeFeatureDims - kGazeFrameDims);
   for (int t = cut; t < gaze.rows(); ++t)
-    for (int f = 0; f < kFramesPerCode; ++f) held.block<1, 3>(t, 3 * f) = last;
+    for (int f = 0; f < kFramesPerCode; ++f) held.block<1, kGazeFrameDims>(t, kGazeFrameDims * f) = last;
   return held;
 }
 
@@ -99,7 +82,7 @@ struct SequenceLoss {
 
 SequenceLoss GeneratorLoss(Generator<float>* gen, const ForecastModel& m, const TokenSequence& s,
                            const Mat<float>& gaze, Mat<float>* dlogits) {
-  GeneratorInput<float> in{s.codes, gaze, m.normalizer.Points(s.trial->objects)};
+  GeneratorInput<float> in{s.codes, gaze, s.objects};
   const Mat<float> logits = gen->Forward(in);
   std::vector<int> targets = s.codes;
   targets.push_back(gen->end_token());
@@ -119,17 +102,13 @@ SequenceLoss GeneratorLoss(Generator<float>* gen, const ForecastModel& m, const 
 }  // namespace
 
 void FitNormalizer(ForecastModel* model, const std::vector<PreparedTrial>& train) {
-  std::vector<FrameArrays> arrays;
-  for (const auto& t : train) arrays.push_back(t.frames);
-  model->normalizer = Normalizer::Fit(arrays);
+  model->normalizer = Normalizer::Fit(NormalisationWindows(train, model->lead_frames));
 }
 
 nlohmann::json MeasureCodebook(const ForecastModel& m, const std::vector<PreparedTrial>& trials) {
   std::vector<int> counts(m.vq_config.codes, 0);
-  for (const auto& t : trials) {
-    const int n = static_cast<int>(t.frames.poses.rows()) / kFramesPerCode * kFramesPerCode;
-    for (int c : m.vqvae->Encode(m.normalizer.Poses(t.frames.poses.topRows(n)))) ++counts[c];
-  }
+  for (const auto& p : trials)
+    for (int c : Tokenise(m, p.trial, p.onset).codes) ++counts[c];
   const CodeUsage usage = MeasureCodeUsage(counts);
   return {{"perplexity", usage.perplexity}, {"dead_codes", usage.dead}, {"codes", m.vq_config.codes}};
 }
@@ -141,8 +120,8 @@ nlohmann::json TrainVqVae(ForecastModel* model, const std::vector<PreparedTrial>
   {  // codebook initialised from encoder outputs, as T2M-GPT does
     Mat<float> encoded(0, model->vq_config.code_dim);
     for (int b = 0; b < std::max(o.vq_batch, 8); ++b) {
-      const Mat<float> e =
-          vq.encoder().Apply(RandomWindow(*model, train[rng.Int(0, train.size() - 1)], o.vq_window, rng));
+      const Mat<float> e = vq.encoder().Apply(
+          RandomPoseWindow(*model, Augmented(*model, train, o.augment, rng).trial, o.vq_window, rng).input);
       Mat<float> joined(encoded.rows() + e.rows(), e.cols());
       joined << encoded, e;
       encoded.swap(joined);
@@ -161,8 +140,9 @@ nlohmann::json TrainVqVae(ForecastModel* model, const std::vector<PreparedTrial>
     Mat<float> encoded(o.vq_batch * codes_per_window, model->vq_config.code_dim);
     std::vector<int> codes;
     for (int b = 0; b < o.vq_batch; ++b) {
-      const VqLoss<float> loss =
-          vq.Forward(RandomWindow(*model, train[rng.Int(0, train.size() - 1)], o.vq_window, rng));
+      const PoseWindow w =
+          RandomPoseWindow(*model, Augmented(*model, train, o.augment, rng).trial, o.vq_window, rng);
+      const VqLoss<float> loss = vq.Forward(w.input, w.target);
       vq.Backward(1.0f / o.vq_batch);
       encoded.middleRows(b * codes_per_window, codes_per_window) = loss.encoded;
       codes.insert(codes.end(), loss.codes.begin(), loss.codes.end());
@@ -199,7 +179,7 @@ nlohmann::json TrainGenerator(ForecastModel* model, const std::vector<PreparedTr
                               const std::vector<PreparedTrial>& held_out, const TrainOptions& o) {
   Generator<float>& gen = *model->generator;
   Rng rng = Rng::Stream(o.seed, 2);
-  const std::vector<TokenSequence> sequences = TokeniseAll(*model, train, o.start_offset_step);
+  const int max_codes = model->generator_config.max_tokens - 1;
   AdamW<float> adam(Schedule(o.generator_lr, o.weight_decay, o, o.generator_steps), gen.arena().size());
   StageProgress progress(o.progress, "generator", o.generator_steps);
   double loss_sum = 0;
@@ -209,7 +189,11 @@ nlohmann::json TrainGenerator(ForecastModel* model, const std::vector<PreparedTr
   for (int step = 0; step < o.generator_steps; ++step) {
     gen.arena().ZeroGrad();
     for (int b = 0; b < o.generator_batch; ++b) {
-      const TokenSequence& s = sequences[rng.Int(0, static_cast<int>(sequences.size()) - 1)];
+      TokenSequence s;
+      do {
+        const PreparedTrial p = Augmented(*model, train, o.augment, rng);
+        s = Tokenise(*model, p.trial, p.onset - rng.Int(-o.late_start_frames, model->lead_frames));
+      } while (s.codes.empty() || static_cast<int>(s.codes.size()) > max_codes);
       const int cut = rng.Int(1, static_cast<int>(s.codes.size()));
       Mat<float> dlogits;
       const SequenceLoss l = GeneratorLoss(&gen, *model, s, HoldGazeAfter(s.gaze, cut), &dlogits);
@@ -232,7 +216,7 @@ nlohmann::json TrainGenerator(ForecastModel* model, const std::vector<PreparedTr
   }
   const double seconds = progress.Seconds();
   metrics["steps"] = o.generator_steps;
-  metrics["sequences"] = sequences.size();
+  metrics["trials"] = train.size();
   metrics["seconds"] = seconds;
   metrics["tokens_per_second"] = static_cast<double>(total_tokens) / seconds;
   if (!held_out.empty()) metrics.update(HeldOutGeneratorLoss(model, held_out));
@@ -243,7 +227,7 @@ nlohmann::json HeldOutGeneratorLoss(ForecastModel* model, const std::vector<Prep
   double loss = 0;
   long right = 0, count = 0, sequences = 0;
   for (const auto& t : held_out) {
-    const TokenSequence s = Tokenise(*model, t, t.onset - model->lead_frames);
+    const TokenSequence s = Tokenise(*model, t.trial, t.onset);
     if (static_cast<int>(s.codes.size()) >= model->generator_config.max_tokens) continue;
     const SequenceLoss l = GeneratorLoss(model->generator.get(), *model, s,
                                          HoldGazeAfter(s.gaze, static_cast<int>(s.codes.size())), nullptr);

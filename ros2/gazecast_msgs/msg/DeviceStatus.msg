@@ -8,3 +8,4 @@ uint64 gaze_rejected
 uint64 objects_accepted
 uint64 objects_rejected
 uint64 forecasts
+uint64 forecasts_out_of_distribution  # of them, inputs unlike the training data

@@ -12,3 +12,4 @@ float64 time_to_contact  # s after the newest input
 string model_id
 string variant
 float64 server_latency   # s from the newest input's arrival to publication
+bool out_of_distribution # the input is unlike the model's training data: the rules were served

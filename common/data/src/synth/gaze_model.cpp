@@ -7,7 +7,6 @@ namespace gazecast::synth {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
-constexpr double kBlinksPerSecond = 0.3;
 constexpr double kRelativeDepthError = 0.02;  // of the viewing distance, per fixation
 constexpr double kDepthJitter = 0.005;        // m, per sample
 
@@ -51,7 +50,7 @@ void RenderGaze(const std::vector<Fixation>& scan_path, const Subject& subject, 
   const double frame_period = frames->size() > 1 ? (*frames)[1].t - (*frames)[0].t : 1.0 / 30.0;
   int blink_frames_left = 0;
   for (auto& frame : *frames) {
-    if (blink_frames_left == 0 && rng.Chance(kBlinksPerSecond * frame_period))
+    if (blink_frames_left == 0 && rng.Chance(subject.habits.blinks_per_second * frame_period))
       blink_frames_left = rng.Int(3, 5);
     if (blink_frames_left > 0) {
       --blink_frames_left;

@@ -82,9 +82,12 @@ ReachPlan PlanReach(const Subject& subject, Side side, const HandState& hand, co
           ? plan.end_shape
           : MaxApertureShape(0.8 * target.grasp_width + rng.Uniform(0.055, 0.07), subject.bones);
   plan.widest_at = rng.Uniform(0.6, 0.7);
-  plan.skew = rng.Uniform(0.2, 0.4);
-  plan.lift = target.grasp == GraspType::kD ? rng.Uniform(0.06, 0.1) : rng.Uniform(0.03, 0.07);
-  plan.sideways = rng.Normal(0.0, 0.015);
+  const Habits& h = subject.habits;
+  plan.skew = rng.Uniform(h.skew_min, h.skew_max);
+  plan.lift =
+      h.lift_scale * (target.grasp == GraspType::kD ? rng.Uniform(0.06, 0.1) : rng.Uniform(0.03, 0.07));
+  const double bow = rng.Normal(0.0, 1.0);
+  plan.sideways = h.bow_is_scale ? h.path_bow * bow : std::copysign(h.path_bow + 0.01 * std::abs(bow), bow);
   plan.duration = 1.0;
   const double wanted_speed = subject.peak_speed * rng.Uniform(0.88, 1.12);
   plan.duration = std::clamp(plan.PeakSpeed() / wanted_speed, kMinReachDuration, kMaxReachDuration);
@@ -144,11 +147,20 @@ Trial GenerateTrial(const Subject& subject, int subject_index, const std::string
     hand.rest_wrist = {lateral * rng.Uniform(0.16, 0.24), rng.Uniform(0.03, 0.09), 0.0};
     hand.rest_wrist.z() =
         kRestClearance - LowestJoint(subject.bones, RestShape(), hand.rest_wrist, hand.rest_frame, side);
+    if (subject.style == Style::kVaried) {  // behind the table edge, held above it
+      hand.rest_wrist.y() -= subject.habits.rest_back * rng.Uniform(0.5, 1.0);
+      hand.rest_wrist.z() += subject.habits.rest_raise * rng.Uniform(0.5, 1.0);
+    }
   }
   auto rest_xy = [&](Side s) { return Xy(hands[Index(s)].rest_wrist); };
 
   // Targets first, then distractors of other kinds around them.
-  const TableArea area;
+  TableArea area;
+  if (subject.style == Style::kVaried) {  // the table and its objects placed elsewhere relative to the body
+    const double dx = rng.Uniform(-1.0, 1.0) * subject.habits.table_shift,
+                 dy = rng.Uniform(0.0, 1.0) * subject.habits.table_shift;
+    area.x_min += dx, area.x_max += dx, area.y_min += dy, area.y_max += dy;
+  }
   std::vector<PlacedObject> placed;
   std::vector<HandTask> tasks;
   auto place = [&](ObjectKind kind, const Eigen::Vector2d& near, double min_d,
@@ -220,7 +232,7 @@ Trial GenerateTrial(const Subject& subject, int subject_index, const std::string
   double t = 0.0;
   scan.push_back({t, {rng.Uniform(-0.3, 0.3), rng.Uniform(0.25, 0.55), 0.0}});
   t += rng.Uniform(0.25, 0.6);
-  if (placed.size() > tasks.size() && rng.Chance(0.3)) {
+  if (placed.size() > tasks.size() && rng.Chance(subject.habits.distractor_glance_chance)) {
     const auto& d = placed[rng.Int(static_cast<int>(tasks.size()), static_cast<int>(placed.size()) - 1)];
     scan.push_back({t, d.object.Centre()});
     t += rng.Uniform(0.15, 0.3);
@@ -239,6 +251,8 @@ Trial GenerateTrial(const Subject& subject, int subject_index, const std::string
   lead.moves = true;
   lead.plan = tasks.back().plan;
   lead.plan.onset = settle + subject.eye_hand_latency * rng.Uniform(0.8, 1.2);
+  if (subject.style == Style::kVaried && tasks.size() == 1 && rng.Chance(subject.habits.late_gaze_chance))
+    lead.plan.onset = std::max(0.3, settle - rng.Uniform(0.0, 0.3));  // the hand sets off before gaze arrives
   double contact_time = lead.plan.onset + lead.plan.duration;
   if (tasks.size() == 2) {  // bimanual: the hands aim to arrive together
     HandState& second = hands[Index(tasks.front().side)];
@@ -257,7 +271,7 @@ Trial GenerateTrial(const Subject& subject, int subject_index, const std::string
                     ? HandsUsed::kBoth
                     : (tasks.front().side == Side::kLeft ? HandsUsed::kLeft : HandsUsed::kRight);
   trial.frame_rate = options.frame_rate;
-  trial.source = "synthetic";
+  trial.source = std::string("synthetic/") + ToString(subject.style);
   const int frame_count = static_cast<int>(std::floor(end_time * options.frame_rate)) + 1;
   trial.contact_frame =
       std::min(frame_count - 1, static_cast<int>(std::ceil(contact_time * options.frame_rate)));
@@ -305,8 +319,16 @@ Trial GenerateTrial(const Subject& subject, int subject_index, const std::string
   return trial;
 }
 
+Style StyleOf(int subject_index, const SynthOptions& options) {
+  if (options.styles == "reference") return Style::kReference;
+  if (options.styles == "varied") return Style::kVaried;
+  if (options.styles == "mixed") return subject_index % 2 == 0 ? Style::kReference : Style::kVaried;
+  throw std::invalid_argument("unknown synthetic styles '" + options.styles +
+                              "' (reference, varied or mixed)");
+}
+
 std::vector<Trial> GenerateSubject(int subject_index, const SynthOptions& options) {
-  const Subject subject = MakeSubject(subject_index, options.seed);
+  const Subject subject = MakeSubject(subject_index, options.seed, StyleOf(subject_index, options));
   std::vector<Trial> trials;
   for (const auto& motion : kMotions) {
     const int repetitions = motion == "write_on_paper" ? 1 : options.grasps_per_object;

@@ -21,6 +21,7 @@ struct Forecast {
   double target_probability = 0.0;
   double time_to_contact = 0.0;  // s from the last input frame to the end pose
   Side moving_hand = Side::kRight;
+  bool out_of_distribution = false;  // the input is unlike what the model was trained on
 };
 
 }  // namespace gazecast

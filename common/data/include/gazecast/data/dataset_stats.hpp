@@ -19,6 +19,10 @@ struct ReachMeasures {
   // s from the first gaze sample on this hand's target (within kGazeLookback before onset) to onset;
   // -1 if the hand set off toward a target it had not looked at.
   double gaze_to_onset = -1.0;
+  double gaze_after_onset = -1.0;  // for those: s from onset until gaze first lands on the target (-1: never)
+  double peak_fraction = 0.0;      // when the wrist is fastest, as a fraction of the reach
+  double path_bow = 0.0;           // m, the wrist path's largest horizontal distance from its chord
+  double rest_height = 0.0;        // m, wrist height above the table at onset
 };
 
 struct TrialMeasures {
@@ -41,8 +45,9 @@ struct DatasetSummary {
   size_t frames = 0;
   std::map<std::string, size_t> trials_per_motion;
   std::map<std::string, size_t> trials_per_hands;
-  Range reach_duration, peak_wrist_speed, gaze_lead, gaze_to_onset, bone_length_spread,
-      aperture_peak_fraction;
+  std::map<std::string, size_t> trials_per_source;
+  Range reach_duration, peak_wrist_speed, gaze_lead, gaze_to_onset, gaze_after_onset, bone_length_spread,
+      aperture_peak_fraction, peak_fraction, path_bow, rest_height;
   size_t reaches_without_gaze = 0;  // reaches whose target gaze had not visited before onset
   double tracked_fraction = 0.0, gaze_valid_fraction = 0.0;
 };

@@ -5,6 +5,10 @@
 //   motions of each group, so its spread over folds is over test groups (one set of models).
 // - CSM: fold k trains on the other groups' trials of the motions not held out and tests on group k's
 //   trials of the held-out motions.
+// - LOSO (leave one style out): per source (Trial::source, e.g. "synthetic/varied"), the last third of its
+//   subjects (at least one) are tested twice, by models trained on the source's other subjects (setting
+//   "LOSO-in") and by models trained on every subject of the other sources ("LOSO-out"); the ratio of the
+//   two is what a style the training never saw costs. Needs at least two sources.
 #pragma once
 
 #include <string>
@@ -14,7 +18,7 @@
 
 namespace gazecast::eval {
 
-inline const std::vector<std::string> kSettings = {"CS", "CM", "CSM"};
+inline const std::vector<std::string> kSettings = {"CS", "CM", "CSM", "LOSO"};
 inline const std::vector<std::string> kHeldOutMotions = {"pick_book", "write_on_paper"};
 
 struct TestGroup {
@@ -36,7 +40,8 @@ struct EvalSplit {
 std::vector<std::vector<std::string>> SubjectFolds(const std::vector<Trial>& trials, int folds);
 
 // The splits of a setting; CS and CSM make only their first `run_folds` folds (all if run_folds <= 0), CM
-// always tests on every group (its one training set is needed anyway).
+// always tests on every group (its one training set is needed anyway). LOSO makes "LOSO-in" and "LOSO-out"
+// splits, one of each per source.
 std::vector<EvalSplit> MakeSplits(const std::string& setting, const std::vector<Trial>& trials,
                                   const std::vector<std::vector<std::string>>& folds,
                                   const std::vector<std::string>& held_out_motions, int run_folds);

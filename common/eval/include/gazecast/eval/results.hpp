@@ -9,9 +9,10 @@
 
 namespace gazecast::eval {
 
-// Methods in report order: the four learned variants, then the baselines.
+// Methods in report order: the four learned variants, the served blend, then the baselines.
 inline const std::vector<std::string> kLearnedVariants = {"linear", "conv", "sum", "none"};
-inline const std::vector<std::string> kBaselines = {"constant_velocity", "min_jerk_reach", "vqvae_floor"};
+inline const std::vector<std::string> kBaselines = {"served", "constant_velocity", "min_jerk_reach",
+                                                    "vqvae_floor"};
 std::string MethodLabel(const std::string& method);  // "Linear", "No gaze", "Constant velocity", …
 
 struct LengthErrors {

@@ -1,5 +1,6 @@
 // One split of the evaluation: its models trained on the split's training trials only (normalisation, one
-// VQ-VAE shared by the variants, one generator per variant), then every method measured on each test group.
+// VQ-VAE shared by the variants, one generator per variant; the last validation_subjects of them kept out of
+// the networks to fit the served forecast's blend on), then every method measured on each test group.
 #pragma once
 
 #include <string>
@@ -18,8 +19,10 @@ struct RunConfig {
   train::TrainOptions train;
   std::vector<std::string> variants = kLearnedVariants;
   std::vector<int> input_frames = {8, 12, 16, 20, 24, 28, 32, 36, 40, 44};
-  int lead_frames = 24;            // input windows start this many frames before the detected onset
-  double reach_peak_speed = 0.85;  // m/s, the minimum-jerk baseline's
+  int lead_frames = 0;          // input windows start this many frames before the detected onset
+  int validation_subjects = 2;  // the split's last training subjects, kept to fit the served blend on
+  std::string served_variant = "linear";  // the variant the served forecast blends with the rules
+  double reach_peak_speed = 0.85;         // m/s, the minimum-jerk baseline's
 };
 
 // One FoldResult per test group of the split; progress goes to config.train.progress.

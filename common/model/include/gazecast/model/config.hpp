@@ -6,8 +6,10 @@
 
 namespace gazecast::model {
 
-constexpr int kFramesPerCode = 4;  // the VQ-VAE's temporal downsampling
-constexpr int kGazeFeatureDims = 3 * kFramesPerCode;
+constexpr int kFramesPerCode = 4;          // the VQ-VAE's temporal downsampling
+constexpr int kPoseFeatureDims = 126 + 2;  // a frame's canonical joints and the two hands' tracked flags
+constexpr int kGazeFrameDims = 4;          // a frame's canonical gaze point and its validity flag
+constexpr int kGazeFeatureDims = kGazeFrameDims * kFramesPerCode;
 constexpr int kObjectFeatureDims = 12;  // up to 4 key points × xyz, the last one repeated to fill
 
 enum class Fusion { kLinear, kConv, kSum, kNone };

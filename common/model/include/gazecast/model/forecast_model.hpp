@@ -6,8 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/model/generator.hpp"
 #include "gazecast/model/normalizer.hpp"
+#include "gazecast/model/serving.hpp"
 #include "gazecast/model/vqvae.hpp"
 
 namespace gazecast::model {
@@ -16,8 +18,10 @@ struct ForecastModel {
   VqConfig vq_config;
   GeneratorConfig generator_config;
   Normalizer normalizer;
-  int lead_frames = 24;         // training sequences start up to this many frames before onset
+  OnsetConfig onset;    // how its training found reach onsets: the server's tracker, with these settings
+  int lead_frames = 8;  // training sequences start up to this many frames before onset
   int max_horizon_frames = 60;  // forecasts stop here if no End came first
+  ServingParams serving;        // how the served forecast blends it with the simple rules
   std::unique_ptr<VqVae<float>> vqvae;
   std::unique_ptr<Generator<float>> generator;
   std::string id = "untrained";

@@ -1,6 +1,7 @@
 // The model file: safetensors (8-byte little-endian header length, a JSON header naming every tensor's
 // dtype, shape and byte range, then the raw little-endian F32 tensors). "__metadata__" holds strings:
-// format, architecture (JSON), normalisation (JSON), variant, data (JSON), metrics (JSON), model id.
+// format, architecture (JSON, with the onset settings), normalisation (JSON), serving (JSON), variant, data
+// (JSON), metrics (JSON), model id.
 // Tensors are named "vq.<param>" and "gen.<param>" after the arenas' parameter names.
 #pragma once
 
@@ -13,7 +14,9 @@
 
 namespace gazecast::model {
 
-constexpr const char* kModelFormat = "gazecast-model-1";
+// 2: inputs in the canonical frame with tracked and gaze-valid flags, the onset settings and the serving
+// blend.
+constexpr const char* kModelFormat = "gazecast-model-2";
 
 class ModelFileError : public std::runtime_error {
  public:

@@ -1,11 +1,13 @@
-// Per-dimension normalisation statistics, fitted on the training frames and stored in the model file:
-// poses (126 dims) and world points (gaze and object key points share one xyz mean and scale).
+// Per-dimension normalisation statistics, fitted on the training frames in their canonical frames and
+// stored in the model file: poses (126 dims) and points (gaze and object key points share one xyz mean and
+// scale).
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
-#include "gazecast/model/sequence.hpp"
+#include "gazecast/core/trial.hpp"
+#include "gazecast/model/features.hpp"
 
 namespace gazecast::model {
 
@@ -15,7 +17,8 @@ struct Normalizer {
   Eigen::Vector3d point_mean = Eigen::Vector3d::Zero();
   Eigen::Vector3d point_std = Eigen::Vector3d::Ones();
 
-  static Normalizer Fit(const std::vector<FrameArrays>& trials);
+  // From the frames observed (flags set) in the windows: held and never-observed values do not count.
+  static Normalizer Fit(const std::vector<CanonicalWindow>& windows);
 
   Eigen::MatrixXf Poses(const Eigen::MatrixXd& poses) const;  // (n × 126) → normalised
   Eigen::MatrixXd Denormalise(const Eigen::MatrixXf& normalised) const;

@@ -20,13 +20,16 @@ struct VqLoss {
 template <class S>
 class VqVae {
  public:
-  VqVae(const VqConfig& c, int pose_dims, uint64_t seed);
+  // The encoder reads input_dims channels a frame, the decoder writes output_dims.
+  VqVae(const VqConfig& c, int input_dims, int output_dims, uint64_t seed);
   VqVae(const VqVae&) = delete;
   VqVae& operator=(const VqVae&) = delete;
 
-  // Forward on one normalised sequence (4n × pose_dims) with the caches the backward needs.
-  VqLoss<S> Forward(const Mat<S>& x);
-  // Backward of loss_scale · L of the last Forward; accumulates into the arena's gradients.
+  // Forward on one sequence (4n × input_dims) and its reconstruction target (4n × output_dims), keeping the
+  // caches the backward needs.
+  VqLoss<S> Forward(const Mat<S>& x, const Mat<S>& target);
+  // Backward of loss_scale · L of the last Forward; accumulates into the arena's gradients and returns the
+  // gradient with respect to x.
   Mat<S> Backward(S loss_scale);
 
   std::vector<int> Encode(const Mat<S>& x) const;  // 4n frames → n codes
@@ -42,7 +45,6 @@ class VqVae {
 
  private:
   VqConfig config_;
-  int pose_dims_;
   ParamArena<S> arena_;
   VqEncoder<S> encoder_;
   Quantizer<S> quantizer_;

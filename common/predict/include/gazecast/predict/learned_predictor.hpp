@@ -1,7 +1,8 @@
-// The learned forecaster behind gazecast::Predictor: the input frames are tokenised by the VQ-VAE (their
-// newest 4·⌊n/4⌋, at most MaxInputCodes codes), the transformer continues the code sequence by argmax with
-// a key/value cache (future tokens hold the last observed gaze) until End or the horizon, and the decoder
-// turns all codes, observed and predicted, back into frames; the forecast is the frames after the input.
+// The learned forecaster behind gazecast::Predictor, the paper's model: the input window is tokenised by
+// the model's input pipeline (model/features.hpp: canonical frame, masks; codes from the window's first
+// frame, at most MaxInputCodes of the newest), the transformer continues the code sequence by argmax with a
+// key/value cache (future tokens hold the last observed gaze) until End or the horizon, and the decoder turns
+// all codes back into frames, mapped back to the world; the forecast is the frames after the input.
 #pragma once
 
 #include <memory>
@@ -19,20 +20,30 @@ struct CodeForecast {
   double end_probability = 0;
 };
 
+// Everything one learned forecast produces.
+struct LearnedForecast {
+  Forecast forecast;
+  CodeForecast codes;
+  // Mean palm distance between the input frames and the model's decoding of them (m, tracked hands only):
+  // how well the model's view reproduces what was seen; large for inputs unlike its training data.
+  double input_reconstruction_error = 0;
+};
+
 class LearnedPredictor : public Predictor {
  public:
   explicit LearnedPredictor(std::shared_ptr<const model::ForecastModel> model);
 
-  Forecast Predict(const PredictorInput& input) const override;
+  Forecast Predict(const PredictorInput& input) const override { return Run(input).forecast; }
   std::string ModelId() const override { return model_->id; }
   std::string Variant() const override;
   int MinInputFrames() const override { return model::kFramesPerCode; }
   int MaxHorizonFrames() const override { return model_->max_horizon_frames; }
+  const OnsetConfig* TrainedOnset() const override { return &model_->onset; }
 
-  // The code-level forecast behind Predict, for evaluation and benchmarks.
-  CodeForecast PredictCodes(const PredictorInput& input) const;
+  LearnedForecast Run(const PredictorInput& input) const;
   // FLOPs of one forecast with `input_codes` observed and `predicted_codes` generated.
   double Flops(int input_codes, int predicted_codes) const;
+  const model::ForecastModel& Model() const { return *model_; }
 
  private:
   std::shared_ptr<const model::ForecastModel> model_;

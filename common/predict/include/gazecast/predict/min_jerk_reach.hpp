@@ -6,9 +6,28 @@
 // rest), at least min_duration; the other hand holds. No gaze point or no objects: every joint holds.
 #pragma once
 
+#include <vector>
+
 #include "gazecast/predict/predictor.hpp"
 
 namespace gazecast {
+
+// One hand's reach: its palm goes to `palm_goal` in `duration` seconds.
+struct ReachGoal {
+  Side hand = Side::kRight;
+  Eigen::Vector3d palm_goal = Eigen::Vector3d::Zero();
+  double duration = 1.0;  // s
+};
+
+// The frames after the last of `held` (frames whose untracked hands hold their last pose) in which each
+// goal's hand is translated rigidly along a quintic from its palm, with its velocity over the last few
+// frames, to its goal, arriving at rest; hands without a goal hold. Frames run to the longest reach's end,
+// at most `horizon`; a hand that has arrived holds.
+std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate,
+                                 const std::vector<ReachGoal>& goals, int horizon);
+
+// The object nearest the newest valid gaze point of the input, or null (no valid gaze, no objects).
+const SceneObject* GazedObject(const PredictorInput& input);
 
 class MinJerkReachPredictor : public Predictor {
  public:

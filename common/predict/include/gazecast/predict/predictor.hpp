@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gazecast/core/forecast.hpp"
+#include "gazecast/core/reach_tracker.hpp"
 
 namespace gazecast {
 
@@ -18,6 +19,8 @@ class Predictor {
   virtual std::string Variant() const = 0;  // fusion variant ("linear", "conv", "sum", "none") or "baseline"
   virtual int MinInputFrames() const { return 2; }
   virtual int MaxHorizonFrames() const = 0;
+  // The reach tracker settings whose windows a learned predictor was trained on (none for the rules).
+  virtual const OnsetConfig* TrainedOnset() const { return nullptr; }
 };
 
 // The object nearest the moving hand's end palm, with a probability from the distances (softmax of

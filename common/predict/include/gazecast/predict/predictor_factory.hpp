@@ -1,5 +1,6 @@
 // Predictors by name: "default" (the shipped model, models/gazecast-default.safetensors, or the file named
-// by $GAZECAST_MODEL), "constant-velocity", or the path of a model file.
+// by $GAZECAST_MODEL) or the path of a model file, served (served_predictor.hpp); "learned:default" or
+// "learned:FILE", the model's own forecast alone; "constant-velocity".
 #pragma once
 
 #include <memory>

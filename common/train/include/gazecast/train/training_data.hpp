@@ -1,31 +1,41 @@
-// Trials turned into the arrays training and evaluation draw from (see sequence.hpp for the rules).
+// What training draws from: trials with the reach onset the server's tracker finds in them (ReachTracker),
+// and the two kinds of samples, cut and tokenised by the model's one input pipeline (model/features.hpp).
 #pragma once
 
-#include <Eigen/Core>
-#include <string>
 #include <vector>
 
+#include "gazecast/core/rng.hpp"
 #include "gazecast/core/trial.hpp"
-#include "gazecast/model/sequence.hpp"
+#include "gazecast/model/forecast_model.hpp"
 
 namespace gazecast::train {
 
 struct PreparedTrial {
-  std::string subject, motion;
-  model::FrameArrays frames;  // held over untracked hands and invalid gaze, world frame
-  Eigen::MatrixXd objects;    // (m × 12) key points
-  int onset = 0;              // detected motion onset
-  int contact = 0;
+  Trial trial;
+  int onset = -1;  // DetectedOnset with the model's onset settings
 };
+// Trials whose reach the tracker finds before contact; the others are counted in `left_out` (may be null).
+std::vector<PreparedTrial> PrepareTrials(const std::vector<Trial>& trials, const OnsetConfig& onset,
+                                         int* left_out = nullptr);
 
-std::vector<PreparedTrial> PrepareTrials(const std::vector<Trial>& trials);
-
-// A generator training sequence: codes s_1..s_T of the frames [start, start + 4T), the code holding the
-// contact frame last, and their gaze (T × 12, world frame).
-struct CodeSequenceFrames {
-  int start = 0, codes = 0;
-  Eigen::MatrixXd poses, gaze;  // (4T × 126), (4T × 3)
+// A VQ-VAE sample: `window` frames from a random start, as encoder input and reconstruction target.
+struct PoseWindow {
+  model::Mat<float> input, target;
 };
-CodeSequenceFrames SequenceFrames(const PreparedTrial& trial, int start);
+PoseWindow RandomPoseWindow(const model::ForecastModel& m, const Trial& trial, int window, Rng& rng);
+
+// A generator sequence: the codes s_1..s_T of the frames [start, start + 4T) of the trial, the code holding
+// the contact frame last, with their gaze features and the scene, as the server's tokeniser makes them for a
+// window that starts at `start`.
+struct TokenSequence {
+  std::vector<int> codes;
+  model::Mat<float> gaze;     // (T × kGazeFeatureDims)
+  model::Mat<float> objects;  // (m × kObjectFeatureDims)
+};
+TokenSequence Tokenise(const model::ForecastModel& m, const Trial& trial, int start);
+
+// Canonical windows of the trials from `lead_frames` before their onset, to fit the normaliser on.
+std::vector<model::CanonicalWindow> NormalisationWindows(const std::vector<PreparedTrial>& trials,
+                                                         int lead_frames);
 
 }  // namespace gazecast::train

@@ -1,0 +1,76 @@
+// The one causal motion-onset detector, used live by the server and offline by training and evaluation so
+// that both cut the same windows. Frames arrive one at a time; the palm speed at a frame is, for each hand
+// tracked over the last 2k frames (k = `speed_smoothing`), the distance between its mean palm position over
+// the last k frames and over the k before, divided by the time between them; the larger of the two hands
+// counts. (Averaging positions before differencing keeps tracker jitter of a few millimetres a frame well
+// below the thresholds; frame-to-frame speeds of such jitter reach 0.1 m/s.) While a hand is lost for a
+// moment the speed holds its last value, so that a dropout neither starts nor ends a reach. A reach starts
+// once that speed stays above `onset_speed` for `onset_frames` frames; its first frame is found by walking
+// back (over at most `lookback_frames`) to the last frame that was still (speed below `rest_speed`). It ends
+// when the hand has been still for `rest_frames` frames, when it is longer than `max_frames`, or at a pause
+// in the stream (frames more than `gap_reset_s` apart).
+#pragma once
+
+#include <deque>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "gazecast/core/trial.hpp"
+
+namespace gazecast {
+
+struct OnsetConfig {
+  double onset_speed = 0.12;  // m/s
+  int onset_frames = 2;
+  double rest_speed = 0.05;  // m/s
+  int rest_frames = 8;
+  int max_frames = 90;
+  double gap_reset_s = 0.25;
+  int speed_smoothing = 3;
+  int lookback_frames = 12;
+
+  bool operator==(const OnsetConfig& o) const;
+};
+nlohmann::json ToJson(const OnsetConfig& c);
+OnsetConfig OnsetConfigFromJson(const nlohmann::json& j);  // missing keys keep their defaults
+
+class ReachTracker {
+ public:
+  explicit ReachTracker(const OnsetConfig& config = {}) : config_(config) {}
+
+  enum class Change { kNone, kStarted, kContinued, kEnded };
+  // Takes the next frame (its t later than the previous one's).
+  Change Add(const Frame& frame);
+  void Reset();
+
+  bool Reaching() const { return reaching_; }
+  // The frames of the reach in progress, its first frame first; empty when not reaching.
+  const std::deque<Frame>& Window() const { return window_; }
+
+ private:
+  double PalmSpeed() const;
+  void EndReach();
+
+  OnsetConfig config_;
+  std::deque<Frame> recent_;          // the last frames before an onset, to find where the reach began
+  std::deque<double> recent_speeds_;  // smoothed palm speed of each frame in recent_
+  std::deque<Frame> window_;
+  std::deque<Frame> history_;  // the last 2k frames, for the speed
+  double last_speed_ = 0;
+  bool reaching_ = false;
+  int fast_run_ = 0, still_run_ = 0;
+};
+
+// The reaches the tracker finds in a frame sequence: [first, last] frame indices, in order. A reach still
+// going at the last frame ends there.
+struct ReachSpan {
+  int first = 0, last = 0;
+};
+std::vector<ReachSpan> FindReaches(const std::vector<Frame>& frames, const OnsetConfig& config);
+
+// The first frame of the reach a trial's contact belongs to: the span holding the contact frame, else the
+// last one that began before it; -1 when the tracker finds no reach before contact (the server would not
+// forecast).
+int DetectedOnset(const Trial& trial, const OnsetConfig& config);
+
+}  // namespace gazecast

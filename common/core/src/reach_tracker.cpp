@@ -1,0 +1,142 @@
+#include "gazecast/core/reach_tracker.hpp"
+
+#include <algorithm>
+
+namespace gazecast {
+
+bool OnsetConfig::operator==(const OnsetConfig& o) const {
+  return ToJson(*this) == ToJson(o);
+}
+
+nlohmann::json ToJson(const OnsetConfig& c) {
+  return {{"onset_speed", c.onset_speed},         {"onset_frames", c.onset_frames},
+          {"rest_speed", c.rest_speed},           {"rest_frames", c.rest_frames},
+          {"max_frames", c.max_frames},           {"gap_reset_s", c.gap_reset_s},
+          {"speed_smoothing", c.speed_smoothing}, {"lookback_frames", c.lookback_frames}};
+}
+
+OnsetConfig OnsetConfigFromJson(const nlohmann::json& j) {
+  OnsetConfig c;
+  c.onset_speed = j.value("onset_speed", c.onset_speed);
+  c.onset_frames = j.value("onset_frames", c.onset_frames);
+  c.rest_speed = j.value("rest_speed", c.rest_speed);
+  c.rest_frames = j.value("rest_frames", c.rest_frames);
+  c.max_frames = j.value("max_frames", c.max_frames);
+  c.gap_reset_s = j.value("gap_reset_s", c.gap_reset_s);
+  c.speed_smoothing = j.value("speed_smoothing", c.speed_smoothing);
+  c.lookback_frames = j.value("lookback_frames", c.lookback_frames);
+  return c;
+}
+
+double ReachTracker::PalmSpeed() const {
+  const int k = config_.speed_smoothing;
+  if (static_cast<int>(history_.size()) < 2 * k) return 0.0;
+  const double dt = (history_.back().t - history_.front().t) / (2 * k - 1);
+  if (dt <= 0) return 0.0;
+  double speed = 0.0;
+  bool gap = false;  // a hand seen in the history but not in all of it: its speed is unknown
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    Eigen::Vector3d older = Eigen::Vector3d::Zero(), newer = Eigen::Vector3d::Zero();
+    int tracked = 0;
+    for (int i = 0; i < 2 * k; ++i) {
+      const Frame& f = history_[i];
+      if (!f.Tracked(side)) continue;
+      ++tracked;
+      (i < k ? older : newer) += PalmPosition(f.joints, side);
+    }
+    if (tracked == 2 * k)
+      speed = std::max(speed, (newer - older).norm() / k / (k * dt));
+    else if (tracked > 0)
+      gap = true;
+  }
+  // While a hand is lost for a moment, the speed holds: a dropout neither starts nor ends a reach.
+  return gap ? std::max(speed, last_speed_) : speed;
+}
+
+void ReachTracker::Reset() {
+  EndReach();
+  recent_.clear();
+  recent_speeds_.clear();
+  history_.clear();
+  last_speed_ = 0;
+}
+
+void ReachTracker::EndReach() {
+  reaching_ = false;
+  fast_run_ = still_run_ = 0;
+  window_.clear();
+}
+
+ReachTracker::Change ReachTracker::Add(const Frame& frame) {
+  const Frame* previous = reaching_ ? &window_.back() : (recent_.empty() ? nullptr : &recent_.back());
+  Change ended = Change::kNone;
+  if (previous && frame.t - previous->t > config_.gap_reset_s) {  // a pause in the stream: start afresh
+    ended = reaching_ ? Change::kEnded : Change::kNone;
+    Reset();
+  }
+  history_.push_back(frame);
+  if (static_cast<int>(history_.size()) > 2 * config_.speed_smoothing) history_.pop_front();
+  const double speed = PalmSpeed();
+  last_speed_ = speed;
+
+  Change change = Change::kContinued;
+  if (!reaching_) {
+    recent_.push_back(frame);
+    recent_speeds_.push_back(speed);
+    if (static_cast<int>(recent_.size()) > config_.lookback_frames)
+      recent_.pop_front(), recent_speeds_.pop_front();
+    fast_run_ = speed > config_.onset_speed ? fast_run_ + 1 : 0;
+    if (fast_run_ < config_.onset_frames) return ended;
+    size_t start = recent_.size() - 1;  // walk back to the last frame that was still
+    while (start > 0 && recent_speeds_[start - 1] >= config_.rest_speed) --start;
+    window_.assign(recent_.begin() + static_cast<long>(start), recent_.end());
+    recent_.clear();
+    recent_speeds_.clear();
+    reaching_ = true;
+    still_run_ = 0;
+    change = Change::kStarted;
+  } else {
+    window_.push_back(frame);
+  }
+  still_run_ = speed < config_.rest_speed ? still_run_ + 1 : 0;
+  if (still_run_ >= config_.rest_frames || static_cast<int>(window_.size()) > config_.max_frames) {
+    EndReach();
+    return Change::kEnded;
+  }
+  return change;
+}
+
+std::vector<ReachSpan> FindReaches(const std::vector<Frame>& frames, const OnsetConfig& config) {
+  std::vector<ReachSpan> spans;
+  ReachTracker tracker(config);
+  for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
+    const bool was_reaching = tracker.Reaching();
+    const int window_before = static_cast<int>(tracker.Window().size());
+    switch (tracker.Add(frames[i])) {
+      case ReachTracker::Change::kStarted:
+        spans.push_back({i + 1 - static_cast<int>(tracker.Window().size()), i});
+        break;
+      case ReachTracker::Change::kContinued:
+        spans.back().last = i;
+        break;
+      case ReachTracker::Change::kEnded:  // the frame that ended it is not part of it
+        if (was_reaching && window_before > 0) spans.back().last = i - 1;
+        break;
+      case ReachTracker::Change::kNone:
+        break;
+    }
+  }
+  return spans;
+}
+
+int DetectedOnset(const Trial& trial, const OnsetConfig& config) {
+  int onset = -1;
+  for (const ReachSpan& s : FindReaches(trial.frames, config)) {
+    if (s.first > trial.contact_frame) break;
+    onset = s.first;
+    if (s.last >= trial.contact_frame) break;
+  }
+  return onset;
+}
+
+}  // namespace gazecast

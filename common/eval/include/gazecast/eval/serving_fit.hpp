@@ -1,0 +1,32 @@
+// Fits what the served forecast needs beyond the networks (model/serving.hpp) on validation trials, never on
+// test trials: every window that starts at the detected onset, of 8, 10, … 44 frames, ending before contact.
+// - The out-of-distribution threshold: a quantile of the windows' input reconstruction errors.
+// - Per cell (input length bucket × gaze agreement × out of distribution), the convex weights of the four
+//   forecasts, on a grid over the simplex, that give the lowest mean of end-pose and average error; the
+//   out-of-distribution cells may weigh only the rules (the model is not trusted there). Every window is
+//   also fitted once with its gaze removed, for the cells without gaze. A cell with too few windows takes
+//   the weights of its length bucket's windows of the same gaze state, or else the rule for its gaze state.
+// - The target calibration: logistic regression of "the named target is one of the trial's targets" on
+//   model::CalibrationFeatures of the blended forecasts.
+#pragma once
+
+#include <vector>
+
+#include "gazecast/core/progress.hpp"
+#include "gazecast/core/trial.hpp"
+#include "gazecast/model/forecast_model.hpp"
+
+namespace gazecast::eval {
+
+struct ServingFitOptions {
+  std::vector<int> input_frames = {8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 34, 36, 38, 40, 42, 44};
+  double weight_step = 0.05;
+  int min_cell_windows = 30;
+  double ood_quantile = 0.99;
+};
+
+// Returns the model's serving parameters fitted on `validation` (the model's own are ignored).
+model::ServingParams FitServing(const model::ForecastModel& model, const std::vector<Trial>& validation,
+                                const ServingFitOptions& options = {});
+
+}  // namespace gazecast::eval

@@ -1,0 +1,127 @@
+#include "gazecast/eval/model_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gazecast/core/trial_window.hpp"
+#include "gazecast/model/features.hpp"
+#include "gazecast/predict/served_predictor.hpp"
+
+namespace gazecast::eval {
+
+namespace {
+
+constexpr int kReliabilityBins = 10;
+
+CalibrationAt Summary(const std::vector<const TargetCall*>& calls) {
+  CalibrationAt c;
+  c.forecasts = static_cast<int>(calls.size());
+  if (calls.empty()) return c;
+  double bins_correct[kReliabilityBins] = {}, bins_probability[kReliabilityBins] = {};
+  int bins_count[kReliabilityBins] = {};
+  for (const TargetCall* call : calls) {
+    const int b = std::min(kReliabilityBins - 1, static_cast<int>(call->probability * kReliabilityBins));
+    bins_correct[b] += call->correct, bins_probability[b] += call->probability, ++bins_count[b];
+    c.accuracy += call->correct, c.mean_probability += call->probability;
+  }
+  c.accuracy /= calls.size(), c.mean_probability /= calls.size();
+  for (int b = 0; b < kReliabilityBins; ++b)
+    if (bins_count[b] > 0)
+      c.expected_calibration_error +=
+          std::abs(bins_correct[b] - bins_probability[b]) / static_cast<double>(calls.size());
+  return c;
+}
+
+double ReconstructionError(const model::ForecastModel& m, const std::vector<TestTrial>& trials) {
+  double sum = 0;
+  long count = 0;
+  for (const TestTrial& t : trials) {
+    const int n =
+        (static_cast<int>(t.truth.size()) - t.onset) / model::kFramesPerCode * model::kFramesPerCode;
+    if (n == 0) continue;
+    const PredictorInput window = TrialWindow(*t.trial, t.onset, n);
+    const model::CanonicalWindow w = model::MakeCanonicalWindow(window.frames, window.objects);
+    const Eigen::MatrixXd recon = m.normalizer.Denormalise(
+        m.vqvae->Decode(m.vqvae->Encode(model::PoseFeatures(m.normalizer, w, 0, n))));
+    for (int r = 0; r < n; ++r)
+      sum += PalmError(recon.row(r).transpose(), w.poses.row(r).transpose()), ++count;
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
+nlohmann::json ToJson(const CalibrationAt& c) {
+  return {{"forecasts", c.forecasts},
+          {"accuracy", c.accuracy},
+          {"mean_probability", c.mean_probability},
+          {"expected_calibration_error", c.expected_calibration_error}};
+}
+
+}  // namespace
+
+Calibration MeasureCalibration(const std::vector<TargetCall>& calls) {
+  Calibration out;
+  std::vector<const TargetCall*> all;
+  std::map<int, std::vector<const TargetCall*>> by_length;
+  out.bins.assign(kReliabilityBins, {});
+  for (const TargetCall& c : calls) {
+    all.push_back(&c);
+    by_length[c.input_frames].push_back(&c);
+    ReliabilityBin& b =
+        out.bins[std::min(kReliabilityBins - 1, static_cast<int>(c.probability * kReliabilityBins))];
+    ++b.forecasts, b.mean_probability += c.probability, b.accuracy += c.correct;
+  }
+  for (ReliabilityBin& b : out.bins)
+    if (b.forecasts > 0) b.mean_probability /= b.forecasts, b.accuracy /= b.forecasts;
+  out.all = Summary(all);
+  for (const auto& [n, list] : by_length) out.by_length[n] = Summary(list);
+  return out;
+}
+
+ModelEvaluation EvaluateModel(const model::ForecastModel& m, const std::vector<Trial>& trials,
+                              const std::vector<int>& input_frames, int lead_frames) {
+  ModelEvaluation e;
+  e.trials = static_cast<int>(trials.size());
+  e.lead_frames = lead_frames;
+  const std::vector<TestTrial> test = PrepareTestTrials(trials, m.onset, &e.trials_without_reach);
+  e.reconstruction_palm_error = ReconstructionError(m, test);
+  const std::shared_ptr<const model::ForecastModel> shared(&m, [](const model::ForecastModel*) {});
+  const ServedPredictor served(shared);
+  const LearnedPredictor learned(shared);
+  const ConstantVelocityPredictor cv(m.max_horizon_frames);
+  const MinJerkReachPredictor reach(m.max_horizon_frames, m.serving.reach_peak_speed);
+  std::vector<TargetCall> calls;
+  e.methods["served"] = EvaluateCurve(served, test, input_frames, lead_frames, &calls);
+  e.methods["learned"] = EvaluateCurve(learned, test, input_frames, lead_frames);
+  e.methods["constant_velocity"] = EvaluateCurve(cv, test, input_frames, lead_frames);
+  e.methods["gaze_reach"] = EvaluateCurve(reach, test, input_frames, lead_frames);
+  e.calibration = MeasureCalibration(calls);
+  return e;
+}
+
+nlohmann::json ToJson(const ModelEvaluation& e) {
+  nlohmann::json methods = nlohmann::json::object();
+  for (const auto& [name, curve] : e.methods) {
+    nlohmann::json rows = nlohmann::json::object();
+    for (const auto& [n, v] : curve)
+      if (v.trials > 0)  // a length no trial counts at is absent
+        rows[std::to_string(n)] = {{"trials", v.trials},
+                                   {"end_pose_error_m", v.end_pose},
+                                   {"average_error_m", v.average},
+                                   {"target_correct", v.target_correct}};
+    methods[name] = rows;
+  }
+  nlohmann::json bins = nlohmann::json::array();
+  for (const ReliabilityBin& b : e.calibration.bins)
+    bins.push_back(
+        {{"forecasts", b.forecasts}, {"mean_probability", b.mean_probability}, {"accuracy", b.accuracy}});
+  nlohmann::json by_length = nlohmann::json::object();
+  for (const auto& [n, c] : e.calibration.by_length) by_length[std::to_string(n)] = ToJson(c);
+  return {{"trials", e.trials},
+          {"trials_without_reach", e.trials_without_reach},
+          {"lead_frames", e.lead_frames},
+          {"vqvae_reconstruction_palm_error_m", e.reconstruction_palm_error},
+          {"methods", methods},
+          {"calibration", {{"all", ToJson(e.calibration.all)}, {"by_length", by_length}, {"bins", bins}}}};
+}
+
+}  // namespace gazecast::eval

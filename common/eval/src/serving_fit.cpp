@@ -1,0 +1,229 @@
+#include "gazecast/eval/serving_fit.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "gazecast/core/trial_window.hpp"
+#include "gazecast/eval/metrics.hpp"
+#include "gazecast/predict/served_predictor.hpp"
+
+namespace gazecast::eval {
+
+using model::BlendWeights;
+using model::Component;
+using model::kComponents;
+
+namespace {
+
+using Palms = Eigen::Matrix<double, 6, 1>;  // both hands' palm positions
+
+Palms PalmsOf(const Pose& p) {
+  Palms out;
+  out << PalmPosition(p, Side::kLeft), PalmPosition(p, Side::kRight);
+  return out;
+}
+
+double Error(const Palms& a, const Palms& b) {
+  return 0.5 * ((a.head<3>() - b.head<3>()).norm() + (a.tail<3>() - b.tail<3>()).norm());
+}
+
+// One validation window: each forecast's palms and the truth's over the ground-truth horizon.
+struct Window {
+  ServedParts parts;
+  const TestTrial* trial = nullptr;
+  std::vector<std::array<Palms, kComponents>> palms;
+  std::vector<Palms> truth;
+  int bucket = 0, agreement = 0;
+  bool ood = false;
+};
+
+double BlendedError(const Window& w, const BlendWeights& weights) {
+  const size_t horizon = w.truth.size();
+  double sum = 0, end = 0;
+  for (size_t k = 0; k < horizon; ++k) {
+    Palms p = Palms::Zero();
+    for (int c = 0; c < kComponents; ++c)
+      if (weights[c] > 0) p += weights[c] * w.palms[k][c];
+    const double e = Error(p, w.truth[k]);
+    sum += e;
+    if (k + 1 == horizon) end = e;
+  }
+  return 0.5 * (end + sum / horizon);
+}
+
+std::vector<BlendWeights> Simplex(double step, bool rules_only) {
+  const int steps = static_cast<int>(std::lround(1.0 / step));
+  std::vector<BlendWeights> out;
+  for (int a = 0; a <= steps; ++a)
+    for (int b = 0; a + b <= steps; ++b)
+      for (int c = 0; a + b + c <= steps; ++c) {
+        const int d = steps - a - b - c;
+        if (rules_only && (c > 0 || d > 0)) continue;
+        out.push_back({a * step, b * step, c * step, d * step});
+      }
+  return out;
+}
+
+struct CellFit {
+  BlendWeights weights{};
+  double error = INFINITY;
+  int windows = 0;
+};
+
+CellFit Best(const std::vector<const Window*>& windows, const std::vector<BlendWeights>& grid) {
+  CellFit best;
+  best.windows = static_cast<int>(windows.size());
+  for (const BlendWeights& w : grid) {
+    double sum = 0;
+    for (const Window* win : windows) sum += BlendedError(*win, w);
+    if (sum / windows.size() < best.error) best.error = sum / windows.size(), best.weights = w;
+  }
+  return best;
+}
+
+BlendWeights Rule(int agreement) {
+  BlendWeights w{};
+  w[static_cast<int>(agreement == static_cast<int>(model::GazeAgreement::kNoGaze)
+                         ? Component::kConstantVelocity
+                         : Component::kGazeReach)] = 1.0;
+  return w;
+}
+
+// Logistic regression by Newton's method with a little L2 on the non-bias coefficients.
+std::vector<double> FitLogistic(const std::vector<std::vector<double>>& x, const std::vector<double>& y) {
+  const int d = static_cast<int>(x.front().size());
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(d);
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(d);
+    Eigen::MatrixXd hessian = Eigen::MatrixXd::Zero(d, d);
+    for (size_t i = 0; i < x.size(); ++i) {
+      const Eigen::Map<const Eigen::VectorXd> xi(x[i].data(), d);
+      const double p = 1.0 / (1.0 + std::exp(-beta.dot(xi)));
+      gradient += (p - y[i]) * xi;
+      hessian += p * (1 - p) * xi * xi.transpose();
+    }
+    for (int j = 1; j < d; ++j) gradient(j) += 1e-3 * beta(j), hessian(j, j) += 1e-3;
+    hessian.diagonal().array() += 1e-9;
+    const Eigen::VectorXd step = hessian.ldlt().solve(gradient);
+    beta -= step;
+    if (step.norm() < 1e-8) break;
+  }
+  return std::vector<double>(beta.data(), beta.data() + d);
+}
+
+}  // namespace
+
+model::ServingParams FitServing(const model::ForecastModel& m, const std::vector<Trial>& validation,
+                                const ServingFitOptions& o) {
+  model::ServingParams params;
+  params.reach_peak_speed = m.serving.reach_peak_speed;
+  const ServedPredictor served(
+      std::shared_ptr<const model::ForecastModel>(&m, [](const model::ForecastModel*) {}));
+
+  int without_reach = 0;
+  const std::vector<TestTrial> trials = PrepareTestTrials(validation, m.onset, &without_reach);
+  std::vector<Window> windows;
+  for (const TestTrial& t : trials)
+    for (int n : o.input_frames)
+      for (bool gaze : {true, false}) {  // each window also without its gaze, for the cells of no gaze
+        if (!Counts(t, n, 0)) continue;
+        Window w;
+        w.trial = &t;
+        PredictorInput input = TrialWindow(*t.trial, t.onset, n);
+        if (!gaze)
+          for (Frame& f : input.frames) f.gaze_valid = false, f.gaze.setZero();
+        w.parts = served.Parts(input);
+        const int first = t.onset + n, contact = t.trial->contact_frame;
+        const int rows = static_cast<int>(t.truth.size());
+        for (int k = 0; first + k <= contact; ++k) {
+          w.truth.push_back(PalmsOf(t.truth[std::clamp(first + k, 0, rows - 1)].joints));
+          std::array<Palms, kComponents> palms;
+          for (int c = 0; c < kComponents; ++c) {
+            const auto& frames = w.parts.forecasts[c].frames;
+            palms[c] = PalmsOf(frames[std::min<size_t>(k, frames.size() - 1)]);
+          }
+          w.palms.push_back(palms);
+        }
+        w.bucket = params.LengthBucket(n);
+        w.agreement = static_cast<int>(w.parts.agreement);
+        windows.push_back(std::move(w));
+      }
+  if (windows.empty())
+    throw std::invalid_argument("serving fit: no validation window (no trial with a reach)");
+
+  std::vector<double> errors;
+  for (const Window& w : windows) errors.push_back(w.parts.input_reconstruction_error);
+  std::sort(errors.begin(), errors.end());
+  params.ood_threshold_m =
+      errors[std::min(errors.size() - 1, static_cast<size_t>(o.ood_quantile * errors.size()))];
+  for (Window& w : windows)
+    w.parts.out_of_distribution = w.ood = w.parts.input_reconstruction_error > params.ood_threshold_m;
+
+  const std::vector<BlendWeights> all = Simplex(o.weight_step, false), rules = Simplex(o.weight_step, true);
+  const int buckets = static_cast<int>(params.length_edges.size());
+  params.weights.assign(buckets, {});
+  nlohmann::json cells = nlohmann::json::array();
+  for (int b = 0; b < buckets; ++b) {
+    std::vector<const Window*> bucket_windows;
+    for (const Window& w : windows)
+      if (w.bucket == b) bucket_windows.push_back(&w);
+    for (int a = 0; a < model::kAgreements; ++a)
+      for (int ood = 0; ood < 2; ++ood) {
+        // Out-of-distribution cells learn from every window of their bucket and gaze state, rules only.
+        // A cell with too few windows takes those of its bucket with the same gaze state (seen or not).
+        std::vector<const Window*> cell, same_gaze_state;
+        const bool no_gaze = a == static_cast<int>(model::GazeAgreement::kNoGaze);
+        for (const Window* w : bucket_windows) {
+          if (w->agreement == a && (ood == 1 || !w->ood)) cell.push_back(w);
+          if ((w->agreement == static_cast<int>(model::GazeAgreement::kNoGaze)) == no_gaze)
+            same_gaze_state.push_back(w);
+        }
+        const auto& grid = ood == 1 ? rules : all;
+        CellFit fit;
+        const char* source = "cell";
+        if (static_cast<int>(cell.size()) >= o.min_cell_windows) {
+          fit = Best(cell, grid);
+        } else if (static_cast<int>(same_gaze_state.size()) >= o.min_cell_windows) {
+          fit = Best(same_gaze_state, grid);
+          source = "length bucket";
+        } else {
+          fit.weights = Rule(a);
+          fit.error = 0;
+          for (const Window* w : cell) fit.error += BlendedError(*w, fit.weights) / cell.size();
+          source = "rule";
+        }
+        params.weights[b][a][ood] = fit.weights;
+        double reach = 0;
+        for (const Window* w : cell) reach += BlendedError(*w, Rule(a));
+        cells.push_back({{"length_bucket", b},
+                         {"gaze", model::Name(static_cast<model::GazeAgreement>(a))},
+                         {"out_of_distribution", ood == 1},
+                         {"windows", cell.size()},
+                         {"fitted_on", source},
+                         {"error_m", fit.error},
+                         {"rule_error_m", cell.empty() ? 0.0 : reach / cell.size()}});
+      }
+  }
+  params.fitted = true;
+
+  std::vector<std::vector<double>> features;
+  std::vector<double> labels;
+  for (const Window& w : windows) {
+    const Forecast f = Blend(w.parts, params.Weights(w.parts.input_frames, w.parts.agreement, w.ood),
+                             w.trial->trial->objects, w.trial->trial->frame_rate);
+    if (f.target_object_id < 0) continue;
+    features.push_back(model::CalibrationFeatures(
+        f.target_probability, f.target_object_id == w.parts.gazed_object_id,
+        w.parts.agreement != model::GazeAgreement::kNoGaze, w.parts.input_frames, w.ood));
+    labels.push_back(NamesATarget(*w.trial, f.target_object_id) ? 1.0 : 0.0);
+  }
+  if (!features.empty()) params.calibration = FitLogistic(features, labels);
+  params.fit = {{"validation_trials", validation.size()},
+                {"trials_without_reach", without_reach},
+                {"windows", windows.size()},
+                {"cells", cells}};
+  return params;
+}
+
+}  // namespace gazecast::eval

@@ -1,0 +1,49 @@
+// How the served forecast combines the learned model with the simple rules (predict/served_predictor.hpp),
+// fitted on validation trials (eval/serving_fit.hpp) and stored in the model file. A forecast falls in one
+// cell by its input length, by whether the learned forecast names the object nearest the gaze, and by
+// whether its input is out of distribution; each cell holds the convex weights of the four forecasts it
+// blends. The named target's probability is a logistic calibration of the raw one.
+#pragma once
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace gazecast::model {
+
+// The forecasts the served one blends, in this order.
+enum class Component { kConstantVelocity, kGazeReach, kLearnedReach, kLearned, kCount };
+constexpr int kComponents = static_cast<int>(Component::kCount);
+const char* Name(Component c);
+using BlendWeights = std::array<double, kComponents>;
+
+enum class GazeAgreement { kNoGaze, kAgrees, kDisagrees, kCount };
+constexpr int kAgreements = static_cast<int>(GazeAgreement::kCount);
+const char* Name(GazeAgreement a);
+
+struct ServingParams {
+  bool fitted = false;
+  std::vector<int> length_edges = {8, 12, 16, 24, 32};  // bucket i: [edges[i], edges[i + 1]), the last open
+  // weights[length bucket][agreement][out of distribution]
+  std::vector<std::array<std::array<BlendWeights, 2>, kAgreements>> weights;
+  double ood_threshold_m =
+      0.0;  // input reconstruction palm error beyond which a forecast is out of distribution
+  std::vector<double>
+      calibration;  // logistic coefficients over CalibrationFeatures; empty: the raw probability
+  double reach_peak_speed = 0.85;                 // m/s, the gaze reach rule's
+  nlohmann::json fit = nlohmann::json::object();  // what the fit measured on the validation trials
+
+  int LengthBucket(int input_frames) const;
+  const BlendWeights& Weights(int input_frames, GazeAgreement agreement, bool out_of_distribution) const;
+};
+
+// The features of the target calibration: bias, logit of the raw probability, whether the blended target is
+// the gazed object, whether gaze is valid, the input length / 44, out of distribution.
+std::vector<double> CalibrationFeatures(double raw_probability, bool target_is_gazed, bool gaze_valid,
+                                        int input_frames, bool out_of_distribution);
+double Calibrated(const std::vector<double>& coefficients, const std::vector<double>& features);
+
+nlohmann::json ToJson(const ServingParams& p);
+ServingParams ServingParamsFromJson(const nlohmann::json& j);  // throws nlohmann::json::exception
+
+}  // namespace gazecast::model

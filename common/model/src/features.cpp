@@ -1,0 +1,85 @@
+#include "gazecast/model/features.hpp"
+
+#include <algorithm>
+
+#include "gazecast/core/held_frames.hpp"
+#include "gazecast/model/normalizer.hpp"
+
+namespace gazecast::model {
+
+CanonicalWindow MakeCanonicalWindow(const std::vector<Frame>& frames,
+                                    const std::vector<SceneObject>& objects) {
+  const int n = static_cast<int>(frames.size());
+  const std::vector<Frame> held = HeldLastTracked(frames);
+  CanonicalWindow w;
+  w.frame = CanonicalFrame::Of(held, objects);
+  w.poses = Eigen::MatrixXd::Zero(n, kPoseDims);
+  w.gaze = Eigen::MatrixXd::Zero(n, 3);
+  w.tracked = Eigen::MatrixXd::Zero(n, 2);
+  w.gaze_valid = Eigen::VectorXd::Zero(n);
+  bool seen[2] = {false, false}, gaze_seen = false;
+  for (const Frame& f : frames) {
+    for (int s = 0; s < 2; ++s) seen[s] |= f.tracked[s];
+    gaze_seen |= f.gaze_valid;
+  }
+  for (int t = 0; t < n; ++t) {
+    const Pose canonical = w.frame.ToCanonical(held[t].joints);
+    for (int s = 0; s < 2; ++s) {
+      if (seen[s])
+        w.poses.block(t, s * kHandDims, 1, kHandDims) =
+            canonical.segment(s * kHandDims, kHandDims).transpose();
+      w.tracked(t, s) = frames[t].tracked[s] ? 1.0 : 0.0;
+    }
+    if (gaze_seen) w.gaze.row(t) = w.frame.ToCanonical(held[t].gaze).transpose();
+    w.gaze_valid(t) = frames[t].gaze_valid ? 1.0 : 0.0;
+  }
+  w.objects.resize(static_cast<int>(objects.size()), kObjectFeatureDims);
+  for (size_t o = 0; o < objects.size(); ++o) {
+    const auto& points = objects[o].keypoints;
+    for (int k = 0; k < kMaxKeypoints; ++k) {
+      const Eigen::Vector3d p =
+          points.empty() ? Eigen::Vector3d::Zero() : points[std::min<size_t>(k, points.size() - 1)];
+      w.objects.block<1, 3>(static_cast<int>(o), 3 * k) = w.frame.ToCanonical(p).transpose();
+    }
+  }
+  return w;
+}
+
+namespace {
+
+// Row r of the window, rows outside it holding the nearest one (a window shorter than its codes).
+int Row(const CanonicalWindow& w, int r) {
+  return std::clamp(r, 0, w.Frames() - 1);
+}
+
+}  // namespace
+
+Mat<float> PoseTargets(const Normalizer& n, const CanonicalWindow& w, int begin, int count) {
+  Eigen::MatrixXd rows(count, kPoseDims);
+  for (int i = 0; i < count; ++i) rows.row(i) = w.poses.row(Row(w, begin + i));
+  return n.Poses(rows);
+}
+
+Mat<float> PoseFeatures(const Normalizer& n, const CanonicalWindow& w, int begin, int count) {
+  Mat<float> out(count, kPoseFeatureDims);
+  out.leftCols(kPoseDims) = PoseTargets(n, w, begin, count);
+  for (int i = 0; i < count; ++i) out.row(i).tail<2>() = w.tracked.row(Row(w, begin + i)).cast<float>();
+  return out;
+}
+
+Mat<float> GazeFeatures(const Normalizer& n, const CanonicalWindow& w, int begin, int codes) {
+  Mat<float> out(codes, kGazeFeatureDims);
+  for (int c = 0; c < codes; ++c)
+    for (int f = 0; f < kFramesPerCode; ++f) {
+      const int r = Row(w, begin + c * kFramesPerCode + f);
+      out.block<1, 3>(c, kGazeFrameDims * f) = n.Points(w.gaze.row(r));
+      out(c, kGazeFrameDims * f + 3) = static_cast<float>(w.gaze_valid(r));
+    }
+  return out;
+}
+
+Mat<float> ObjectFeatures(const Normalizer& n, const CanonicalWindow& w) {
+  return n.Points(w.objects);
+}
+
+}  // namespace gazecast::model

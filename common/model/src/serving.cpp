@@ -1,0 +1,110 @@
+#include "gazecast/model/serving.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace gazecast::model {
+
+const char* Name(Component c) {
+  switch (c) {
+    case Component::kConstantVelocity:
+      return "constant_velocity";
+    case Component::kGazeReach:
+      return "gaze_reach";
+    case Component::kLearnedReach:
+      return "learned_reach";
+    case Component::kLearned:
+      return "learned";
+    case Component::kCount:
+      break;
+  }
+  return "?";
+}
+
+const char* Name(GazeAgreement a) {
+  switch (a) {
+    case GazeAgreement::kNoGaze:
+      return "no_gaze";
+    case GazeAgreement::kAgrees:
+      return "agrees";
+    case GazeAgreement::kDisagrees:
+      return "disagrees";
+    case GazeAgreement::kCount:
+      break;
+  }
+  return "?";
+}
+
+int ServingParams::LengthBucket(int input_frames) const {
+  int bucket = 0;
+  while (bucket + 1 < static_cast<int>(length_edges.size()) && input_frames >= length_edges[bucket + 1])
+    ++bucket;
+  return bucket;
+}
+
+const BlendWeights& ServingParams::Weights(int input_frames, GazeAgreement agreement, bool ood) const {
+  return weights.at(LengthBucket(input_frames)).at(static_cast<int>(agreement)).at(ood ? 1 : 0);
+}
+
+std::vector<double> CalibrationFeatures(double raw, bool target_is_gazed, bool gaze_valid, int input_frames,
+                                        bool ood) {
+  const double p = std::clamp(raw, 1e-4, 1 - 1e-4);
+  return {1.0,
+          std::log(p / (1 - p)),
+          target_is_gazed ? 1.0 : 0.0,
+          gaze_valid ? 1.0 : 0.0,
+          input_frames / 44.0,
+          ood ? 1.0 : 0.0};
+}
+
+double Calibrated(const std::vector<double>& c, const std::vector<double>& x) {
+  double z = 0;
+  for (size_t i = 0; i < c.size() && i < x.size(); ++i) z += c[i] * x[i];
+  return 1.0 / (1.0 + std::exp(-z));
+}
+
+nlohmann::json ToJson(const ServingParams& p) {
+  nlohmann::json cells = nlohmann::json::array();
+  for (size_t b = 0; b < p.weights.size(); ++b)
+    for (int a = 0; a < kAgreements; ++a)
+      for (int ood = 0; ood < 2; ++ood) {
+        nlohmann::json w = nlohmann::json::object();
+        for (int c = 0; c < kComponents; ++c) w[Name(static_cast<Component>(c))] = p.weights[b][a][ood][c];
+        cells.push_back({{"length_bucket", b},
+                         {"gaze", Name(static_cast<GazeAgreement>(a))},
+                         {"out_of_distribution", ood == 1},
+                         {"weights", w}});
+      }
+  return {{"fitted", p.fitted},
+          {"length_edges", p.length_edges},
+          {"cells", cells},
+          {"ood_threshold_m", p.ood_threshold_m},
+          {"calibration", p.calibration},
+          {"reach_peak_speed", p.reach_peak_speed},
+          {"fit", p.fit}};
+}
+
+ServingParams ServingParamsFromJson(const nlohmann::json& j) {
+  ServingParams p;
+  p.fitted = j.at("fitted");
+  p.length_edges = j.at("length_edges").get<std::vector<int>>();
+  if (p.length_edges.empty()) throw std::invalid_argument("serving: no length buckets");
+  p.weights.resize(p.length_edges.size());
+  for (const auto& cell : j.at("cells")) {
+    const size_t b = cell.at("length_bucket");
+    int a = 0;
+    while (a < kAgreements && cell.at("gaze").get<std::string>() != Name(static_cast<GazeAgreement>(a))) ++a;
+    if (b >= p.weights.size() || a == kAgreements)
+      throw std::invalid_argument("serving: bad cell " + cell.dump());
+    BlendWeights& w = p.weights[b][a][cell.at("out_of_distribution").get<bool>() ? 1 : 0];
+    for (int c = 0; c < kComponents; ++c) w[c] = cell.at("weights").at(Name(static_cast<Component>(c)));
+  }
+  p.ood_threshold_m = j.at("ood_threshold_m");
+  p.calibration = j.at("calibration").get<std::vector<double>>();
+  p.reach_peak_speed = j.at("reach_peak_speed");
+  p.fit = j.value("fit", nlohmann::json::object());
+  return p;
+}
+
+}  // namespace gazecast::model

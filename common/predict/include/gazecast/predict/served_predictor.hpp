@@ -1,0 +1,55 @@
+// The forecast the server publishes: the learned model where it has earned trust, the simple rules where it
+// has not. Four forecasts are made for every input (model/serving.hpp names them): constant velocity; the
+// minimum-jerk reach to the gazed object; a minimum-jerk reach of each hand from where it is, at its
+// velocity, to where the learned forecast ends it, timed by the learned forecast; and the learned forecast
+// itself. They are blended frame by frame (each held at its end) with convex weights fitted on validation
+// trials for the forecast's cell: its input length, whether the learned forecast ends at the gazed object,
+// and whether its input is out of distribution (the VQ-VAE reconstructs it worse than the fitted threshold).
+// The named target is the object nearest the blended end palm; its probability is calibrated.
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "gazecast/predict/constant_velocity.hpp"
+#include "gazecast/predict/learned_predictor.hpp"
+#include "gazecast/predict/min_jerk_reach.hpp"
+
+namespace gazecast {
+
+// The four forecasts of one input and what decides their blend.
+struct ServedParts {
+  std::array<Forecast, model::kComponents> forecasts;
+  model::GazeAgreement agreement = model::GazeAgreement::kNoGaze;
+  int gazed_object_id = -1;
+  bool out_of_distribution = false;
+  double input_reconstruction_error = 0;  // m
+  int input_frames = 0;
+};
+
+// Frame k of the blend is the weighted sum of each forecast's frame k (a forecast past its end holds its
+// last frame); it runs as long as the longest forecast with weight, its time to contact the weighted mean.
+Forecast Blend(const ServedParts& parts, const model::BlendWeights& weights,
+               const std::vector<SceneObject>& objects, double frame_rate);
+
+class ServedPredictor : public Predictor {
+ public:
+  explicit ServedPredictor(std::shared_ptr<const model::ForecastModel> model);
+
+  Forecast Predict(const PredictorInput& input) const override;
+  std::string ModelId() const override { return learned_.ModelId(); }
+  std::string Variant() const override { return "served-" + learned_.Variant(); }
+  int MinInputFrames() const override { return learned_.MinInputFrames(); }
+  int MaxHorizonFrames() const override { return learned_.MaxHorizonFrames(); }
+  const OnsetConfig* TrainedOnset() const override { return learned_.TrainedOnset(); }
+
+  ServedParts Parts(const PredictorInput& input) const;
+  const model::ForecastModel& Model() const { return learned_.Model(); }
+
+ private:
+  LearnedPredictor learned_;
+  ConstantVelocityPredictor constant_velocity_;
+  MinJerkReachPredictor gaze_reach_;
+};
+
+}  // namespace gazecast

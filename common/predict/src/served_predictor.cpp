@@ -1,0 +1,123 @@
+#include "gazecast/predict/served_predictor.hpp"
+
+#include <algorithm>
+
+#include "gazecast/core/held_frames.hpp"
+
+namespace gazecast {
+
+using model::BlendWeights;
+using model::Component;
+using model::GazeAgreement;
+
+namespace {
+
+constexpr double kMinReachDuration = 0.3;  // s
+constexpr double kMovedGoal = 0.02;        // m: a learned end this far from the palm is a reach
+
+int Index(Component c) {
+  return static_cast<int>(c);
+}
+
+// Each hand whose learned end palm is away from where it is now reaches there, timed by the learned forecast.
+Forecast LearnedReach(const PredictorInput& input, const Forecast& learned, int horizon) {
+  const std::vector<Frame> held = HeldLastTracked(input.frames);
+  std::vector<ReachGoal> goals;
+  const double duration = std::max(kMinReachDuration, learned.time_to_contact);
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const Eigen::Vector3d goal = PalmPosition(learned.end_pose, side);
+    if ((goal - PalmPosition(held.back().joints, side)).norm() > kMovedGoal)
+      goals.push_back({side, goal, duration});
+  }
+  Forecast f;
+  f.moving_hand = learned.moving_hand;
+  f.frames = MinJerkReaches(held, input.frame_rate, goals, horizon);
+  f.end_pose = f.frames.back();
+  f.time_to_contact = f.frames.size() / input.frame_rate;
+  ChooseTarget(input.objects, &f);
+  return f;
+}
+
+BlendWeights RuleWeights(GazeAgreement agreement) {
+  BlendWeights w{};
+  w[Index(agreement == GazeAgreement::kNoGaze ? Component::kConstantVelocity : Component::kGazeReach)] = 1.0;
+  return w;
+}
+
+}  // namespace
+
+Forecast Blend(const ServedParts& parts, const BlendWeights& weights, const std::vector<SceneObject>& objects,
+               double frame_rate) {
+  double total = 0, mean_length = 0;
+  size_t length = 1;
+  int heaviest = 0;
+  for (int c = 0; c < model::kComponents; ++c) {
+    if (weights[c] <= 0) continue;
+    total += weights[c];
+    length = std::max(length, parts.forecasts[c].frames.size());
+    mean_length += weights[c] * parts.forecasts[c].frames.size();
+    if (weights[c] > weights[heaviest]) heaviest = c;
+  }
+  Forecast out;
+  out.frames.assign(length, Pose::Zero());
+  for (int c = 0; c < model::kComponents; ++c) {
+    if (weights[c] <= 0) continue;
+    const auto& frames = parts.forecasts[c].frames;
+    for (size_t k = 0; k < length; ++k)
+      out.frames[k] += weights[c] / total * frames[std::min(k, frames.size() - 1)];
+  }
+  out.end_pose = out.frames.back();
+  out.time_to_contact = mean_length / total / frame_rate;
+  out.moving_hand = parts.forecasts[heaviest].moving_hand;
+  out.out_of_distribution = parts.out_of_distribution;
+  ChooseTarget(objects, &out);
+  return out;
+}
+
+ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> model)
+    : learned_(model),
+      constant_velocity_(model->max_horizon_frames),
+      gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed) {}
+
+ServedParts ServedPredictor::Parts(const PredictorInput& input) const {
+  ServedParts parts;
+  parts.input_frames = static_cast<int>(input.frames.size());
+  const LearnedForecast learned = learned_.Run(input);
+  parts.input_reconstruction_error = learned.input_reconstruction_error;
+  const model::ServingParams& serving = learned_.Model().serving;
+  parts.out_of_distribution = serving.fitted && learned.input_reconstruction_error > serving.ood_threshold_m;
+  parts.forecasts[Index(Component::kLearned)] = learned.forecast;
+  parts.forecasts[Index(Component::kLearnedReach)] =
+      LearnedReach(input, learned.forecast, MaxHorizonFrames());
+  parts.forecasts[Index(Component::kConstantVelocity)] = constant_velocity_.Predict(input);
+  parts.forecasts[Index(Component::kGazeReach)] = gaze_reach_.Predict(input);
+  const SceneObject* gazed = GazedObject(input);
+  parts.gazed_object_id = gazed ? gazed->id : -1;
+  parts.agreement = !gazed ? GazeAgreement::kNoGaze
+                           : (learned.forecast.target_object_id == gazed->id ? GazeAgreement::kAgrees
+                                                                             : GazeAgreement::kDisagrees);
+  return parts;
+}
+
+Forecast ServedPredictor::Predict(const PredictorInput& input) const {
+  const ServedParts parts = Parts(input);
+  const model::ServingParams& serving = learned_.Model().serving;
+  BlendWeights weights = RuleWeights(parts.agreement);
+  if (serving.fitted) {
+    const BlendWeights& fitted =
+        serving.Weights(parts.input_frames, parts.agreement, parts.out_of_distribution);
+    double sum = 0;
+    for (double w : fitted) sum += w;
+    if (sum > 0) weights = fitted;
+  }
+  Forecast f = Blend(parts, weights, input.objects, input.frame_rate);
+  if (!serving.calibration.empty() && f.target_object_id >= 0)
+    f.target_probability = model::Calibrated(
+        serving.calibration,
+        model::CalibrationFeatures(f.target_probability, f.target_object_id == parts.gazed_object_id,
+                                   parts.agreement != GazeAgreement::kNoGaze, parts.input_frames,
+                                   parts.out_of_distribution));
+  return f;
+}
+
+}  // namespace gazecast

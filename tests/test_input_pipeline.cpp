@@ -1,0 +1,231 @@
+// One input pipeline for training, evaluation and the server: the reach tracker finds the same onset in a
+// live stream and in a recorded trial, the server's window tokenises to the training path's codes and
+// forecasts the same, and a rigid motion of the world frame changes no forecast.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "device_session.hpp"
+#include "gazecast/core/canonical_frame.hpp"
+#include "gazecast/core/kinematics.hpp"
+#include "gazecast/core/reach_tracker.hpp"
+#include "gazecast/core/rng.hpp"
+#include "gazecast/core/trial_window.hpp"
+#include "gazecast/data/synth/generator.hpp"
+#include "gazecast/eval/serving_fit.hpp"
+#include "gazecast/predict/served_predictor.hpp"
+#include "gazecast/train/trainer.hpp"
+
+namespace gazecast {
+namespace {
+
+std::vector<Trial> Subject(int index) {
+  return synth::GenerateSubject(index, synth::SynthOptions{});
+}
+
+// A small model trained for a few steps: enough that it is not its initialisation.
+std::shared_ptr<model::ForecastModel> TrainedModel() {
+  static std::shared_ptr<model::ForecastModel> m = [] {
+    model::VqConfig vq;
+    vq.width = 16, vq.code_dim = 8, vq.codes = 16, vq.res_depth = 1;
+    model::GeneratorConfig gen;
+    gen.dim = 16, gen.heads = 2, gen.layers = 1;
+    std::shared_ptr<model::ForecastModel> model = model::ForecastModel::Create(vq, gen, 5);
+    const auto trials = train::PrepareTrials(Subject(0), model->onset);
+    train::TrainOptions o;
+    o.vq_steps = o.generator_steps = 30;
+    o.vq_batch = o.generator_batch = 4;
+    o.vq_window = 32;
+    o.warmup_steps = 3;
+    train::FitNormalizer(model.get(), trials);
+    train::TrainVqVae(model.get(), trials, o);
+    train::TrainGenerator(model.get(), trials, {}, o);
+    return model;
+  }();
+  return m;
+}
+
+// Applies a yaw about z and a shift in x, y to every point of a trial, as the world frame moving would.
+Trial Moved(const Trial& trial, double yaw, const Eigen::Vector2d& shift) {
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  auto move = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3d(r * p + Eigen::Vector3d(shift.x(), shift.y(), 0));
+  };
+  Trial out = trial;
+  for (auto& o : out.objects)
+    for (auto& k : o.keypoints) k = move(k);
+  for (auto& f : out.frames) {
+    for (int j = 0; j < 2 * kJointsPerHand; ++j)
+      if (f.tracked[j / kJointsPerHand]) f.joints.segment<3>(3 * j) = move(f.joints.segment<3>(3 * j));
+    if (f.gaze_valid) f.gaze = move(f.gaze);
+  }
+  return out;
+}
+
+double MaxDistance(const Pose& a, const Pose& b) {
+  double d = 0;
+  for (int j = 0; j < 2 * kJointsPerHand; ++j)
+    d = std::max(d, (a.segment<3>(3 * j) - b.segment<3>(3 * j)).norm());
+  return d;
+}
+
+TEST(ReachTracker, FindsOneReachPerTrialThroughTrackerNoiseAndDropouts) {
+  int trials = 0, within = 0;
+  for (const Trial& t : Subject(1)) {
+    const auto spans = FindReaches(t.frames, OnsetConfig{});
+    ASSERT_FALSE(spans.empty()) << t.motion;
+    const int onset = DetectedOnset(t, OnsetConfig{});
+    ASSERT_GE(onset, 0);
+    const Side side = t.hands == HandsUsed::kLeft ? Side::kLeft : Side::kRight;
+    const auto speeds = Speeds(SmoothedPalmTrack(t, side), t.frame_rate);
+    const int offline = MotionOnsetFrame(speeds, ArgMax(speeds, 0, t.contact_frame + 1));
+    ++trials;
+    within += std::abs(onset - offline) <= 4;  // causal, so a few frames after the centred estimate
+    EXPECT_GE(onset, offline - 12) << t.motion << ": a false start long before the reach";
+  }
+  EXPECT_GE(within, trials * 9 / 10);
+
+  Trial lossy = Subject(1).front();  // the moving hand lost for 3 frames mid-reach: still one reach
+  const int onset = DetectedOnset(lossy, OnsetConfig{});
+  const int mid = (onset + lossy.contact_frame) / 2;
+  for (int i = mid; i < mid + 3; ++i) lossy.frames[i].tracked[1] = lossy.frames[i].tracked[0] = false;
+  const auto spans = FindReaches(lossy.frames, OnsetConfig{});
+  EXPECT_EQ(DetectedOnset(lossy, OnsetConfig{}), onset);
+  bool covers_contact = false;
+  for (const auto& s : spans) covers_contact |= s.first == onset && s.last >= lossy.contact_frame;
+  EXPECT_TRUE(covers_contact);
+}
+
+TEST(CanonicalFrame, AnyYawAndShiftOfTheWorldLeavesCanonicalCoordinatesAlone) {
+  const Trial t = Subject(2)[3];
+  const PredictorInput window = TrialWindow(t, 10, 20);
+  const CanonicalFrame frame = CanonicalFrame::Of(window.frames, window.objects);
+  Rng rng(3);
+  for (int k = 0; k < 10; ++k) {
+    const double yaw = rng.Uniform(-M_PI, M_PI);
+    const Eigen::Vector2d shift(rng.Uniform(-3, 3), rng.Uniform(-3, 3));
+    const PredictorInput moved = TrialWindow(Moved(t, yaw, shift), 10, 20);
+    const CanonicalFrame other = CanonicalFrame::Of(moved.frames, moved.objects);
+    for (size_t i = 0; i < window.frames.size(); ++i)
+      EXPECT_LT(
+          MaxDistance(frame.ToCanonical(window.frames[i].joints), other.ToCanonical(moved.frames[i].joints)),
+          1e-9);
+    const Pose back = other.ToWorld(other.ToCanonical(moved.frames[5].joints));
+    EXPECT_LT(MaxDistance(back, moved.frames[5].joints), 1e-9);
+  }
+}
+
+TEST(InputPipeline, TheServerSessionCutsAndTokenisesLikeTraining) {
+  const auto m = TrainedModel();
+  const LearnedPredictor learned(m);
+  server::ServerConfig config;  // the tracker settings training used
+  ASSERT_EQ(config.onset, m->onset);
+  int compared = 0;
+  for (const Trial& trial : Subject(3)) {
+    const int onset = DetectedOnset(trial, m->onset);
+    ASSERT_GE(onset, 0);
+    server::DeviceSession session("glasses-01", config);
+    session.SetObjects(trial.objects);
+    for (const Frame& f : trial.frames) session.AddGaze({f.t, f.gaze, f.gaze_valid});  // gaze at frame times
+    for (const Frame& f : trial.frames) {
+      if (!session.AddHands(f, 0.0)) continue;
+      const PredictorInput live = session.BuildInput();
+      const int n = static_cast<int>(live.frames.size());
+      // The same window: it starts at the training path's onset and holds the same frames.
+      const PredictorInput offline = TrialWindow(trial, onset, n);
+      ASSERT_EQ(live.objects.size(), offline.objects.size());
+      ASSERT_EQ(static_cast<int>(std::lround(live.frames.front().t * trial.frame_rate)), onset)
+          << trial.motion;
+      for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(live.frames[i].joints, offline.frames[i].joints) << trial.motion << " frame " << i;
+        ASSERT_EQ(live.frames[i].gaze_valid, offline.frames[i].gaze_valid);
+        ASSERT_LT((live.frames[i].gaze - offline.frames[i].gaze).norm(), 1e-12);
+      }
+      // The same codes as the training sequence from that onset, and the same forecast.
+      const LearnedForecast a = learned.Run(live), b = learned.Run(offline);
+      const train::TokenSequence sequence = train::Tokenise(*m, trial, onset);
+      for (size_t c = 0; c < a.codes.input_codes.size() && c < sequence.codes.size(); ++c)
+        ASSERT_EQ(a.codes.input_codes[c], sequence.codes[c]) << trial.motion << " code " << c;
+      ASSERT_EQ(a.codes.input_codes, b.codes.input_codes);
+      ASSERT_EQ(a.codes.predicted_codes, b.codes.predicted_codes);
+      ASSERT_EQ(a.forecast.frames.size(), b.forecast.frames.size());
+      for (size_t k = 0; k < a.forecast.frames.size(); ++k)
+        ASSERT_LT(MaxDistance(a.forecast.frames[k], b.forecast.frames[k]), 1e-9);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+}
+
+TEST(InputPipeline, ARigidMotionOfTheWorldChangesNoForecast) {
+  const auto m = TrainedModel();
+  const ServedPredictor served(m);
+  const LearnedPredictor learned(m);
+  Rng rng(17);
+  int compared = 0;
+  for (const Trial& trial : Subject(4)) {
+    if (compared >= 60) break;
+    const double yaw = rng.Uniform(-M_PI, M_PI);
+    const Eigen::Vector2d shift(rng.Uniform(-2, 2), rng.Uniform(-2, 2));
+    const Trial moved = Moved(trial, yaw, shift);
+    const int onset = DetectedOnset(trial, m->onset);
+    ASSERT_EQ(DetectedOnset(moved, m->onset), onset);
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (int n : {8, 16, 24}) {
+      for (const Predictor* p :
+           {static_cast<const Predictor*>(&served), static_cast<const Predictor*>(&learned)}) {
+        const Forecast a = p->Predict(TrialWindow(trial, onset, n)),
+                       b = p->Predict(TrialWindow(moved, onset, n));
+        ASSERT_EQ(a.frames.size(), b.frames.size());
+        EXPECT_EQ(a.target_object_id, b.target_object_id);
+        EXPECT_NEAR(a.target_probability, b.target_probability, 1e-6);
+        for (size_t k = 0; k < a.frames.size(); ++k) {
+          Pose mapped;
+          for (int j = 0; j < 2 * kJointsPerHand; ++j)
+            mapped.segment<3>(3 * j) =
+                r * a.frames[k].segment<3>(3 * j) + Eigen::Vector3d(shift.x(), shift.y(), 0);
+          ASSERT_LT(MaxDistance(mapped, b.frames[k]), 1e-4)
+              << p->Variant() << " " << n << " frames, frame " << k;
+        }
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 60);
+}
+
+TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidationTrials) {
+  const auto m = TrainedModel();
+  eval::ServingFitOptions options;
+  options.input_frames = {8, 12, 16, 20, 24};
+  options.min_cell_windows = 10;
+  const model::ServingParams p = eval::FitServing(*m, Subject(5), options);
+  ASSERT_TRUE(p.fitted);
+  ASSERT_EQ(p.weights.size(), p.length_edges.size());
+  for (const auto& bucket : p.weights)
+    for (const auto& agreement : bucket)
+      for (int ood = 0; ood < 2; ++ood) {
+        double sum = 0;
+        for (int c = 0; c < model::kComponents; ++c) {
+          EXPECT_GE(agreement[ood][c], 0.0);
+          sum += agreement[ood][c];
+        }
+        EXPECT_NEAR(sum, 1.0, 1e-9);
+        if (ood == 1) {  // out of distribution: the rules alone
+          EXPECT_EQ(agreement[ood][static_cast<int>(model::Component::kLearned)], 0.0);
+          EXPECT_EQ(agreement[ood][static_cast<int>(model::Component::kLearnedReach)], 0.0);
+        }
+      }
+  EXPECT_GT(p.ood_threshold_m, 0.0);
+  EXPECT_EQ(p.calibration.size(), 6u);
+  int fitted_cells = 0;
+  for (const auto& cell : p.fit.at("cells")) {
+    if (cell.at("fitted_on") != "cell") continue;
+    ++fitted_cells;
+    EXPECT_LE(cell.at("error_m").get<double>(), cell.at("rule_error_m").get<double>() + 1e-12) << cell.dump();
+  }
+  EXPECT_GT(fitted_cells, 0);
+}
+
+}  // namespace
+}  // namespace gazecast
