@@ -214,6 +214,7 @@ TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidation
         if (ood == 1) {  // out of distribution: the rules alone
           EXPECT_EQ(agreement[ood][static_cast<int>(model::Component::kLearned)], 0.0);
           EXPECT_EQ(agreement[ood][static_cast<int>(model::Component::kLearnedReach)], 0.0);
+          EXPECT_EQ(agreement[ood][static_cast<int>(model::Component::kGoalReach)], 0.0);
         }
       }
   EXPECT_GT(p.ood_threshold_m, 0.0);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "gazecast/data/synth/generator.hpp"
+#include "gazecast/model/model_file.hpp"
 #include "gazecast/predict/learned_predictor.hpp"
+#include "gazecast/train/goal_trainer.hpp"
 #include "gazecast/train/trainer.hpp"
 
 namespace gazecast::train {
@@ -75,6 +77,32 @@ TEST(ModelTraining, LossesFallAndTheSameSeedGivesTheSameModel) {
   EXPECT_TRUE(known_target);
   input.frames.resize(3);
   EXPECT_THROW(predictor.Predict(input), std::invalid_argument);
+}
+
+TEST(ModelTraining, TheGoalNetworkPlacesThePalmNearerThanTheObjectCentre) {
+  const auto trials = Subjects(6);
+  std::vector<Trial> train_trials(trials.begin(), trials.begin() + 5 * 31),
+      test_trials(trials.begin() + 5 * 31, trials.end());
+  const auto train = PrepareTrials(train_trials, OnsetConfig{}),
+             held_out = PrepareTrials(test_trials, OnsetConfig{});
+  TrainedRun run = Train(train, 6);
+  TrainOptions o;
+  o.goal_steps = 600;
+  o.goal_batch = 32;
+  o.warmup_steps = 20;
+  o.log_every = 100;
+  const nlohmann::json m = TrainGoalNet(run.model.get(), train, held_out, o);
+  EXPECT_LT(m["final_loss"].get<double>(), 0.7 * m["first_loss"].get<double>());
+  const auto& h = m["held_out"];
+  EXPECT_GT(h["windows"].get<int>(), 20);
+  EXPECT_LT(h["goal_palm_error_m"].get<double>(), 0.9 * h["object_centre_palm_error_m"].get<double>())
+      << h.dump();
+  // Saved and loaded with the model.
+  const std::string path = ::testing::TempDir() + "/gazecast_goal.safetensors";
+  SaveModel(*run.model, path);
+  const auto back = LoadModel(path);
+  ASSERT_TRUE(back->goal_net);
+  EXPECT_EQ(back->goal_net->arena().values(), run.model->goal_net->arena().values());
 }
 
 TEST(ModelTraining, HeldOutLossAveragesOnlyTheSequencesItMeasured) {

@@ -71,7 +71,8 @@ int Eval(EvalArgs a) {
   const double variants = static_cast<double>(c.variants.size());
   Progress progress(stderr, "eval",
                     {{"vqvae", static_cast<double>(splits.size()) * c.train.vq_steps},
-                     {"generator", static_cast<double>(splits.size()) * variants * c.train.generator_steps}},
+                     {"generator", static_cast<double>(splits.size()) * variants * c.train.generator_steps},
+                     {"goal", static_cast<double>(splits.size()) * c.train.goal_steps}},
                     jobs);
   c.train.progress = &progress;
   progress.Line(std::to_string(data.train.size()) + " trials, " + std::to_string(groups.size()) + " folds, " +
@@ -209,6 +210,7 @@ Command AddEval(CLI::App& tool) {
             if (a->quick) {  // seconds in Release
               ApplyQuick(*app, {16, 8, 16, 16, 2, 1, 6, 2, 16, 2}, Setup(a.get()));
               if (app->count("--frames") == 0) a->run.input_frames = {8, 16, 24};
+              a->run.train.goal_steps = 6;
               if (app->count("--subjects") == 0) a->subjects = 4;
               if (app->count("--folds") == 0) a->folds = 2;
             }

@@ -8,6 +8,7 @@
 #include "gazecast/eval/model_evaluation.hpp"
 #include "gazecast/eval/serving_fit.hpp"
 #include "gazecast/model/model_file.hpp"
+#include "gazecast/train/goal_trainer.hpp"
 #include "gazecast/train/trainer.hpp"
 #include "model_data.hpp"
 #include "training_options.hpp"
@@ -51,17 +52,17 @@ void PrintHeldOut(const eval::ModelEvaluation& e) {
 }
 
 int Train(TrainArgs a) {
-  const bool networks = a.stage != "serving";
-  if ((a.stage == "generator" || !networks) && a.init.empty())
+  auto trains = [&a](const char* stage) { return a.stage == "all" || a.stage == stage; };
+  if (a.stage != "all" && a.stage != "vqvae" && a.init.empty())
     throw std::invalid_argument("--stage " + a.stage + " needs --init MODEL");
   a.vq.ema = !a.no_ema;
   a.generator.fusion = model::ParseFusion(a.fusion);
   a.train.vq_batch = a.train.generator_batch = a.batch;
 
-  Progress progress(
-      stderr, "train",
-      {{"vqvae", a.stage == "all" || a.stage == "vqvae" ? a.train.vq_steps : 0.0},
-       {"generator", a.stage == "all" || a.stage == "generator" ? a.train.generator_steps : 0.0}});
+  Progress progress(stderr, "train",
+                    {{"vqvae", trains("vqvae") ? a.train.vq_steps : 0.0},
+                     {"generator", trains("generator") ? a.train.generator_steps : 0.0},
+                     {"goal", trains("goal") ? a.train.goal_steps : 0.0}});
   a.train.progress = &progress;
   const auto start = std::chrono::steady_clock::now();
   if (a.no_augment) a.train.augment.SetAll(false);
@@ -77,9 +78,9 @@ int Train(TrainArgs a) {
       train.size(), without_reach, split.validation.size(), split.held_out.size());
 
   std::unique_ptr<model::ForecastModel> m;
-  if (a.stage == "generator" || !networks) {
+  if (a.stage != "all" && a.stage != "vqvae") {
     m = model::LoadModel(a.init);
-    if (networks) {
+    if (a.stage == "generator") {
       m->generator =
           std::move(model::ForecastModel::Create(m->vq_config, a.generator, a.train.seed)->generator);
       m->generator_config = a.generator;
@@ -89,10 +90,10 @@ int Train(TrainArgs a) {
     train::FitNormalizer(m.get(), train);
   }
   nlohmann::json metrics = a.stage == "all" ? nlohmann::json::object() : m->metrics;
-  if (a.stage == "all" || a.stage == "vqvae") metrics["vqvae"] = train::TrainVqVae(m.get(), train, a.train);
-  if (a.stage == "all" || a.stage == "generator")
-    metrics["generator"] = train::TrainGenerator(m.get(), train, held_out, a.train);
-  if (networks) metrics["augment"] = train::ToJson(a.train.augment);
+  if (trains("vqvae")) metrics["vqvae"] = train::TrainVqVae(m.get(), train, a.train);
+  if (trains("generator")) metrics["generator"] = train::TrainGenerator(m.get(), train, held_out, a.train);
+  if (trains("goal")) metrics["goal"] = train::TrainGoalNet(m.get(), train, held_out, a.train);
+  if (a.stage != "serving") metrics["augment"] = train::ToJson(a.train.augment);
   metrics["codebook_held_out"] = train::MeasureCodebook(*m, held_out);
   if (!split.validation.empty()) {
     progress.Line("fitting the served blend on " + std::to_string(split.validation.size()) +
@@ -105,7 +106,7 @@ int Train(TrainArgs a) {
   m->metrics = metrics;
   m->data = split.description;
   m->data["train_seed"] = a.train.seed;
-  if (networks)
+  if (trains("vqvae") || trains("generator"))
     m->id = "gazecast-" + std::string(model::ToString(a.generator.fusion)) + "-seed" +
             std::to_string(a.train.seed);
   model::SaveModel(*m, a.out);
@@ -124,11 +125,11 @@ Command AddTrain(CLI::App& tool) {
   auto a = std::make_shared<TrainArgs>();
   CLI::App* app = tool.add_subcommand(
       "train",
-      "Trains the hand-motion VQ-VAE, then the gaze-fused transformer on its codes, then fits the served "
-      "blend "
-      "on the validation subjects (or one stage: the generator stage takes the VQ-VAE of --init, the serving "
-      "stage its networks), on a data set folder or on synthetic subjects made in "
-      "memory. The last --held-out subjects are kept out of training and measured at the end. Progress goes "
+      "Trains the hand-motion VQ-VAE, then the gaze-fused transformer on its codes, then the goal network, "
+      "then fits the served blend on the validation subjects (or one stage, the rest taken from --init), on "
+      "a "
+      "data set folder or on synthetic subjects made in memory. The last --held-out subjects are kept out of "
+      "training and measured at the end. Progress goes "
       "to stderr; same seed, same model.");
   app->add_option("--out", a->out, "the model file to write")->required();
   app->add_option("--data", a->data, "a data set folder (default: synthetic subjects)")
@@ -145,12 +146,12 @@ Command AddTrain(CLI::App& tool) {
       ->check(CLI::Range(0, 900))
       ->capture_default_str();
   app->add_option("--stage", a->stage, "what to train")
-      ->check(CLI::IsMember({"all", "vqvae", "generator", "serving"}))
+      ->check(CLI::IsMember({"all", "vqvae", "generator", "goal", "serving"}))
       ->capture_default_str();
   app->add_option(
          "--init", a->init,
-         "the model whose VQ-VAE the generator stage keeps, or whose networks the serving stage keeps "
-         "(it fits only the served blend)")
+         "the model whose other networks a single stage keeps (serving: all of them; it fits only the "
+         "served blend)")
       ->check(CLI::ExistingFile);
   AddTrainingOptions(app, Setup(a.get()));
   app->add_flag("--quick", a->quick, "a tiny model and a few steps, for tests");
@@ -170,6 +171,9 @@ Command AddTrain(CLI::App& tool) {
          "then the server serves the rules)")
       ->check(CLI::Range(0, 500))
       ->capture_default_str();
+  app->add_option("--goal-steps", a->train.goal_steps, "goal network steps")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app->add_flag("--no-augment", a->no_augment, "no augmentation at all");
   train::AugmentOptions& aug = a->train.augment;
   for (auto [flag, field, what] :
@@ -186,6 +190,7 @@ Command AddTrain(CLI::App& tool) {
   return {app, [a, app](const std::string&) {
             if (a->quick) {  // seconds, not minutes
               ApplyQuick(*app, {32, 16, 32, 32, 2, 1, 40, 4, 32, 5}, Setup(a.get()));
+              if (app->count("--goal-steps") == 0) a->train.goal_steps = 40;
               if (app->count("--subjects") == 0) a->subjects = 4;
               if (app->count("--held-out") == 0) a->held_out = 1;
               if (app->count("--validation") == 0) a->validation = 1;

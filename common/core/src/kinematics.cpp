@@ -1,6 +1,7 @@
 #include "gazecast/core/kinematics.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gazecast {
 namespace {
@@ -67,6 +68,36 @@ int MotionOnsetFrame(const std::vector<double>& speeds, int peak_frame, double r
   int i = peak_frame;
   while (i > 0 && speeds[i - 1] >= rest_speed) --i;
   return i;
+}
+
+const SceneObject* GazedObject(const std::vector<Frame>& frames, const std::vector<SceneObject>& objects) {
+  const Frame* gazed = nullptr;
+  for (const Frame& f : frames)
+    if (f.gaze_valid) gazed = &f;
+  if (!gazed) return nullptr;
+  const SceneObject* nearest = nullptr;
+  double best = INFINITY;
+  for (const auto& o : objects) {
+    const double d = o.DistanceTo(gazed->gaze);
+    if (d < best) best = d, nearest = &o;
+  }
+  return nearest;
+}
+
+Side ReachingHand(const std::vector<Frame>& frames, const Eigen::Vector3d& target) {
+  constexpr double kMovedPath = 0.02;  // m
+  double path[2] = {0, 0};
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const int s = static_cast<int>(side);
+    for (size_t i = 1; i < frames.size(); ++i)
+      if (frames[i].Tracked(side) && frames[i - 1].Tracked(side))
+        path[s] += (PalmPosition(frames[i].joints, side) - PalmPosition(frames[i - 1].joints, side)).norm();
+  }
+  if (std::max(path[0], path[1]) > kMovedPath) return path[0] > path[1] ? Side::kLeft : Side::kRight;
+  const Pose& now = frames.back().joints;
+  return (PalmPosition(now, Side::kLeft) - target).norm() < (PalmPosition(now, Side::kRight) - target).norm()
+             ? Side::kLeft
+             : Side::kRight;
 }
 
 int ArgMax(const std::vector<double>& values, int begin, int end) {

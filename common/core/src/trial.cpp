@@ -41,6 +41,11 @@ double SceneObject::DistanceTo(const Eigen::Vector3d& p) const {
   return inside ? std::min(edge_distance, std::abs((p - keypoints[0]).dot(normal))) : edge_distance;
 }
 
+int Trial::TargetOf(Side side) const {
+  if (hands == HandsUsed::kBoth && target_ids.size() == 2) return target_ids[static_cast<int>(side)];
+  return target_ids.front();
+}
+
 const SceneObject* Trial::FindObject(int id) const {
   for (const auto& o : objects)
     if (o.id == id) return &o;

@@ -92,7 +92,7 @@ TrialMeasures MeasureTrial(const Trial& trial) {
     ReachMeasures r;
     r.duration = (trial.contact_frame - onset) / fps;
     r.peak_wrist_speed = wrist_speed[peak];
-    const SceneObject& target = *trial.FindObject(TargetOf(trial, side));
+    const SceneObject& target = *trial.FindObject(trial.TargetOf(side));
     r.gaze_to_onset = GazeToOnset(trial, target, onset);
     if (r.gaze_to_onset < 0) r.gaze_after_onset = GazeAfterOnset(trial, target, onset);
     r.peak_fraction =
@@ -114,12 +114,6 @@ TrialMeasures MeasureTrial(const Trial& trial) {
   const int settle = GazeSettleFrame(trial);
   if (settle >= 0) m.gaze_lead = (trial.contact_frame - settle) / fps;
   return m;
-}
-
-int TargetOf(const Trial& trial, Side side) {
-  if (trial.hands == HandsUsed::kBoth && trial.target_ids.size() == 2)
-    return trial.target_ids[static_cast<int>(side)];
-  return trial.target_ids.front();
 }
 
 Range Summarise(std::vector<double> values) {

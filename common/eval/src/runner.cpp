@@ -11,6 +11,7 @@
 #include "gazecast/predict/learned_predictor.hpp"
 #include "gazecast/predict/min_jerk_reach.hpp"
 #include "gazecast/predict/served_predictor.hpp"
+#include "gazecast/train/goal_trainer.hpp"
 #include "gazecast/train/training_data.hpp"
 
 namespace gazecast::eval {
@@ -91,6 +92,8 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
     const LearnedPredictor learned(m);
     measure(variant, [&](const auto& t) { return EvaluateCurve(learned, t, c.input_frames, c.lead_frames); });
     if (variant == c.served_variant && !validation.empty()) {
+      if (progress) progress->Line(label + ": training the goal network, fitting the served blend");
+      g["goal"] = train::TrainGoalNet(m.get(), train, {}, c.train);
       m->serving = FitServing(*m, validation);
       const ServedPredictor served(m);
       measure("served",

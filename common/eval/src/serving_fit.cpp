@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/eval/metrics.hpp"
@@ -52,16 +53,29 @@ double BlendedError(const Window& w, const BlendWeights& weights) {
   return 0.5 * (end + sum / horizon);
 }
 
+bool IsRule(int component) {
+  return component == static_cast<int>(Component::kConstantVelocity) ||
+         component == static_cast<int>(Component::kGazeReach);
+}
+
+// Every convex combination with weights on a grid of `step` (rules only: the learned ones zero).
 std::vector<BlendWeights> Simplex(double step, bool rules_only) {
   const int steps = static_cast<int>(std::lround(1.0 / step));
   std::vector<BlendWeights> out;
-  for (int a = 0; a <= steps; ++a)
-    for (int b = 0; a + b <= steps; ++b)
-      for (int c = 0; a + b + c <= steps; ++c) {
-        const int d = steps - a - b - c;
-        if (rules_only && (c > 0 || d > 0)) continue;
-        out.push_back({a * step, b * step, c * step, d * step});
-      }
+  BlendWeights w{};
+  std::function<void(int, int)> fill = [&](int component, int left) {
+    if (component == kComponents - 1) {
+      w[component] = left * step;
+      if (!rules_only || IsRule(component) || left == 0) out.push_back(w);
+      return;
+    }
+    for (int k = 0; k <= left; ++k) {
+      if (rules_only && !IsRule(component) && k > 0) break;
+      w[component] = k * step;
+      fill(component + 1, left - k);
+    }
+  };
+  fill(0, steps);
   return out;
 }
 
@@ -71,14 +85,31 @@ struct CellFit {
   int windows = 0;
 };
 
-CellFit Best(const std::vector<const Window*>& windows, const std::vector<BlendWeights>& grid) {
+double MeanError(const std::vector<const Window*>& windows, const BlendWeights& w) {
+  double sum = 0;
+  for (const Window* win : windows) sum += BlendedError(*win, w);
+  return sum / windows.size();
+}
+
+// The best grid point, then refined by moving weight between two components in ever smaller steps.
+CellFit Best(const std::vector<const Window*>& windows, const std::vector<BlendWeights>& grid, double step,
+             bool rules_only) {
   CellFit best;
   best.windows = static_cast<int>(windows.size());
-  for (const BlendWeights& w : grid) {
-    double sum = 0;
-    for (const Window* win : windows) sum += BlendedError(*win, w);
-    if (sum / windows.size() < best.error) best.error = sum / windows.size(), best.weights = w;
-  }
+  for (const BlendWeights& w : grid)
+    if (const double e = MeanError(windows, w); e < best.error) best.error = e, best.weights = w;
+  for (double delta = step / 2; delta >= step / 8; delta /= 2)
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (int from = 0; from < kComponents; ++from)
+        for (int to = 0; to < kComponents; ++to) {
+          if (from == to || best.weights[from] < delta - 1e-12 || (rules_only && !IsRule(to))) continue;
+          BlendWeights w = best.weights;
+          w[from] -= delta, w[to] += delta;
+          if (const double e = MeanError(windows, w); e < best.error - 1e-12)
+            best.error = e, best.weights = w, improved = true;
+        }
+    }
   return best;
 }
 
@@ -183,9 +214,9 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
         CellFit fit;
         const char* source = "cell";
         if (static_cast<int>(cell.size()) >= o.min_cell_windows) {
-          fit = Best(cell, grid);
+          fit = Best(cell, grid, o.weight_step, ood == 1);
         } else if (static_cast<int>(same_gaze_state.size()) >= o.min_cell_windows) {
-          fit = Best(same_gaze_state, grid);
+          fit = Best(same_gaze_state, grid, o.weight_step, ood == 1);
           source = "length bucket";
         } else {
           fit.weights = Rule(a);

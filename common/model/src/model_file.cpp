@@ -136,11 +136,15 @@ void SaveModel(const ForecastModel& model, const std::string& path) {
   uint64_t offset = 0;
   AddTensors("vq.", model.vqvae->arena(), &header, &offset);
   AddTensors("gen.", model.generator->arena(), &header, &offset);
-  const nlohmann::json architecture = {{"vqvae", ToJson(model.vq_config)},
-                                       {"generator", ToJson(model.generator_config)},
-                                       {"lead_frames", model.lead_frames},
-                                       {"max_horizon_frames", model.max_horizon_frames},
-                                       {"onset", ToJson(model.onset)}};
+  if (model.goal_net) AddTensors("goal.", model.goal_net->arena(), &header, &offset);
+  const nlohmann::json architecture = {
+      {"vqvae", ToJson(model.vq_config)},
+      {"generator", ToJson(model.generator_config)},
+      {"lead_frames", model.lead_frames},
+      {"max_horizon_frames", model.max_horizon_frames},
+      {"onset", ToJson(model.onset)},
+      {"goal_net",
+       model.goal_net ? nlohmann::json{{"hidden", model.goal_net->hidden()}} : nlohmann::json(nullptr)}};
   header["__metadata__"] = {{"format", kModelFormat},
                             {"model_id", model.id},
                             {"architecture", architecture.dump()},
@@ -157,6 +161,7 @@ void SaveModel(const ForecastModel& model, const std::string& path) {
   bytes += header_text;
   AppendLittleEndian(model.vqvae->arena().values(), &bytes);
   AppendLittleEndian(model.generator->arena().values(), &bytes);
+  if (model.goal_net) AppendLittleEndian(model.goal_net->arena().values(), &bytes);
   std::ofstream out(path, std::ios::binary);
   if (!out) throw ModelFileError(path + ": cannot write");
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -186,6 +191,8 @@ std::unique_ptr<ForecastModel> LoadModel(const std::string& path) {
     m->lead_frames = arch.at("lead_frames");
     m->max_horizon_frames = arch.at("max_horizon_frames");
     m->onset = OnsetConfigFromJson(arch.at("onset"));
+    if (arch.contains("goal_net") && !arch.at("goal_net").is_null())
+      m->goal_net = std::make_unique<GoalNet<float>>(arch.at("goal_net").at("hidden").get<int>(), 0);
     m->serving = ServingParamsFromJson(nlohmann::json::parse(Require(path, f.metadata, "serving")));
     const auto norm = nlohmann::json::parse(Require(path, f.metadata, "normalisation"));
     m->normalizer.pose_mean = VectorFrom(norm, "pose_mean", kPoseDims);
@@ -202,6 +209,7 @@ std::unique_ptr<ForecastModel> LoadModel(const std::string& path) {
   }
   LoadTensors(path, f, "vq.", &m->vqvae->arena());
   LoadTensors(path, f, "gen.", &m->generator->arena());
+  if (m->goal_net) LoadTensors(path, f, "goal.", &m->goal_net->arena());
   return m;
 }
 

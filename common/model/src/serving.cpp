@@ -12,6 +12,8 @@ const char* Name(Component c) {
       return "constant_velocity";
     case Component::kGazeReach:
       return "gaze_reach";
+    case Component::kGoalReach:
+      return "goal_reach";
     case Component::kLearnedReach:
       return "learned_reach";
     case Component::kLearned:
@@ -98,7 +100,8 @@ ServingParams ServingParamsFromJson(const nlohmann::json& j) {
     if (b >= p.weights.size() || a == kAgreements)
       throw std::invalid_argument("serving: bad cell " + cell.dump());
     BlendWeights& w = p.weights[b][a][cell.at("out_of_distribution").get<bool>() ? 1 : 0];
-    for (int c = 0; c < kComponents; ++c) w[c] = cell.at("weights").at(Name(static_cast<Component>(c)));
+    for (int c = 0; c < kComponents; ++c)
+      w[c] = cell.at("weights").value(Name(static_cast<Component>(c)), 0.0);
   }
   p.ood_threshold_m = j.at("ood_threshold_m");
   p.calibration = j.at("calibration").get<std::vector<double>>();

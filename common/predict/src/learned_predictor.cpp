@@ -36,11 +36,12 @@ LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
     throw std::invalid_argument("learned predictor needs at least " + std::to_string(MinInputFrames()) +
                                 " input frames, got " + std::to_string(n));
   const ForecastModel& m = *model_;
-  const CanonicalWindow w = MakeCanonicalWindow(input.frames, input.objects);
+  LearnedForecast out;
+  out.window = MakeCanonicalWindow(input.frames, input.objects);
+  const CanonicalWindow& w = out.window;
   const int codes_in = std::min(n / kFramesPerCode, m.MaxInputCodes());
   const int begin = (n / kFramesPerCode - codes_in) * kFramesPerCode;  // the newest whole codes
 
-  LearnedForecast out;
   CodeForecast& codes = out.codes;
   codes.input_codes = m.vqvae->Encode(PoseFeatures(m.normalizer, w, begin, codes_in * kFramesPerCode));
   const Mat<float> gaze = GazeFeatures(m.normalizer, w, begin, codes_in);

@@ -5,13 +5,13 @@
 #include <stdexcept>
 
 #include "gazecast/core/held_frames.hpp"
+#include "gazecast/core/kinematics.hpp"
 
 namespace gazecast {
 
 namespace {
 
 constexpr int kVelocityFrames = 4;
-constexpr double kMovedPath = 0.02;  // m of palm path over the input: that hand is the moving one
 
 // Palm position along x(t) = p0 + v0 t + b3 u³ + b4 u⁴ + b5 u⁵, u = t / T, with x(T) = goal and zero
 // velocity and acceleration at T (and zero acceleration at 0).
@@ -64,20 +64,6 @@ std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_ra
   return out;
 }
 
-const SceneObject* GazedObject(const PredictorInput& input) {
-  const Frame* gazed = nullptr;
-  for (const Frame& f : input.frames)
-    if (f.gaze_valid) gazed = &f;
-  if (!gazed) return nullptr;
-  const SceneObject* nearest = nullptr;
-  double best = INFINITY;
-  for (const auto& o : input.objects) {
-    const double d = o.DistanceTo(gazed->gaze);
-    if (d < best) best = d, nearest = &o;
-  }
-  return nearest;
-}
-
 Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
   const int n = static_cast<int>(input.frames.size());
   if (n < MinInputFrames())
@@ -86,7 +72,7 @@ Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
   const Pose& now = held.back().joints;
   Forecast forecast;
   forecast.moving_hand = MovingHand(input.frames);
-  const SceneObject* target = GazedObject(input);
+  const SceneObject* target = GazedObject(input.frames, input.objects);
   if (!target) {
     forecast.frames.push_back(now);
     forecast.end_pose = now;
@@ -96,24 +82,7 @@ Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
   }
   const Eigen::Vector3d goal = target->Centre();
 
-  // Which hand: the one that has moved, else the one nearer the target.
-  double path[2] = {0, 0};
-  for (Side side : {Side::kLeft, Side::kRight}) {
-    const int s = static_cast<int>(side);
-    for (int i = 1; i < n; ++i)
-      if (input.frames[i].Tracked(side) && input.frames[i - 1].Tracked(side))
-        path[s] +=
-            (PalmPosition(input.frames[i].joints, side) - PalmPosition(input.frames[i - 1].joints, side))
-                .norm();
-  }
-  Side hand;
-  if (std::max(path[0], path[1]) > kMovedPath) {
-    hand = path[0] > path[1] ? Side::kLeft : Side::kRight;
-  } else {
-    const double dl = (PalmPosition(now, Side::kLeft) - goal).norm();
-    const double dr = (PalmPosition(now, Side::kRight) - goal).norm();
-    hand = dl < dr ? Side::kLeft : Side::kRight;
-  }
+  const Side hand = ReachingHand(held, goal);
   forecast.moving_hand = hand;
   const double distance = (goal - PalmPosition(now, hand)).norm();
   const double duration = std::max(min_duration_, 1.875 * distance / peak_speed_);

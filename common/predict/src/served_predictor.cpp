@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "gazecast/core/held_frames.hpp"
+#include "gazecast/core/kinematics.hpp"
 
 namespace gazecast {
 
@@ -32,6 +33,27 @@ Forecast LearnedReach(const PredictorInput& input, const Forecast& learned, int 
   Forecast f;
   f.moving_hand = learned.moving_hand;
   f.frames = MinJerkReaches(held, input.frame_rate, goals, horizon);
+  f.end_pose = f.frames.back();
+  f.time_to_contact = f.frames.size() / input.frame_rate;
+  ChooseTarget(input.objects, &f);
+  return f;
+}
+
+// The reaching hand goes where the goal network puts its palm at contact, timed by it; without a goal
+// network or gaze, this is the gaze reach.
+Forecast GoalReach(const PredictorInput& input, const model::ForecastModel& m,
+                   const model::CanonicalWindow& w, const Forecast& gaze_reach, int horizon) {
+  if (!m.goal_net) return gaze_reach;
+  const std::vector<Frame> held = HeldLastTracked(input.frames);
+  const auto query = model::QueryFor(held, input.objects, w, input.frame_rate);
+  if (!query) return gaze_reach;
+  const model::Mat<float> out = m.goal_net->Apply(query->features.transpose().cast<float>());
+  const model::Goal goal = model::GoalFromOutput(*query, out.cast<double>());
+  Forecast f;
+  f.moving_hand = query->hand;
+  f.frames = MinJerkReaches(
+      held, input.frame_rate,
+      {{query->hand, w.frame.ToWorld(goal.palm), std::max(kMinReachDuration, goal.seconds)}}, horizon);
   f.end_pose = f.frames.back();
   f.time_to_contact = f.frames.size() / input.frame_rate;
   ChooseTarget(input.objects, &f);
@@ -91,7 +113,10 @@ ServedParts ServedPredictor::Parts(const PredictorInput& input) const {
       LearnedReach(input, learned.forecast, MaxHorizonFrames());
   parts.forecasts[Index(Component::kConstantVelocity)] = constant_velocity_.Predict(input);
   parts.forecasts[Index(Component::kGazeReach)] = gaze_reach_.Predict(input);
-  const SceneObject* gazed = GazedObject(input);
+  parts.forecasts[Index(Component::kGoalReach)] =
+      GoalReach(input, learned_.Model(), learned.window, parts.forecasts[Index(Component::kGazeReach)],
+                MaxHorizonFrames());
+  const SceneObject* gazed = GazedObject(input.frames, input.objects);
   parts.gazed_object_id = gazed ? gazed->id : -1;
   parts.agreement = !gazed ? GazeAgreement::kNoGaze
                            : (learned.forecast.target_object_id == gazed->id ? GazeAgreement::kAgrees

@@ -19,6 +19,13 @@ std::vector<double> Speeds(const std::vector<Eigen::Vector3d>& track, double fra
 // peak, the first frame after the last one below `rest_speed`.
 int MotionOnsetFrame(const std::vector<double>& speeds, int peak_frame, double rest_speed = 0.08);
 
+// The object nearest the newest valid gaze point of `frames`, or null (no valid gaze, no objects).
+const SceneObject* GazedObject(const std::vector<Frame>& frames, const std::vector<SceneObject>& objects);
+
+// The hand that reaches for `target`: the one whose palm moved more over the frames (if either moved more
+// than 2 cm), else the one nearer the target at the last frame. `frames` hold untracked hands' last poses.
+Side ReachingHand(const std::vector<Frame>& frames, const Eigen::Vector3d& target);
+
 // Index of the largest value in [begin, end).
 int ArgMax(const std::vector<double>& values, int begin, int end);
 

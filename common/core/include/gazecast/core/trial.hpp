@@ -73,6 +73,8 @@ struct Trial {
   std::vector<Frame> frames;
 
   const SceneObject* FindObject(int id) const;
+  // The id of the object `side` reaches for (targets list the left hand's first in bimanual motions).
+  int TargetOf(Side side) const;
 };
 
 // The 7 motions of the paper's Table I, by their names in the trial format.

@@ -59,7 +59,4 @@ nlohmann::json SummaryToJson(const DatasetSummary& summary);
 constexpr double kGazeOnTargetRadius = 0.08;
 constexpr double kGazeLookback = 1.5;  // s
 
-// The target object of `side` in a trial (targets list the left hand's first in bimanual motions).
-int TargetOf(const Trial& trial, Side side);
-
 }  // namespace gazecast

@@ -20,7 +20,7 @@ namespace gazecast::eval {
 
 struct ServingFitOptions {
   std::vector<int> input_frames = {8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 34, 36, 38, 40, 42, 44};
-  double weight_step = 0.05;
+  double weight_step = 0.1;  // the grid, then refined down to an eighth of it
   int min_cell_windows = 30;
   double ood_quantile = 0.99;
 };

@@ -8,6 +8,7 @@
 
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/model/generator.hpp"
+#include "gazecast/model/goal_net.hpp"
 #include "gazecast/model/normalizer.hpp"
 #include "gazecast/model/serving.hpp"
 #include "gazecast/model/vqvae.hpp"
@@ -24,6 +25,7 @@ struct ForecastModel {
   ServingParams serving;        // how the served forecast blends it with the simple rules
   std::unique_ptr<VqVae<float>> vqvae;
   std::unique_ptr<Generator<float>> generator;
+  std::unique_ptr<GoalNet<float>> goal_net;  // optional: the served forecast's correction of the gaze reach
   std::string id = "untrained";
   nlohmann::json data = nlohmann::json::object();     // what it was trained on
   nlohmann::json metrics = nlohmann::json::object();  // what training and held-out evaluation measured

@@ -2,7 +2,8 @@
 // dtype, shape and byte range, then the raw little-endian F32 tensors). "__metadata__" holds strings:
 // format, architecture (JSON, with the onset settings), normalisation (JSON), serving (JSON), variant, data
 // (JSON), metrics (JSON), model id.
-// Tensors are named "vq.<param>" and "gen.<param>" after the arenas' parameter names.
+// Tensors are named "vq.<param>", "gen.<param>" and (if the model has one) "goal.<param>" after the arenas'
+// parameter names.
 #pragma once
 
 #include <map>

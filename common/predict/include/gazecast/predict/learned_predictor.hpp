@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gazecast/model/features.hpp"
 #include "gazecast/model/forecast_model.hpp"
 #include "gazecast/predict/predictor.hpp"
 
@@ -24,6 +25,7 @@ struct CodeForecast {
 struct LearnedForecast {
   Forecast forecast;
   CodeForecast codes;
+  model::CanonicalWindow window;  // the input as the networks saw it
   // Mean palm distance between the input frames and the model's decoding of them (m, tracked hands only):
   // how well the model's view reproduces what was seen; large for inputs unlike its training data.
   double input_reconstruction_error = 0;

@@ -26,9 +26,6 @@ struct ReachGoal {
 std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate,
                                  const std::vector<ReachGoal>& goals, int horizon);
 
-// The object nearest the newest valid gaze point of the input, or null (no valid gaze, no objects).
-const SceneObject* GazedObject(const PredictorInput& input);
-
 class MinJerkReachPredictor : public Predictor {
  public:
   explicit MinJerkReachPredictor(int horizon_frames = 60, double peak_speed = 0.85, double min_duration = 0.3)

@@ -28,6 +28,10 @@ struct TrainOptions {
   int warmup_steps = 200;
   double clip_norm = 1.0;
   int late_start_frames = 4;  // generator sequences start from lead_frames before onset to this many after
+  int goal_steps = 4000;      // the goal network (goal_trainer.hpp)
+  int goal_batch = 64;
+  int goal_hidden = 128;
+  double goal_lr = 1e-3;
   AugmentOptions augment;
   int log_every = 100;
   Progress* progress = nullptr;  // step counts and loss lines go here; nullptr: quiet
