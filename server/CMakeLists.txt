@@ -4,6 +4,8 @@ add_library(gazecast_server_core
   src/rejection.cpp
   src/sample_checks.cpp
   src/device_session.cpp
+  src/forecast_workers.cpp
+  src/peer_directory.cpp
   src/prediction_server.cpp
 )
 target_include_directories(gazecast_server_core PUBLIC src)

@@ -38,6 +38,8 @@ gazecast_test(test_msg_idl_agreement test_msg_idl_agreement.cpp LINK gazecast_co
 gazecast_test(test_server_core test_server_core.cpp LINK gazecast_server_core gazecast_data)
 gazecast_test(test_dds_service test_dds_service.cpp DDS LINK gazecast_core)
 add_dependencies(test_dds_service gazecast-server gazecast-player gazecast-robot gazecast-logger gazecast-viz)
+gazecast_test(test_multi_server test_multi_server.cpp DDS LINK gazecast_server_core)
+add_dependencies(test_multi_server gazecast-server gazecast-player)
 gazecast_test(test_model_layers test_model_layers.cpp LINK gazecast_model)
 gazecast_test(test_model_optimizer test_model_optimizer.cpp LINK gazecast_train)
 gazecast_test(test_augment test_augment.cpp LINK gazecast_train gazecast_data)

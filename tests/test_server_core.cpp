@@ -5,10 +5,17 @@
 #include <regex>
 #include <set>
 
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <thread>
+
 #include "device_session.hpp"
+#include "forecast_workers.hpp"
 #include "gazecast/core/kinematics.hpp"
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/dds/convert.hpp"
+#include "peer_directory.hpp"
 #include "sample_checks.hpp"
 #include "server_config.hpp"
 
@@ -185,6 +192,116 @@ TEST(DeviceSession, APauseInTheStreamEndsTheReach) {
   later.t += 1.0;
   session.AddHands(later, 0.0);
   EXPECT_FALSE(session.Reaching());
+}
+
+}  // namespace
+}  // namespace gazecast::server
+
+namespace gazecast::server {
+namespace {
+
+// A compute that blocks until released, so that the test decides what is waiting when.
+class Gate {
+ public:
+  void Enter(const ForecastJob& job) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    entered_.push_back(job.device + "@" + std::to_string(job.newest_stamp));
+    changed_.notify_all();
+    changed_.wait(lock, [this] { return open_; });
+  }
+  void WaitEntered(size_t n) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return entered_.size() >= n; });
+  }
+  void Open() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = true;
+    changed_.notify_all();
+  }
+  std::vector<std::string> Entered() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return entered_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool open_ = false;
+  std::vector<std::string> entered_;
+};
+
+ForecastJob Job(const std::string& device, double stamp) {
+  ForecastJob j;
+  j.device = device, j.newest_stamp = stamp;
+  return j;
+}
+
+TEST(ForecastWorkers, ANewerInputSupersedesTheWaitingForecastOfItsDevice) {
+  Gate gate;
+  ForecastWorkers workers(1, 16, [&](const ForecastJob& j) { gate.Enter(j); });
+  EXPECT_EQ(workers.Submit(Job("a", 1)), ForecastWorkers::Outcome::kQueued);
+  gate.WaitEntered(1);  // "a"@1 is being computed
+  EXPECT_EQ(workers.Submit(Job("a", 2)), ForecastWorkers::Outcome::kQueued);
+  EXPECT_EQ(workers.Submit(Job("b", 2)), ForecastWorkers::Outcome::kQueued);
+  EXPECT_EQ(workers.Submit(Job("a", 3)), ForecastWorkers::Outcome::kSupersededOne);
+  EXPECT_EQ(workers.Waiting(), 2u);
+  gate.Open();
+  workers.WaitIdle();
+  EXPECT_EQ(gate.Entered(), (std::vector<std::string>{"a@1.000000", "a@3.000000", "b@2.000000"}));
+}
+
+TEST(ForecastWorkers, AFullShardDropsItsOldestWaitingForecast) {
+  Gate gate;
+  ForecastWorkers workers(1, 2, [&](const ForecastJob& j) { gate.Enter(j); });
+  workers.Submit(Job("a", 1));
+  gate.WaitEntered(1);
+  workers.Submit(Job("b", 1));
+  workers.Submit(Job("c", 1));
+  std::string dropped;
+  EXPECT_EQ(workers.Submit(Job("d", 1), &dropped), ForecastWorkers::Outcome::kDroppedOldest);
+  EXPECT_EQ(dropped, "b");
+  gate.Open();
+  workers.WaitIdle();
+  EXPECT_EQ(gate.Entered().size(), 3u);  // a, c, d
+}
+
+TEST(ForecastWorkers, EveryCoreWorksAndEachDeviceStaysInOrder) {
+  std::mutex mutex;
+  std::map<std::string, std::vector<double>> seen;
+  std::set<std::thread::id> threads;
+  {
+    ForecastWorkers workers(4, 1000, [&](const ForecastJob& j) {
+      std::lock_guard<std::mutex> lock(mutex);
+      seen[j.device].push_back(j.newest_stamp);
+      threads.insert(std::this_thread::get_id());
+    });
+    for (int k = 0; k < 50; ++k)
+      for (int d = 0; d < 40; ++d) workers.Submit(Job("d" + std::to_string(d), k));
+    workers.WaitIdle();
+  }
+  EXPECT_GT(threads.size(), 1u);
+  for (const auto& [device, stamps] : seen)
+    EXPECT_TRUE(std::is_sorted(stamps.begin(), stamps.end())) << device;
+}
+
+TEST(PeerDirectory, EachDeviceHasOneLiveOwnerAndAServerThatGoesHandsItsDevicesOver) {
+  PeerDirectory a("server-a", 1.0, 0.5, 0.0), b("server-b", 1.0, 0.5, 0.0);
+  EXPECT_FALSE(a.Owns("glasses-01", 0.2)) << "no forecasts before the peers are heard";
+  for (double t = 0.0; t <= 2.0; t += 0.25)
+    for (PeerDirectory* p : {&a, &b}) p->Heard("server-a", t), p->Heard("server-b", t);
+  int owned_by_a = 0;
+  for (int d = 0; d < 64; ++d) {
+    const std::string device = "glasses-" + std::to_string(d);
+    EXPECT_NE(a.Owns(device, 2.0), b.Owns(device, 2.0)) << device;
+    owned_by_a += a.Owns(device, 2.0);
+  }
+  EXPECT_GT(owned_by_a, 16);
+  EXPECT_LT(owned_by_a, 48);
+  b.Heard("server-b", 3.0);  // server-a went silent at 2.0
+  EXPECT_EQ(b.Live(3.2), (std::vector<std::string>{"server-b"}));
+  for (int d = 0; d < 64; ++d) EXPECT_TRUE(b.Owns("glasses-" + std::to_string(d), 3.2));
+  EXPECT_EQ(RendezvousScore("server-a", "glasses-01"), RendezvousScore("server-a", "glasses-01"));
+  EXPECT_NE(RendezvousScore("server-a", "glasses-01"), RendezvousScore("server-b", "glasses-01"));
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 // found in the live hand stream by motion onset and ended by stillness after contact, staleness or length.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,12 @@ struct GazeSample {
 };
 
 enum class StampCheck { kAccept, kBackwards, kJumpRestart };
+
+// What the forecast workers count for a device while the ingest thread owns its session.
+struct ForecastCounters {
+  std::atomic<uint64_t> due{0}, published{0}, out_of_distribution{0}, superseded{0}, dropped{0}, failed{0};
+  std::atomic<double> last_lag{0.0};  // s from the newest input's arrival to its forecast's publication
+};
 
 class DeviceSession {
  public:
@@ -55,7 +63,7 @@ class DeviceSession {
   uint64_t Reaches() const { return reaches_; }
 
   TopicCounters hands, gaze, objects;
-  uint64_t forecasts = 0, forecasts_out_of_distribution = 0;
+  const std::shared_ptr<ForecastCounters> counters = std::make_shared<ForecastCounters>();
   uint64_t clock_jumps = 0;
 
  private:

@@ -15,7 +15,16 @@ PredictionServer::PredictionServer(const ServerConfig& config, std::unique_ptr<P
       participant_(dds),
       forecast_writer_(participant_, topic::kForecast, "forecast_writer"),
       status_writer_(participant_, topic::kStatus, "status_writer"),
+      peers_(config.server_id, config.peer_lease_s, std::min(config.peer_lease_s, 2 * config.status_period_s),
+             dds::WallClockSeconds()),
       log_(config.log_interval_s) {
+  const int threads = config.forecast_threads > 0 ? config.forecast_threads
+                                                  : std::max(1u, std::thread::hardware_concurrency());
+  workers_ = std::make_unique<ForecastWorkers>(threads, static_cast<size_t>(config.max_waiting_forecasts),
+                                               [this](const ForecastJob& job) { ComputeForecast(job); });
+  status_reader_ = std::make_unique<dds::TopicReader<gazecast_msgs::msg::StatusPubSubType>>(
+      participant_, topic::kStatus, "status_reader",
+      [this](const auto& m, const auto&) { peers_.Heard(m.server_id(), dds::WallClockSeconds()); });
   hands_reader_ = std::make_unique<dds::TopicReader<gazecast_msgs::msg::HandsPubSubType>>(
       participant_, topic::kHands, "hands_reader", [this](const auto& m, const auto&) { Enqueue(m); });
   gaze_reader_ = std::make_unique<dds::TopicReader<gazecast_msgs::msg::GazePubSubType>>(
@@ -28,11 +37,18 @@ PredictionServer::~PredictionServer() {
   hands_reader_.reset();
   gaze_reader_.reset();
   objects_reader_.reset();
+  status_reader_.reset();
+  workers_.reset();  // finishes what it holds, while the writers still exist
 }
 
 void PredictionServer::Enqueue(Sample sample) {
   {
     std::lock_guard<std::mutex> lock(queue_mutex_);
+    if (static_cast<int>(queue_.size()) >= config_.max_queued_samples) {
+      std::lock_guard<std::mutex> totals(totals_mutex_);
+      ++totals_.samples_dropped;
+      return;
+    }
     queue_.push_back({std::move(sample), dds::WallClockSeconds()});
   }
   queue_ready_.notify_one();
@@ -61,6 +77,7 @@ void PredictionServer::Run(const std::atomic<bool>& stop) {
     rest.swap(queue_);
   }
   for (const auto& a : rest) Process(a);
+  workers_->WaitIdle();
   PublishStatus(dds::WallClockSeconds());
   status_writer_.WaitForAcknowledgments(1.0);
   forecast_writer_.WaitForAcknowledgments(1.0);
@@ -97,6 +114,8 @@ DeviceSession* PredictionServer::SessionFor(const std::string& device, const cha
   }
   auto& slot = sessions_[device];
   slot = std::make_unique<DeviceSession>(device, config_);
+  std::lock_guard<std::mutex> lock(totals_mutex_);
+  counters_[device] = slot->counters;
   return slot.get();
 }
 
@@ -124,7 +143,7 @@ void PredictionServer::ProcessHands(const gazecast_msgs::msg::Hands& m, double r
     std::lock_guard<std::mutex> lock(totals_mutex_);
     ++totals_.accepted;
   }
-  if (session->AddHands(frame, received_at)) PublishForecast(*session);
+  if (session->AddHands(frame, received_at)) SubmitForecast(*session);
 }
 
 void PredictionServer::ProcessGaze(const gazecast_msgs::msg::Gaze& m) {
@@ -159,20 +178,47 @@ void PredictionServer::ProcessObjects(const gazecast_msgs::msg::Objects& m) {
   ++totals_.accepted;
 }
 
-void PredictionServer::PublishForecast(DeviceSession& session) {
-  const PredictorInput input = session.BuildInput();
-  if (static_cast<int>(input.frames.size()) < predictor_->MinInputFrames()) return;
+void PredictionServer::SubmitForecast(DeviceSession& session) {
+  if (!peers_.Owns(session.Id(), dds::WallClockSeconds())) {
+    std::lock_guard<std::mutex> lock(totals_mutex_);
+    ++totals_.handed_over;
+    return;
+  }
+  ForecastCounters& c = *session.counters;
+  ++c.due;
+  ForecastJob job{session.Id(), session.BuildInput(), session.NewestStamp(), session.NewestReceivedAt()};
+  std::string dropped;
+  const ForecastWorkers::Outcome outcome = workers_->Submit(std::move(job), &dropped);
+  std::lock_guard<std::mutex> lock(totals_mutex_);
+  ++totals_.forecasts_due;
+  if (outcome == ForecastWorkers::Outcome::kSupersededOne) {
+    ++c.superseded;
+    ++totals_.superseded;
+  } else if (outcome == ForecastWorkers::Outcome::kDroppedOldest) {
+    ++counters_.at(dropped)->dropped;
+    ++totals_.forecasts_dropped;
+  }
+}
+
+void PredictionServer::ComputeForecast(const ForecastJob& job) {
+  std::shared_ptr<ForecastCounters> counters;
+  {
+    std::lock_guard<std::mutex> lock(totals_mutex_);
+    counters = counters_.at(job.device);
+  }
+  if (static_cast<int>(job.input.frames.size()) < predictor_->MinInputFrames()) return;
   Forecast forecast;
   try {
-    forecast = predictor_->Predict(input);
+    forecast = predictor_->Predict(job.input);
   } catch (const std::exception& e) {
-    return log_.Report("predict/" + session.Id(), "forecast for '" + session.Id() + "' failed: " + e.what());
+    ++counters->failed;
+    return log_.Report("predict", "forecast for '" + job.device + "' failed: " + e.what());
   }
   gazecast_msgs::msg::Forecast m;
-  m.header(dds::MakeHeader(session.NewestStamp()));
-  m.device_id(session.Id());
+  m.header(dds::MakeHeader(job.newest_stamp));
+  m.device_id(job.device);
   m.frame_period(1.0 / config_.frame_rate);
-  m.input_frames(static_cast<uint32_t>(input.frames.size()));
+  m.input_frames(static_cast<uint32_t>(job.input.frames.size()));
   for (const Pose& p : forecast.frames) m.frames().push_back(dds::ToHandPose(p));
   m.end_pose(dds::ToHandPose(forecast.end_pose));
   m.moving_hand(static_cast<uint8_t>(forecast.moving_hand));
@@ -181,13 +227,18 @@ void PredictionServer::PublishForecast(DeviceSession& session) {
   m.time_to_contact(forecast.time_to_contact);
   m.model_id(predictor_->ModelId());
   m.variant(predictor_->Variant());
-  const double latency = dds::WallClockSeconds() - session.NewestReceivedAt();
-  m.server_latency(latency);
+  m.server_id(config_.server_id);
   m.out_of_distribution(forecast.out_of_distribution);
+  const double latency = dds::WallClockSeconds() - job.received_at;
+  m.server_latency(latency);
   forecast_writer_.Write(m);
-  latency_.Add(latency);
-  ++session.forecasts;
-  session.forecasts_out_of_distribution += forecast.out_of_distribution ? 1 : 0;
+  ++counters->published;
+  counters->out_of_distribution += forecast.out_of_distribution ? 1 : 0;
+  counters->last_lag = latency;
+  {
+    std::lock_guard<std::mutex> lock(latency_mutex_);
+    latency_.Add(latency);
+  }
   std::lock_guard<std::mutex> lock(totals_mutex_);
   ++totals_.forecasts;
 }
@@ -208,12 +259,20 @@ void PredictionServer::PublishStatus(double now) {
     d.gaze_rejected(s->gaze.rejected);
     d.objects_accepted(s->objects.accepted);
     d.objects_rejected(s->objects.rejected);
-    d.forecasts(s->forecasts);
-    d.forecasts_out_of_distribution(s->forecasts_out_of_distribution);
+    const ForecastCounters& c = *s->counters;
+    d.forecasts(c.published);
+    d.forecasts_out_of_distribution(c.out_of_distribution);
+    d.forecasts_superseded(c.superseded);
+    d.forecast_lag(c.last_lag);
     m.devices().push_back(d);
   }
   const ServerTotals totals = Totals();
   m.forecasts_published(totals.forecasts);
+  m.forecasts_due(totals.forecasts_due);
+  m.forecasts_superseded(totals.superseded);
+  m.forecasts_dropped(totals.forecasts_dropped);
+  m.samples_dropped(totals.samples_dropped);
+  m.live_servers(peers_.Live(now));
   m.samples_rejected(totals.rejected);
   for (int r = 0; r < kReasonCount; ++r) {
     if (totals.rejections[r] == 0) continue;
@@ -222,9 +281,12 @@ void PredictionServer::PublishStatus(double now) {
     count.count(totals.rejections[r]);
     m.rejections().push_back(count);
   }
-  m.latency_p50(latency_.Percentile(0.50));
-  m.latency_p90(latency_.Percentile(0.90));
-  m.latency_p99(latency_.Percentile(0.99));
+  {
+    std::lock_guard<std::mutex> lock(latency_mutex_);
+    m.latency_p50(latency_.Percentile(0.50));
+    m.latency_p90(latency_.Percentile(0.90));
+    m.latency_p99(latency_.Percentile(0.99));
+  }
   status_writer_.Write(m);
 }
 

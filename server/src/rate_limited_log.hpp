@@ -1,9 +1,11 @@
-// Log lines that cannot flood: one line per key per interval, with the count of those held back.
+// Log lines that cannot flood: one line per key per interval, with the count of those held back. Safe to
+// share between threads.
 #pragma once
 
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <mutex>
 #include <string>
 
 namespace gazecast::server {
@@ -13,6 +15,7 @@ class RateLimitedLog {
   explicit RateLimitedLog(double interval_s) : interval_(interval_s) {}
 
   void Report(const std::string& key, const std::string& message) {
+    std::lock_guard<std::mutex> lock(mutex_);
     const auto now = std::chrono::steady_clock::now();
     Entry& e = entries_[key];
     if (e.printed && std::chrono::duration<double>(now - e.last).count() < interval_) {
@@ -36,6 +39,7 @@ class RateLimitedLog {
     unsigned long long held_back = 0;
   };
   double interval_;
+  std::mutex mutex_;
   std::map<std::string, Entry> entries_;
 };
 

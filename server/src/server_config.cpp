@@ -1,5 +1,6 @@
 #include "server_config.hpp"
 
+#include <unistd.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -99,6 +100,10 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   r.Read("stale_after_s", &c.stale_after_s, 0.0, 3600.0);
   r.Read("gap_reset_s", &c.onset.gap_reset_s, 0.0, 3600.0);
   r.Read("status_period_s", &c.status_period_s, 0.0, 3600.0);
+  r.Read("peer_lease_s", &c.peer_lease_s, 0.0, 3600.0);
+  r.Read("forecast_threads", &c.forecast_threads, 0, 256);
+  r.Read("max_waiting_forecasts", &c.max_waiting_forecasts, 1, 1000000);
+  r.Read("max_queued_samples", &c.max_queued_samples, 1, 100000000);
   r.Read("max_devices", &c.max_devices, 1, 100000);
   r.Read("devices", &c.devices);
   r.Read("frame_id", &c.frame_id);
@@ -116,6 +121,12 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   if (c.onset.rest_speed >= c.onset.onset_speed)
     throw std::invalid_argument(origin + ": \"rest_speed\" must be below \"onset_speed\"");
   return c;
+}
+
+std::string DefaultServerId() {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  return std::string("gazecast-server@") + host + ":" + std::to_string(getpid());
 }
 
 ServerConfig LoadServerConfig(const std::string& path) {

@@ -8,8 +8,11 @@
 
 namespace gazecast::server {
 
+// "gazecast-server@<host>:<pid>".
+std::string DefaultServerId();
+
 struct ServerConfig {
-  std::string server_id = "gazecast-server";
+  std::string server_id = DefaultServerId();  // unique per process: several servers may share a domain
   int domain_id = 0;
   std::string qos_file;           // empty: FASTRTPS_DEFAULT_PROFILES_FILE or config/gazecast_qos.xml
   std::string model = "default";  // "default" (the shipped model), "constant-velocity" or a model file
@@ -19,8 +22,12 @@ struct ServerConfig {
   // The reach tracker (core/reach_tracker.hpp), the one training used: keys onset_speed, onset_frames,
   // rest_speed, rest_frames, gap_reset_s and max_input_frames (its max_frames).
   OnsetConfig onset;
-  double stale_after_s = 1.0;  // no input this long: the device is stale and its reach ends
-  double status_period_s = 1.0;
+  double stale_after_s = 1.0;        // no input this long: the device is stale and its reach ends
+  double status_period_s = 0.25;     // also the heartbeat other servers count this one live by
+  double peer_lease_s = 1.0;         // a server whose status has not come for this long is gone
+  int forecast_threads = 0;          // workers computing forecasts; 0: one per core
+  int max_waiting_forecasts = 1024;  // per worker; beyond, the oldest waiting forecast is dropped
+  int max_queued_samples = 200000;   // received, not yet processed; beyond, new samples are dropped
   int max_devices = 64;
   std::vector<std::string> devices;  // if not empty, only these device ids are accepted
   std::string frame_id = "world";    // the only frame id accepted

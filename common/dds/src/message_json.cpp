@@ -76,6 +76,7 @@ json ToJson(const gazecast_msgs::msg::Forecast& m) {
           {"time_to_contact", m.time_to_contact()},
           {"model_id", m.model_id()},
           {"variant", m.variant()},
+          {"server_id", m.server_id()},
           {"server_latency", m.server_latency()},
           {"out_of_distribution", m.out_of_distribution()}};
 }
@@ -92,7 +93,9 @@ json ToJson(const gazecast_msgs::msg::Status& m) {
                        {"objects_accepted", d.objects_accepted()},
                        {"objects_rejected", d.objects_rejected()},
                        {"forecasts", d.forecasts()},
-                       {"forecasts_out_of_distribution", d.forecasts_out_of_distribution()}});
+                       {"forecasts_out_of_distribution", d.forecasts_out_of_distribution()},
+                       {"forecasts_superseded", d.forecasts_superseded()},
+                       {"forecast_lag", d.forecast_lag()}});
   json rejections = json::object();
   for (const auto& r : m.rejections()) rejections[r.reason()] = r.count();
   return {{"header", HeaderJson(m.header())},
@@ -101,6 +104,11 @@ json ToJson(const gazecast_msgs::msg::Status& m) {
           {"variant", m.variant()},
           {"devices", devices},
           {"forecasts_published", m.forecasts_published()},
+          {"forecasts_due", m.forecasts_due()},
+          {"forecasts_superseded", m.forecasts_superseded()},
+          {"forecasts_dropped", m.forecasts_dropped()},
+          {"samples_dropped", m.samples_dropped()},
+          {"live_servers", m.live_servers()},
           {"samples_rejected", m.samples_rejected()},
           {"rejections", rejections},
           {"latency_p50", m.latency_p50()},

@@ -11,5 +11,6 @@ float32 target_probability
 float64 time_to_contact  # s after the newest input
 string model_id
 string variant
+string server_id         # the server that made it (several may share the devices)
 float64 server_latency   # s from the newest input's arrival to publication
 bool out_of_distribution # the input is unlike the model's training data: the rules were served
