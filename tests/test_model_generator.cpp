@@ -56,6 +56,13 @@ TEST_P(ModelGenerator, CachedDecodingGivesTheSameLogits) {
     logits = gen.Step(in.codes[t], in.gaze.row(t), &state);
     EXPECT_LT((logits - full.row(t + 1)).cwiseAbs().maxCoeff(), 1e-12) << "position " << t + 1;
   }
+  // A prefix in one pass (prefill), then one more step, gives the same as step by step.
+  DecodeState<double> prefilled = gen.Begin(in.objects, &logits);
+  const std::vector<int> prefix(in.codes.begin(), in.codes.begin() + 4);
+  logits = gen.Extend(prefix, in.gaze.topRows(4), &prefilled);
+  EXPECT_LT((logits - full.row(4)).cwiseAbs().maxCoeff(), 1e-12);
+  logits = gen.Step(in.codes[4], in.gaze.row(4), &prefilled);
+  EXPECT_LT((logits - full.row(5)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 INSTANTIATE_TEST_SUITE_P(Fusions, ModelGenerator,

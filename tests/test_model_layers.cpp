@@ -5,6 +5,7 @@
 #include "gazecast/model/attention.hpp"
 #include "gazecast/model/conv1d.hpp"
 #include "gazecast/model/embedding.hpp"
+#include "gazecast/model/kernels.hpp"
 #include "gazecast/model/layer_norm.hpp"
 #include "gazecast/model/layers.hpp"
 #include "gazecast/model/linear.hpp"
@@ -51,11 +52,11 @@ struct ConvCase {
 
 TEST(ModelLayers, Conv1dKernelStrideDilationPadding) {
   const ConvCase cases[] = {
-      {{3, 4, 3, 1, 1, 1}, 8, 8},   // the trunk's k3 same-length convolution
-      {{4, 3, 4, 2, 1, 1}, 8, 4},   // the k4 stride-2 downsampling
-      {{3, 3, 3, 1, 3, 3}, 9, 9},   // dilation 3
-      {{2, 5, 1, 1, 1, 0}, 6, 6},   // pointwise
-      {{2, 2, 3, 2, 2, 0}, 11, 4},  // stride and dilation together, no padding
+      {{3, 4, 3, 1, 1, 1}, 8, 8},     // the trunk's k3 same-length convolution
+      {{4, 3, 4, 2, 1, 1}, 8, 4},     // the k4 stride-2 downsampling
+      {{3, 3, 3, 1, 3, 3}, 9, 9},     // dilation 3
+      {{2, 5, 1, 1, 1, 0}, 6, 6},     // pointwise
+      {{2, 2, 3, 2, 2, 0}, 11, 4},    // stride and dilation together, no padding
       {{3, 4, 3, 1, 1, 2, 0}, 8, 8},  // causal k3: two zeros on the left only
       {{4, 3, 4, 2, 1, 2, 0}, 8, 4},  // the causal encoder's stride-2 downsampling
       {{3, 3, 3, 1, 3, 6, 0}, 9, 9},  // causal dilation 3
@@ -203,6 +204,43 @@ TEST(ModelLayers, SmoothL1BothBranches) {
   MatD a(1, 2), b = MatD::Zero(1, 2);
   a << 0.1, -2.0;
   EXPECT_NEAR(SmoothL1<double>(a, b, 0.5, nullptr), (0.5 * 0.01 / 0.5 + (2.0 - 0.25)) / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace gazecast::model
+
+namespace gazecast::model {
+namespace {
+
+// Every Affine variant the CPU can run gives what Eigen's product gives, for the shapes the model uses.
+TEST(Kernels, EveryInstructionSetComputesTheSameAffineMap) {
+  Rng rng(31);
+  struct Variant {
+    const char* name;
+    bool runs;
+    void (*affine)(const float*, int, int, const float*, int, const float*, float*);
+  };
+  __builtin_cpu_init();
+  const Variant variants[] = {
+      {"baseline", true, kernels::AffineBaseline},
+      {"avx2+fma", __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"), kernels::AffineAvx2},
+      {"avx512f", __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma"), kernels::AffineAvx512}};
+  for (const auto& [rows, in, out] : {std::tuple{1, 128, 384}, {13, 128, 512}, {44, 384, 96}, {3, 7, 5}}) {
+    const Mat<float> x = RandomMat(rows, in, rng).cast<float>(), w = RandomMat(out, in, rng).cast<float>();
+    const Mat<float> b = RandomMat(1, out, rng).cast<float>();
+    Mat<float> reference = (x.cast<double>() * w.cast<double>().transpose()).cast<float>();
+    reference.rowwise() += b.row(0);
+    for (const Variant& v : variants) {
+      if (!v.runs) continue;
+      Mat<float> y(rows, out);
+      v.affine(x.data(), rows, in, w.data(), out, b.data(), y.data());
+      EXPECT_LT((y - reference).cwiseAbs().maxCoeff(), 1e-4 * std::sqrt(in))
+          << v.name << " " << rows << "x" << in;
+      v.affine(x.data(), rows, in, w.data(), out, nullptr, y.data());
+      EXPECT_LT((y.rowwise() + b.row(0) - reference).cwiseAbs().maxCoeff(), 1e-4 * std::sqrt(in)) << v.name;
+    }
+  }
+  EXPECT_NE(std::string(kernels::InstructionSet()), "");
 }
 
 }  // namespace

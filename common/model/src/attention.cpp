@@ -67,19 +67,24 @@ template <class S>
 Mat<S> CausalSelfAttention<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
   const int hd = dim_ / heads_;
   const S scale = S(1) / std::sqrt(static_cast<S>(hd));
+  const int rows = static_cast<int>(x.rows()), start = cache->length, n = start + rows;
   const Mat<S> qkv = qkv_.Apply(x);
-  const int n = cache->length + 1;
-  cache->k.row(cache->length) = qkv.middleCols(dim_, dim_);
-  cache->v.row(cache->length) = qkv.middleCols(2 * dim_, dim_);
+  cache->k.middleRows(start, rows) = qkv.middleCols(dim_, dim_);
+  cache->v.middleRows(start, rows) = qkv.middleCols(2 * dim_, dim_);
   cache->length = n;
-  Mat<S> y(1, dim_);
+  Mat<S> y(rows, dim_);
   for (int h = 0; h < heads_; ++h) {
     const auto q = qkv.middleCols(h * hd, hd);
     const auto k = cache->k.block(0, h * hd, n, hd);
     const auto v = cache->v.block(0, h * hd, n, hd);
-    RowVec<S> a = (q * k.transpose()) * scale;
-    a = (a.array() - a.maxCoeff()).exp();
-    a /= a.sum();
+    Mat<S> a = (q * k.transpose()) * scale;
+    for (int i = 0; i < rows; ++i) {  // row i sees the cache and itself, not the rows after it
+      const int seen = start + i + 1;
+      auto r = a.row(i).head(seen);
+      r = (r.array() - r.maxCoeff()).exp();
+      r /= r.sum();
+      a.row(i).tail(n - seen).setZero();
+    }
     y.middleCols(h * hd, hd) = a * v;
   }
   return proj_.Apply(y);

@@ -1,6 +1,9 @@
 #include "gazecast/model/conv1d.hpp"
 
 #include <cmath>
+#include <type_traits>
+
+#include "gazecast/model/kernels.hpp"
 
 namespace gazecast::model {
 
@@ -28,20 +31,31 @@ Mat<S> Conv1d<S>::Columns(const Mat<S>& x) const {
 }
 
 template <class S>
-Mat<S> Conv1d<S>::Apply(const Mat<S>& x) const {
+Mat<S> Conv1d<S>::Affine(const Mat<S>& cols) const {
   auto* a = const_cast<ParamArena<S>*>(arena_);
-  Mat<S> y = Columns(x) * a->ValueMat(w_, shape_.out, shape_.kernel * shape_.in).transpose();
-  y.rowwise() += a->ValueRow(b_, shape_.out);
-  return y;
+  const int width = shape_.kernel * shape_.in;
+  if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernel
+    Mat<S> y(cols.rows(), shape_.out);
+    kernels::Affine(cols.data(), static_cast<int>(cols.rows()), width, a->Value(w_), shape_.out, a->Value(b_),
+                    y.data());
+    return y;
+  } else {
+    Mat<S> y = cols * a->ValueMat(w_, shape_.out, width).transpose();
+    y.rowwise() += a->ValueRow(b_, shape_.out);
+    return y;
+  }
+}
+
+template <class S>
+Mat<S> Conv1d<S>::Apply(const Mat<S>& x) const {
+  return Affine(Columns(x));
 }
 
 template <class S>
 Mat<S> Conv1d<S>::Forward(const Mat<S>& x) {
   t_in_ = static_cast<int>(x.rows());
   cols_ = Columns(x);
-  Mat<S> y = cols_ * arena_->ValueMat(w_, shape_.out, shape_.kernel * shape_.in).transpose();
-  y.rowwise() += arena_->ValueRow(b_, shape_.out);
-  return y;
+  return Affine(cols_);
 }
 
 template <class S>

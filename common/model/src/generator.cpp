@@ -45,12 +45,16 @@ GeneratorGradients<S> Generator<S>::Backward(const Mat<S>& dlogits) {
 }
 
 template <class S>
-Mat<S> Generator<S>::Head(const Mat<S>& token, DecodeState<S>* state) const {
-  if (state->position >= config_.max_tokens) throw std::out_of_range("decoding past the position table");
-  Mat<S> x = token + position_.Apply({state->position});
+Mat<S> Generator<S>::Head(const Mat<S>& tokens, DecodeState<S>* state) const {
+  const int rows = static_cast<int>(tokens.rows());
+  if (state->position + rows > config_.max_tokens)
+    throw std::out_of_range("decoding past the position table");
+  std::vector<int> positions(rows);
+  std::iota(positions.begin(), positions.end(), state->position);
+  Mat<S> x = tokens + position_.Apply(positions);
   for (size_t l = 0; l < blocks_.size(); ++l) x = blocks_[l].Step(x, &state->caches[l]);
-  ++state->position;
-  return head_.Apply(final_norm_.Apply(x));
+  state->position += rows;
+  return head_.Apply(final_norm_.Apply(x.bottomRows(1)));
 }
 
 template <class S>
@@ -65,6 +69,12 @@ DecodeState<S> Generator<S>::Begin(const Mat<S>& objects, Mat<S>* logits) const 
 template <class S>
 Mat<S> Generator<S>::Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const {
   return Head(fusion_.Apply({code}, gaze_row), state);
+}
+
+template <class S>
+Mat<S> Generator<S>::Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows,
+                            DecodeState<S>* state) const {
+  return Head(fusion_.Apply(codes, gaze_rows), state);
 }
 
 template <class S>

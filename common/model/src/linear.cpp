@@ -1,6 +1,9 @@
 #include "gazecast/model/linear.hpp"
 
 #include <cmath>
+#include <type_traits>
+
+#include "gazecast/model/kernels.hpp"
 
 namespace gazecast::model {
 
@@ -15,9 +18,16 @@ Linear<S>::Linear(ParamArena<S>* arena, const std::string& name, int in, int out
 template <class S>
 Mat<S> Linear<S>::Apply(const Mat<S>& x) const {
   auto* a = const_cast<ParamArena<S>*>(arena_);
-  Mat<S> y = x * a->ValueMat(w_, out_, in_).transpose();
-  if (bias_) y.rowwise() += a->ValueRow(b_, out_);
-  return y;
+  if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernel
+    Mat<S> y(x.rows(), out_);
+    kernels::Affine(x.data(), static_cast<int>(x.rows()), in_, a->Value(w_), out_,
+                    bias_ ? a->Value(b_) : nullptr, y.data());
+    return y;
+  } else {
+    Mat<S> y = x * a->ValueMat(w_, out_, in_).transpose();
+    if (bias_) y.rowwise() += a->ValueRow(b_, out_);
+    return y;
+  }
 }
 
 template <class S>

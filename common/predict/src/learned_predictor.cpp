@@ -48,7 +48,7 @@ LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
   const Generator<float>& gen = *m.generator;
   Mat<float> logits;
   DecodeState<float> state = gen.Begin(ObjectFeatures(m.normalizer, w), &logits);
-  for (int t = 0; t < codes_in; ++t) logits = gen.Step(codes.input_codes[t], gaze.row(t), &state);
+  logits = gen.Extend(codes.input_codes, gaze, &state);
   Mat<float> held(1, kGazeFeatureDims);
   for (int f = 0; f < kFramesPerCode; ++f)
     held.block<1, kGazeFrameDims>(0, kGazeFrameDims * f) =

@@ -29,7 +29,7 @@ std::optional<GoalSample> Sample(const Trial& trial, int start, int n) {
   int object = -1;
   const auto query = QueryFor(input.frames, input.objects, w, trial.frame_rate, &object);
   if (!query || trial.objects[object].id != trial.TargetOf(query->hand)) return std::nullopt;
-  const Frame& contact = TrialWindow(trial, trial.contact_frame, 1).frames.front();
+  const Frame contact = TrialWindow(trial, trial.contact_frame, 1).frames.front();
   GoalSample s{*query,
                {},
                w.frame.ToCanonical(Eigen::Vector3d(PalmPosition(contact.joints, query->hand))),

@@ -30,7 +30,8 @@ class CausalSelfAttention {
 
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
-  // x: one row, the newest position; its key and value are appended to the cache.
+  // x: the next rows' positions (one when decoding, the whole prefix when prefilling); their keys and values
+  // are appended to the cache and each row attends to the cache and the rows before it.
   Mat<S> Step(const Mat<S>& x, KvCache<S>* cache) const;
 
   double Flops(int t) const;

@@ -35,6 +35,7 @@ class Conv1d {
 
  private:
   Mat<S> Columns(const Mat<S>& x) const;
+  Mat<S> Affine(const Mat<S>& cols) const;  // cols · wᵀ + b
 
   ParamArena<S>* arena_ = nullptr;
   size_t w_ = 0, b_ = 0;

@@ -41,9 +41,11 @@ class Generator {
   Mat<S> Forward(const GeneratorInput<S>& in);
   GeneratorGradients<S> Backward(const Mat<S>& dlogits);
 
-  // Cached decoding: Begin feeds the object token, Step one code token; each returns that position's logits.
+  // Cached decoding: Begin feeds the object token, Step one code token, Extend several at once (the observed
+  // prefix in one pass); each returns the logits of its last position.
   DecodeState<S> Begin(const Mat<S>& objects, Mat<S>* logits) const;
   Mat<S> Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const;
+  Mat<S> Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows, DecodeState<S>* state) const;
 
   int end_token() const { return codes_; }
   const GeneratorConfig& config() const { return config_; }

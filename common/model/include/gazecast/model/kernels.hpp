@@ -1,0 +1,23 @@
+// The inference hot spot, an affine map y = x · wᵀ + b (every Linear and, after im2col, every Conv1d),
+// compiled for several instruction sets and picked once at run time for the CPU it runs on: AVX-512, AVX2
+// with FMA, or the baseline x86-64 (SSE2) the rest of the build targets. A portable binary thus uses the wide
+// vector units where they exist, without a build flag for the user to know. The variants are Eigen compiled
+// with other flags; each renames Eigen's namespace so that their template instantiations never mix.
+#pragma once
+
+namespace gazecast::model::kernels {
+
+// y (rows × out) = x (rows × in) · wᵀ + b, with w (out × in) and all matrices row-major and contiguous;
+// b may be null (no bias).
+void Affine(const float* x, int rows, int in, const float* w, int out, const float* b, float* y);
+
+// "avx512f", "avx2+fma" or "baseline": the variant Affine runs. $GAZECAST_KERNELS=baseline|avx2 caps it
+// (for comparisons and tests).
+const char* InstructionSet();
+
+// The variants themselves, each only to be called where the CPU has its instructions.
+void AffineBaseline(const float* x, int rows, int in, const float* w, int out, const float* b, float* y);
+void AffineAvx2(const float* x, int rows, int in, const float* w, int out, const float* b, float* y);
+void AffineAvx512(const float* x, int rows, int in, const float* w, int out, const float* b, float* y);
+
+}  // namespace gazecast::model::kernels

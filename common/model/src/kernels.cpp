@@ -1,0 +1,47 @@
+#include "gazecast/model/kernels.hpp"
+
+#include <cstdlib>
+#include <cstring>
+
+#define GAZECAST_EIGEN Eigen
+#define GAZECAST_AFFINE AffineBaseline
+#include "kernels_variant.inc"
+
+namespace gazecast::model::kernels {
+namespace {
+
+using AffineFn = void (*)(const float*, int, int, const float*, int, const float*, float*);
+
+struct Choice {
+  AffineFn affine;
+  const char* name;
+};
+
+Choice Choose() {
+  const char* cap = std::getenv("GAZECAST_KERNELS");
+  const bool allow_avx512 = !cap || !*cap || std::strcmp(cap, "avx512") == 0;
+  const bool allow_avx2 = allow_avx512 || std::strcmp(cap, "avx2") == 0;
+  __builtin_cpu_init();
+  if (allow_avx512 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma"))
+    return {AffineAvx512, "avx512f"};
+  if (allow_avx2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    return {AffineAvx2, "avx2+fma"};
+  return {AffineBaseline, "baseline"};
+}
+
+const Choice& Chosen() {
+  static const Choice choice = Choose();
+  return choice;
+}
+
+}  // namespace
+
+void Affine(const float* x, int rows, int in, const float* w, int out, const float* b, float* y) {
+  Chosen().affine(x, rows, in, w, out, b, y);
+}
+
+const char* InstructionSet() {
+  return Chosen().name;
+}
+
+}  // namespace gazecast::model::kernels

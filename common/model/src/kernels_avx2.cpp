@@ -1,0 +1,6 @@
+// Affine for AVX2 + FMA (compiled with -mavx2 -mfma).
+#define Eigen GazecastEigenAvx2
+#define GAZECAST_EIGEN GazecastEigenAvx2
+#define GAZECAST_AFFINE AffineAvx2
+#include "gazecast/model/kernels.hpp"
+#include "kernels_variant.inc"
