@@ -12,6 +12,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GazecastBuildTree)  # build/share/gazecast: the programs' data, laid out as when installed
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GAZECAST_SANITIZE)

@@ -1,4 +1,5 @@
-# Trials and their file format, kinematics, random streams, progress lines.
+# Trials and their file format, kinematics, random streams, progress lines, where the shipped data is.
 gazecast_layer(core
   SOURCES src/trial.cpp src/trial_io.cpp src/kinematics.cpp src/progress.cpp src/held_frames.cpp
+          src/data_paths.cpp
   DEPENDS Eigen3::Eigen nlohmann_json::nlohmann_json)

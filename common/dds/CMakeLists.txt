@@ -2,4 +2,3 @@
 gazecast_layer(dds
   SOURCES src/participant.cpp src/convert.cpp src/message_json.cpp
   DEPENDS gazecast_core gazecast_msgs)
-target_compile_definitions(gazecast_dds PRIVATE GAZECAST_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -3,5 +3,3 @@ gazecast_layer(predict
   SOURCES src/predictor.cpp src/constant_velocity.cpp src/min_jerk_reach.cpp src/learned_predictor.cpp
           src/predictor_factory.cpp
   DEPENDS gazecast_model)
-set_source_files_properties(src/predictor_factory.cpp PROPERTIES
-  COMPILE_DEFINITIONS GAZECAST_DEFAULT_MODEL_FILE="${PROJECT_SOURCE_DIR}/models/gazecast-default.safetensors")

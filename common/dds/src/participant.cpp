@@ -6,14 +6,15 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "gazecast/core/data_paths.hpp"
+
 namespace gazecast::dds {
 
 using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 std::string DefaultQosFile() {
-  const char* dir = std::getenv("GAZECAST_CONFIG_DIR");
-  return std::string(dir ? dir : GAZECAST_DEFAULT_CONFIG_DIR) + "/gazecast_qos.xml";
+  return ConfigDir() + "/gazecast_qos.xml";
 }
 
 std::string LoadQosProfiles(const std::string& qos_file) {

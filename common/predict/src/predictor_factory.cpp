@@ -1,17 +1,16 @@
 #include "gazecast/predict/predictor_factory.hpp"
 
-#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
+#include "gazecast/core/data_paths.hpp"
 #include "gazecast/predict/constant_velocity.hpp"
 #include "gazecast/predict/learned_predictor.hpp"
 
 namespace gazecast {
 
 std::string DefaultModelFile() {
-  const char* file = std::getenv("GAZECAST_MODEL");
-  return file && *file ? file : GAZECAST_DEFAULT_MODEL_FILE;
+  return DefaultModelPath();
 }
 
 std::unique_ptr<Predictor> MakePredictor(const std::string& spec) {

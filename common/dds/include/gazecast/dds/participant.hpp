@@ -17,7 +17,7 @@ struct DdsOptions {
   std::string participant_profile = "gazecast_participant";
 };
 
-// The repo's config/gazecast_qos.xml, or $GAZECAST_CONFIG_DIR/gazecast_qos.xml when that is set.
+// gazecast_qos.xml in the config folder (gazecast/core/data_paths.hpp: installed, moved or build tree).
 std::string DefaultQosFile();
 
 // Loads the QoS profiles once per process; throws std::runtime_error naming the file on failure.
