@@ -30,6 +30,8 @@ add_subdirectory(tools)
 add_subdirectory(bench)
 add_subdirectory(server)
 add_subdirectory(client)
+include(GazecastInstall)  # cmake --install; docs/deployment.md
+include(GazecastPackage)  # cpack -G DEB
 
 if(GAZECAST_BUILD_TESTS)
   enable_testing()
