@@ -1,15 +1,27 @@
 #!/usr/bin/env bash
 # Installs every Debian package gazecast needs: the one list, used by the README, .ci/run and the Dockerfile.
+# scripts/install-deps.sh               build, test and run gazecast
+# scripts/install-deps.sh --deployment  also what the deployment tests need (scripts/test-containers.sh,
+#                                       scripts/test-multihost.sh): podman with runc, debootstrap, iproute2, nftables
 set -euo pipefail
 
+# file: cpack -G DEB reads the programs' shared libraries with it (dpkg-shlibdeps).
 packages=(
-  build-essential cmake ninja-build pkg-config clang-format
-  libeigen3-dev nlohmann-json3-dev
+  build-essential cmake ninja-build pkg-config clang-format file
+  libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev
-  libfastrtps-dev libfastcdr-dev fastddsgen
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
 )
+# Deployment tests only (not in the image): podman with runc (docker/containers.conf) and its
+# network stack, debootstrap for the base image, namespaces, veth, tc and nftables for the multi-host test,
+# python3 for their latency numbers.
+deployment=(
+  podman runc podman-compose netavark aardvark-dns iptables catatonit debootstrap
+  iproute2 nftables python3
+)
+[ "${1:-}" = "--deployment" ] && packages+=("${deployment[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -57,10 +57,16 @@ add_dependencies(test_eval_quick gazecast)
 
 # Deployment (docs/deployment.md): the install moved to another folder runs and serves, an out-of-tree
 # consumer builds against it (examples/), and the Debian packages declare and hold what they must.
+# A sanitized gazecast_msgs needs the sanitizer runtime in the consumer as well.
+set(example_flags "")
+if(GAZECAST_SANITIZE)
+  set(example_flags "-fsanitize=address,undefined")
+endif()
 foreach(name test_install test_package)
   gazecast_test(${name} ${name}.cpp DDS LINK gazecast_core)
   target_compile_definitions(${name} PRIVATE
     GAZECAST_CMAKE="${CMAKE_COMMAND}" GAZECAST_CPACK="${CMAKE_CPACK_COMMAND}"
-    GAZECAST_BUILD_DIR="${CMAKE_BINARY_DIR}" GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    GAZECAST_BUILD_DIR="${CMAKE_BINARY_DIR}" GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GAZECAST_EXAMPLE_FLAGS="${example_flags}")
   add_dependencies(${name} ${GAZECAST_PROGRAMS})
 endforeach()

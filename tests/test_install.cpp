@@ -63,9 +63,10 @@ TEST_F(InstallTest, DataDirFromTheEnvironmentWins) {
 }
 
 TEST_F(InstallTest, OutOfTreeConsumerReceivesForecasts) {
-  ChildProcess configure({GAZECAST_CMAKE, "-S", GAZECAST_SOURCE_DIR "/examples", "-B", Path("examples"), "-G",
-                          "Ninja", "-DCMAKE_PREFIX_PATH=" + prefix_.string()},
-                         Path("configure.txt"));
+  ChildProcess configure(
+      {GAZECAST_CMAKE, "-S", GAZECAST_SOURCE_DIR "/examples", "-B", Path("examples"), "-G", "Ninja",
+       "-DCMAKE_PREFIX_PATH=" + prefix_.string(), "-DCMAKE_CXX_FLAGS=" GAZECAST_EXAMPLE_FLAGS},
+      Path("configure.txt"));
   ASSERT_EQ(configure.Wait(120), 0) << configure.Output();
   ChildProcess build({GAZECAST_CMAKE, "--build", Path("examples")}, Path("build.txt"));
   ASSERT_EQ(build.Wait(240), 0) << build.Output();
