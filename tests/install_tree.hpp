@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "recording.hpp"
 
 namespace gazecast::testing {
 
@@ -48,15 +49,7 @@ class InstalledTreeTest : public ::testing::Test {
 
   // The samples of `topic` in a logger's recording (JSON lines).
   static std::vector<nlohmann::json> Samples(const std::string& recording, const std::string& topic) {
-    std::vector<nlohmann::json> samples;
-    std::ifstream in(recording);
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.empty()) continue;
-      auto j = nlohmann::json::parse(line, nullptr, false);  // a line being written may be cut short
-      if (!j.is_discarded() && j["topic"] == topic) samples.push_back(j["sample"]);
-    }
-    return samples;
+    return RecordedSamples(recording, topic);
   }
 
   // Polls the recording until forecasts of every device in `devices` are in it, or `seconds` pass.

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "child_process.hpp"
+#include "recording.hpp"
 
 namespace gazecast {
 namespace {
@@ -68,7 +69,7 @@ TEST_F(DdsServiceTest, SeveralDevicesGetForecastsOfTheRightSizeAndStamps) {
                        "--speed", "3", "--readers", "3"},
                       Path("player.txt"));
   ASSERT_EQ(player.Wait(60), 0) << player.Output();
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  EXPECT_TRUE(testing::WaitForEveryForecast(Path("log.jsonl"), 30)) << server.Output();
   EXPECT_EQ(robot.Stop(10), 0) << robot.Output();
   EXPECT_EQ(viz.Stop(20), 0) << viz.Output();
   EXPECT_EQ(logger.Stop(10), 0) << logger.Output();  // exit code 3 would mean a gap in a reliable stream
@@ -127,8 +128,8 @@ TEST_F(DdsServiceTest, LateJoinerGetsTheLastForecastAndTheScene) {
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_TRUE(player.Running()) << player.Output();
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  // Everything has been published; a logger that joins now must still get forecasts and scenes.
+  // Everything has been published and acknowledged; a logger that joins now must still get forecasts and
+  // scenes.
   ChildProcess late(Bin("gazecast-logger"),
                     {"--domain", domain, "--out", Path("late.jsonl"), "--duration", "3"}, Path("late.txt"));
   EXPECT_EQ(late.Wait(20), 0) << late.Output();
@@ -179,7 +180,7 @@ TEST_F(DdsServiceTest, BadInputsAreCountedAndTheServerKeepsServing) {
                       "--speed", "3", "--seed", "4", "--readers", "2"},
                      Path("clean.txt"));
   ASSERT_EQ(clean.Wait(60), 0) << clean.Output();
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  EXPECT_TRUE(testing::WaitForEveryForecast(Path("log.jsonl"), 30)) << server.Output();
   logger.Stop(10);
   ASSERT_EQ(server.Stop(10), 0) << server.Output();
 

@@ -66,20 +66,35 @@ int Play(PlayerArgs a) {
 
   FaultInjector injector(a.faults);
   uint64_t sent[3] = {0, 0, 0};
-  const auto start = std::chrono::steady_clock::now();
-  for (const auto& event : events) {
-    if (stop) break;
-    if (a.speed > 0)
-      std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                std::chrono::duration<double>(event.at / a.speed)));
+  auto send = [&](const Event& event) {
     Message message = event.message;
-    if (!injector.Apply(&message)) continue;
+    if (!injector.Apply(&message)) return;
     if (auto* h = std::get_if<gazecast_msgs::msg::Hands>(&message))
       sent[0] += hands.Write(*h);
     else if (auto* g = std::get_if<gazecast_msgs::msg::Gaze>(&message))
       sent[1] += gaze.Write(*g);
     else
       sent[2] += objects.Write(std::get<gazecast_msgs::msg::Objects>(message));
+  };
+  // A reader's side matches later than the writer's, and a volatile reader drops what arrives before. So the
+  // scenes that open the schedule go first, and play starts once every matched reader acknowledged them: a
+  // participant that acknowledged the objects writer has matched the hands and gaze writers too, which were
+  // announced to it before that one.
+  size_t first = 0;
+  while (first < events.size() && events[first].at <= events.front().at &&
+         std::holds_alternative<gazecast_msgs::msg::Objects>(events[first].message))
+    send(events[first++]);
+  if (first > 0 && a.readers > 0) {
+    const double left = std::chrono::duration<double>(wait_until - std::chrono::steady_clock::now()).count();
+    if (!objects.WaitForAcknowledgments(std::max(left, 1.0)))
+      std::fprintf(stderr, "gazecast-player: the scenes were not acknowledged; playing anyway\n");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  for (size_t i = first; i < events.size() && !stop; ++i) {
+    if (a.speed > 0)
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(events[i].at / a.speed)));
+    send(events[i]);
   }
   hands.WaitForAcknowledgments(5.0);
   gaze.WaitForAcknowledgments(5.0);
@@ -138,7 +153,7 @@ int main(int argc, char** argv) {
   app.add_option("--linger", a.linger, "stay S s after playing, keeping the scenes for late joiners")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cli::AddDdsOptions(app, &a.dds);
+  cli::AddDdsOptions(app, &a.dds, "sensor");
   auto* faults = app.add_option_group("faults", "deliberate sensor faults, for tests");
   faults->add_option("--drop", a.faults.drop, "chance a hands or gaze sample is not sent")
       ->check(CLI::Range(0.0, 1.0));
