@@ -26,6 +26,7 @@
 #include "gazecast_msgs/msg/GazePubSubTypes.h"
 #include "gazecast_msgs/msg/HandsPubSubTypes.h"
 #include "gazecast_msgs/msg/ObjectsPubSubTypes.h"
+#include "gazecast_msgs/msg/StatusPubSubTypes.h"
 
 namespace {
 
@@ -263,6 +264,51 @@ TEST_F(CycloneInteropTest, FastDdsReceivesHandsFromCyclonePublisher) {
     EXPECT_EQ(hands.left_confidence(), 0.25f);
     EXPECT_EQ(hands.right_confidence(), 0.75f);
   }
+}
+
+// A hostile publisher of another vendor: 100 000-byte device ids are refused with a counted reason, and the
+// server's log never carries them whole.
+TEST_F(CycloneInteropTest, AHugeDeviceIdFromCycloneIsRejectedCountedAndNotLogged) {
+  constexpr int kFrames = 20;
+  ChildProcess server(
+      {kBinDir + "/gazecast-server", "--domain", std::to_string(domain_), "--model", "constant-velocity"},
+      dir_ / "server.log");
+  std::mutex status_mutex;
+  unsigned long long too_long = 0, devices = 0;
+  gazecast::dds::DdsParticipant participant(dds_options_);
+  gazecast::dds::TopicReader<gazecast_msgs::msg::StatusPubSubType> status_reader(
+      participant, gazecast::topic::kStatus, "status_reader",
+      [&](const gazecast_msgs::msg::Status& status, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(status_mutex);
+        devices = status.devices().size();
+        for (const auto& r : status.rejections())
+          if (r.reason() == "id_too_long") too_long = r.count();
+      });
+  ChildProcess publisher({kBinDir + "/gazecast-cyclone-hands", "--domain", std::to_string(domain_),
+                          "--device", std::string(100000, 'x'), "--count", std::to_string(kFrames), "--rate",
+                          "200", "--wait", "15", "--config", kCycloneConfig},
+                         dir_ / "hands_publisher.log");
+  ASSERT_EQ(publisher.WaitForExit(30.0).value_or(-1), 0) << publisher.Output();
+  EXPECT_TRUE(WaitUntil(
+      [&] {
+        std::lock_guard<std::mutex> lock(status_mutex);
+        return too_long == kFrames;
+      },
+      10.0))
+      << too_long << " rejected as id_too_long\n"
+      << server.Output();
+  ASSERT_EQ(server.Stop(10), 0) << server.Output();
+  {
+    std::lock_guard<std::mutex> lock(status_mutex);
+    EXPECT_EQ(devices, 0u);
+  }
+  const std::string log = server.Output();
+  EXPECT_NE(log.find("id_too_long"), std::string::npos) << log;
+  EXPECT_NE(log.find("0 samples accepted, " + std::to_string(kFrames) + " rejected"), std::string::npos)
+      << log;
+  std::istringstream lines(log);
+  std::string line;
+  while (std::getline(lines, line)) EXPECT_LT(line.size(), 300u) << line.substr(0, 300);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "device_session.hpp"
 #include "forecast_workers.hpp"
 #include "gazecast/core/kinematics.hpp"
+#include "gazecast/core/printable.hpp"
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/dds/convert.hpp"
 #include "peer_directory.hpp"
@@ -83,6 +84,33 @@ TEST(SampleChecks, RejectBadHands) {
   auto confidence = GoodHands();
   confidence.left_confidence(1.5f);
   EXPECT_EQ(CheckHands(confidence, config)->reason, Reason::kBadConfidence);
+}
+
+TEST(SampleChecks, LongIdsAndLabelsAreRejectedAndNeverPrintedWhole) {
+  const ServerConfig config;
+  auto hostile = GoodHands();
+  hostile.device_id(std::string(100000, 'x'));
+  ASSERT_TRUE(CheckHands(hostile, config));
+  EXPECT_EQ(CheckHands(hostile, config)->reason, Reason::kIdTooLong);
+  EXPECT_LT(CheckHands(hostile, config)->detail.size(), 100u);
+  auto at_limit = GoodHands();
+  at_limit.device_id(std::string(kMaxIdBytes, 'x'));
+  EXPECT_FALSE(CheckHands(at_limit, config));
+  auto frame = GoodHands();
+  frame.header().frame_id(std::string(kMaxIdBytes + 1, 'w'));
+  EXPECT_EQ(CheckHands(frame, config)->reason, Reason::kIdTooLong);
+  SceneObject pen{1, std::string(200, 'p'), {{0, 0.3, 0}}};
+  EXPECT_EQ(CheckObjects(dds::ToObjectsMessage({pen}, "glasses-01", 1.0), config)->reason,
+            Reason::kIdTooLong);
+
+  auto newline = GoodHands();
+  newline.header().frame_id("cam\nera\x1b[2J");
+  const std::string detail = CheckHands(newline, config)->detail;
+  EXPECT_NE(detail.find("cam\\x0aera\\x1b[2J"), std::string::npos) << detail;
+  EXPECT_EQ(detail.find('\n'), std::string::npos);
+  EXPECT_EQ(Printable(std::string(100000, 'a')), std::string(kMaxIdBytes, 'a') + "...(100000 bytes)");
+  EXPECT_EQ(Printable("glasses-01"), "glasses-01");
+  EXPECT_EQ(Printable("a\\b\xff"), "a\\x5cb\\xff");
 }
 
 TEST(SampleChecks, EveryReasonHasItsOwnStableName) {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "gazecast/core/printable.hpp"
 #include "gazecast/dds/convert.hpp"
 #include "gazecast/dds/topics.hpp"
 #include "sample_checks.hpp"
@@ -98,9 +99,9 @@ void PredictionServer::Reject(const std::string& device, const char* topic_name,
     ++totals_.rejected;
     ++totals_.rejections[static_cast<int>(why.reason)];
   }
-  log_.Report(std::string(topic_name) + "/" + Name(why.reason), "rejected " + std::string(topic_name) +
-                                                                    " sample from '" + device + "' (" +
-                                                                    Name(why.reason) + "): " + why.detail);
+  log_.Report(std::string(topic_name) + "/" + Name(why.reason),
+              "rejected " + std::string(topic_name) + " sample from '" + Printable(device) + "' (" +
+                  Name(why.reason) + "): " + why.detail);
 }
 
 DeviceSession* PredictionServer::SessionFor(const std::string& device, const char* topic_name) {
@@ -136,7 +137,8 @@ void PredictionServer::ProcessHands(const gazecast_msgs::msg::Hands& m, double r
   if (stamp == StampCheck::kJumpRestart) {
     std::lock_guard<std::mutex> lock(totals_mutex_);
     ++totals_.clock_jumps;
-    log_.Report("jump/" + m.device_id(), "clock of '" + m.device_id() + "' jumped; its reach starts over");
+    log_.Report("jump/" + m.device_id(),
+                "clock of '" + Printable(m.device_id()) + "' jumped; its reach starts over");
   }
   ++session->hands.accepted;
   {
@@ -212,7 +214,7 @@ void PredictionServer::ComputeForecast(const ForecastJob& job) {
     forecast = predictor_->Predict(job.input);
   } catch (const std::exception& e) {
     ++counters->failed;
-    return log_.Report("predict", "forecast for '" + job.device + "' failed: " + e.what());
+    return log_.Report("predict", "forecast for '" + Printable(job.device) + "' failed: " + e.what());
   }
   gazecast_msgs::msg::Forecast m;
   m.header(dds::MakeHeader(job.newest_stamp));

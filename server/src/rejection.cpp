@@ -6,6 +6,8 @@ const char* Name(Reason reason) {
   switch (reason) {
     case Reason::kEmptyDeviceId:
       return "empty_device_id";
+    case Reason::kIdTooLong:
+      return "id_too_long";
     case Reason::kUnknownDevice:
       return "unknown_device";
     case Reason::kTooManyDevices:

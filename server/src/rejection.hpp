@@ -10,6 +10,7 @@ namespace gazecast::server {
 
 enum class Reason {
   kEmptyDeviceId,
+  kIdTooLong,
   kUnknownDevice,
   kTooManyDevices,
   kUnknownFrameId,

@@ -3,18 +3,28 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gazecast/core/printable.hpp"
+
 namespace gazecast::server {
 namespace {
+
+CheckResult CheckLength(const std::string& text, const std::string& field) {
+  if (text.size() <= kMaxIdBytes) return std::nullopt;
+  return Rejection{Reason::kIdTooLong, field + " of " + std::to_string(text.size()) + " bytes (at most " +
+                                           std::to_string(kMaxIdBytes) + ")"};
+}
 
 CheckResult CheckHeader(const std_msgs::msg::Header& header, const std::string& device,
                         const ServerConfig& config) {
   if (device.empty()) return Rejection{Reason::kEmptyDeviceId, "empty device_id"};
+  if (auto r = CheckLength(device, "device_id")) return r;
+  if (auto r = CheckLength(header.frame_id(), "frame_id")) return r;
   if (!config.devices.empty() &&
       std::find(config.devices.begin(), config.devices.end(), device) == config.devices.end())
-    return Rejection{Reason::kUnknownDevice, "unknown device '" + device + "'"};
+    return Rejection{Reason::kUnknownDevice, "unknown device '" + Printable(device) + "'"};
   if (header.frame_id() != config.frame_id)
-    return Rejection{Reason::kUnknownFrameId,
-                     "unknown frame_id '" + header.frame_id() + "' (expected '" + config.frame_id + "')"};
+    return Rejection{Reason::kUnknownFrameId, "unknown frame_id '" + Printable(header.frame_id()) +
+                                                  "' (expected '" + config.frame_id + "')"};
   if (header.stamp().nanosec() > 999999999u)
     return Rejection{Reason::kBadStamp, "stamp nanosec out of range"};
   return std::nullopt;
@@ -63,6 +73,7 @@ CheckResult CheckObjects(const gazecast_msgs::msg::Objects& m, const ServerConfi
   if (auto r = CheckHeader(m.header(), m.device_id(), config)) return r;
   for (const auto& o : m.objects()) {
     const std::string name = "object " + std::to_string(o.id());
+    if (auto r = CheckLength(o.label(), name + " label")) return r;
     if (o.keypoint_count() < 1 || o.keypoint_count() > 4)
       return Rejection{Reason::kBadKeypointCount,
                        name + ": keypoint_count " + std::to_string(o.keypoint_count()) + " outside 1..4"};
