@@ -7,7 +7,7 @@ set -euo pipefail
 
 # file: cpack -G DEB reads the programs' shared libraries with it (dpkg-shlibdeps).
 packages=(
-  build-essential cmake ninja-build pkg-config clang-format file
+  build-essential cmake ninja-build pkg-config clang-format file openssl
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev

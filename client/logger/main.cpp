@@ -98,6 +98,6 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--until-idle", a.until_idle, "stop S seconds after the last sample (once one arrived)")
       ->check(CLI::NonNegativeNumber);
-  cli::AddDdsOptions(app, &a.dds);
+  cli::AddDdsOptions(app, &a.dds, "logger");
   return cli::RunProgram(app, argc, argv, [&] { return logger::RunLogger(a); });
 }

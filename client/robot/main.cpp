@@ -113,6 +113,6 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--until-idle", a.until_idle, "exit S seconds after the last forecast (once one arrived)")
       ->check(CLI::NonNegativeNumber);
-  cli::AddDdsOptions(app, &a.dds);
+  cli::AddDdsOptions(app, &a.dds, "robot");
   return cli::RunProgram(app, argc, argv, [&] { return robot::RunRobot(a); });
 }

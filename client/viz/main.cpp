@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
       "gazecast-viz"};
   app.add_option("--out", o.out_dir, "DIR/<device>/frame_00001.png ... and DIR/<device>.mp4")
       ->capture_default_str();
-  gazecast::cli::AddDdsOptions(app, &o.dds);
+  gazecast::cli::AddDdsOptions(app, &o.dds, "viz");
   app.add_option("--every", o.every, "render every Nth forecast of each device")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

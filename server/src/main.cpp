@@ -1,6 +1,7 @@
 // gazecast-server: subscribes rt/gazecast/{gaze,hands,objects}, publishes rt/gazecast/{forecast,status}.
 #include <cstdio>
 
+#include "gazecast/cli/dds_options.hpp"
 #include "gazecast/cli/program.hpp"
 #include "gazecast/cli/stop_signals.hpp"
 #include "gazecast/predict/predictor_factory.hpp"
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   namespace server = gazecast::server;
   std::string config_file, qos_file, model;
   int domain = 0;
+  gazecast::dds::DdsOptions dds;
   CLI::App app{
       "The prediction server: subscribes rt/gazecast/{gaze,hands,objects}, publishes "
       "rt/gazecast/{forecast,status}. Stops cleanly on SIGINT or SIGTERM and prints its counters.",
@@ -28,13 +30,13 @@ int main(int argc, char** argv) {
       app.add_option("--model", model,
                      "predictor (overrides the config): default (the shipped model, $GAZECAST_MODEL "
                      "overrides), constant-velocity or a model file");
+  cli::AddSecurityOptions(app, &dds, "server");
   return cli::RunProgram(app, argc, argv, [&] {
     server::ServerConfig config;
     if (!config_file.empty()) config = server::LoadServerConfig(config_file);
     if (domain_option->count()) config.domain_id = domain;
     if (model_option->count()) config.model = model;
     if (qos->count()) config.qos_file = qos_file;
-    gazecast::dds::DdsOptions dds;
     dds.domain_id = config.domain_id;
     dds.qos_file = config.qos_file;
 

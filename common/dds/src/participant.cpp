@@ -1,5 +1,6 @@
 #include "gazecast/dds/participant.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <filesystem>
@@ -36,14 +37,62 @@ std::string LoadQosProfiles(const std::string& qos_file) {
   return file;
 }
 
-DdsParticipant::DdsParticipant(const DdsOptions& options) : qos_file_(LoadQosProfiles(options.qos_file)) {
+const std::vector<std::string>& SecurityRoles() {
+  static const std::vector<std::string> roles = {"server", "sensor", "robot", "logger", "viz", "ros2"};
+  return roles;
+}
+
+namespace {
+
+// The builtin plugins' properties for one role's files of a make-dds-security.sh folder.
+void AddSecurity(const DdsOptions& options, eprosima::fastdds::dds::DomainParticipantQos* qos) {
+  namespace fs = std::filesystem;
+  const auto& roles = SecurityRoles();
+  if (std::find(roles.begin(), roles.end(), options.role) == roles.end())
+    throw std::invalid_argument("no DDS Security role '" + options.role +
+                                "': expected server, sensor, robot, logger, viz or ros2");
+  const fs::path dir = fs::absolute(options.security_dir);
+  const fs::path role = dir / options.role;
+  for (const fs::path& file : {dir / "ca.cert.pem", dir / "governance.p7s", role / "cert.pem",
+                               role / "key.pem", role / "permissions.p7s"})
+    if (!fs::is_regular_file(file))
+      throw std::runtime_error("DDS Security: no " + file.string() +
+                               " (make the folder with scripts/make-dds-security.sh)");
+  auto uri = [](const fs::path& file) { return "file://" + file.string(); };
+  auto& properties = qos->properties().properties();
+  const std::pair<const char*, std::string> settings[] = {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", uri(dir / "ca.cert.pem")},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", uri(role / "cert.pem")},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", uri(role / "key.pem")},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", uri(dir / "ca.cert.pem")},
+      {"dds.sec.access.builtin.Access-Permissions.governance", uri(dir / "governance.p7s")},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", uri(role / "permissions.p7s")},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+  for (const auto& [name, value] : settings) properties.emplace_back(name, value);
+}
+
+}  // namespace
+
+DdsParticipant::DdsParticipant(const DdsOptions& options)
+    : qos_file_(LoadQosProfiles(options.qos_file)),
+      security_role_(options.security_dir.empty() ? "" : options.role) {
   if (options.domain_id < 0 || options.domain_id > 232)
     throw std::invalid_argument("DDS domain id must be in 0..232, got " + std::to_string(options.domain_id));
-  participant_ = DomainParticipantFactory::get_instance()->create_participant_with_profile(
-      static_cast<uint32_t>(options.domain_id), options.participant_profile);
+  auto* factory = DomainParticipantFactory::get_instance();
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) != ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("no participant profile '" + options.participant_profile + "' in " + qos_file_);
+  if (!options.security_dir.empty()) AddSecurity(options, &qos);
+  participant_ = factory->create_participant(static_cast<uint32_t>(options.domain_id), qos);
   if (!participant_)
-    throw std::runtime_error("cannot create a participant from profile '" + options.participant_profile +
-                             "' of " + qos_file_);
+    throw std::runtime_error(
+        "cannot create a participant from profile '" + options.participant_profile + "' of " + qos_file_ +
+        (options.security_dir.empty() ? std::string()
+                                      : " with the DDS Security files of " + options.security_dir +
+                                            " (role " + options.role + "): are they valid and signed?"));
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create the DDS publisher or subscriber");
@@ -53,6 +102,13 @@ DdsParticipant::~DdsParticipant() {
   if (!participant_) return;
   participant_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+std::string DdsParticipant::Refusal(const std::string& action, const std::string& topic_name) const {
+  if (security_role_.empty())
+    return "cannot " + action + " " + topic_name + " (Fast DDS refused the endpoint)";
+  return "cannot " + action + " " + topic_name + ": the DDS Security permissions of role '" + security_role_ +
+         "' do not allow it (--role)";
 }
 
 eprosima::fastdds::dds::Topic* DdsParticipant::GetTopic(const std::string& name,

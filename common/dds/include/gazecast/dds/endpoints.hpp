@@ -23,7 +23,11 @@ class TopicWriter {
       : participant_(p) {
     auto* topic = p.GetTopic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     writer_ = p.Publisher()->create_datawriter_with_profile(topic, profile);
-    if (!writer_) throw std::runtime_error("no data_writer profile '" + profile + "' in " + p.QosFile());
+    eprosima::fastdds::dds::DataWriterQos qos;
+    if (!writer_ && p.Publisher()->get_datawriter_qos_from_profile(profile, qos) !=
+                        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error("no data_writer profile '" + profile + "' in " + p.QosFile());
+    if (!writer_) throw std::runtime_error(p.Refusal("write", topic_name));
   }
   ~TopicWriter() { participant_.Publisher()->delete_datawriter(writer_); }
   TopicWriter(const TopicWriter&) = delete;
@@ -58,7 +62,11 @@ class TopicReader : private eprosima::fastdds::dds::DataReaderListener {
       : participant_(p), on_sample_(std::move(on_sample)) {
     auto* topic = p.GetTopic(topic_name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
     reader_ = p.Subscriber()->create_datareader_with_profile(topic, profile, this);
-    if (!reader_) throw std::runtime_error("no data_reader profile '" + profile + "' in " + p.QosFile());
+    eprosima::fastdds::dds::DataReaderQos qos;
+    if (!reader_ && p.Subscriber()->get_datareader_qos_from_profile(profile, qos) !=
+                        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error("no data_reader profile '" + profile + "' in " + p.QosFile());
+    if (!reader_) throw std::runtime_error(p.Refusal("read", topic_name));
   }
   ~TopicReader() {
     reader_->set_listener(nullptr);

@@ -8,6 +8,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace gazecast::dds {
 
@@ -15,7 +16,14 @@ struct DdsOptions {
   int domain_id = 0;
   std::string qos_file;  // empty: FASTRTPS_DEFAULT_PROFILES_FILE if set, else DefaultQosFile()
   std::string participant_profile = "gazecast_participant";
+  // DDS Security (docs/security.md): the folder scripts/make-dds-security.sh wrote, and whose identity and
+  // permissions in it this participant takes. Empty folder: no security.
+  std::string security_dir;
+  std::string role;
 };
+
+// The DDS Security roles of scripts/make-dds-security.sh: server, sensor, robot, logger, viz, ros2.
+const std::vector<std::string>& SecurityRoles();
 
 // gazecast_qos.xml in the config folder (gazecast/core/data_paths.hpp: installed, moved or build tree).
 std::string DefaultQosFile();
@@ -38,9 +46,12 @@ class DdsParticipant {
   eprosima::fastdds::dds::Publisher* Publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* Subscriber() const { return subscriber_; }
   const std::string& QosFile() const { return qos_file_; }
+  // Why an endpoint of a known profile was not created: "cannot read rt/gazecast/hands: ...".
+  std::string Refusal(const std::string& action, const std::string& topic_name) const;
 
  private:
   std::string qos_file_;
+  std::string security_role_;  // empty without DDS Security
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
