@@ -1,6 +1,7 @@
 // Latency of the service, end to end over DDS on loopback: from the publication of the hand sample that
-// completes an input window to the arrival of its forecast, for 1 and 16 devices streaming at once.
-// Starts its own gazecast-server (constant velocity baseline unless --model is given).
+// completes an input window to the arrival of its forecast, for each device count of --devices streaming at
+// once. Starts its own gazecast-server (constant velocity baseline unless --model is given). Per row, from
+// the server's status: forecasts due, superseded, and skipped (due, neither superseded nor received).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include <nlohmann/json.hpp>
 #include "child_process.hpp"
 #include "gazecast/cli/program.hpp"
 #include "gazecast/data/synth/generator.hpp"
@@ -18,6 +20,7 @@
 #include "gazecast_msgs/msg/GazePubSubTypes.h"
 #include "gazecast_msgs/msg/HandsPubSubTypes.h"
 #include "gazecast_msgs/msg/ObjectsPubSubTypes.h"
+#include "gazecast_msgs/msg/StatusPubSubTypes.h"
 #include "schedule.hpp"
 
 namespace gazecast::bench {
@@ -37,6 +40,12 @@ struct RunResult {
   int devices = 0;
   std::vector<double> end_to_end, server;
   double seconds = 0.0;
+  uint64_t due = 0, superseded = 0, skipped = 0;
+};
+
+// The server's counters from its newest status, and how many statuses have come.
+struct ServerCounts {
+  uint64_t statuses = 0, due = 0, superseded = 0;
 };
 
 class LatencyProbe {
@@ -46,7 +55,13 @@ class LatencyProbe {
         gaze_(p, topic::kGaze, "gaze_writer"),
         objects_(p, topic::kObjects, "objects_writer"),
         forecasts_(p, topic::kForecast, "forecast_reader",
-                   [this](const gazecast_msgs::msg::Forecast& f, const auto&) { OnForecast(f); }) {}
+                   [this](const gazecast_msgs::msg::Forecast& f, const auto&) { OnForecast(f); }),
+        status_(p, topic::kStatus, "status_reader", [this](const gazecast_msgs::msg::Status& s, const auto&) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          ++counts_.statuses;
+          counts_.due = s.forecasts_due();
+          counts_.superseded = s.forecasts_superseded();
+        }) {}
 
   bool WaitForServer(double seconds) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -58,6 +73,7 @@ class LatencyProbe {
   }
 
   RunResult Run(int devices, int wanted, double speed, uint64_t seed) {
+    const ServerCounts before = Settled();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       result_ = RunResult{};
@@ -93,10 +109,33 @@ class LatencyProbe {
       std::lock_guard<std::mutex> lock(mutex_);
       if (static_cast<int>(result_.end_to_end.size()) >= wanted) break;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const ServerCounts after = Settled();
     std::lock_guard<std::mutex> lock(mutex_);
-    result_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result_.seconds = seconds;
+    result_.due = after.due - before.due;
+    result_.superseded = after.superseded - before.superseded;
+    const uint64_t accounted = result_.superseded + result_.end_to_end.size();
+    result_.skipped = result_.due > accounted ? result_.due - accounted : 0;
     return result_;
+  }
+
+  // The counters once the server has finished what it was sent: two statuses after the same count of due
+  // forecasts (a status comes every 0.25 s).
+  ServerCounts Settled() {
+    ServerCounts last{};
+    int unchanged = 0;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    uint64_t seen = 0;
+    while (unchanged < 2 && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (counts_.statuses == seen) continue;
+      seen = counts_.statuses;
+      unchanged = counts_.due == last.due ? unchanged + 1 : 0;
+      last = counts_;
+    }
+    return last;
   }
 
  private:
@@ -113,7 +152,9 @@ class LatencyProbe {
   dds::TopicWriter<gazecast_msgs::msg::GazePubSubType> gaze_;
   dds::TopicWriter<gazecast_msgs::msg::ObjectsPubSubType> objects_;
   dds::TopicReader<gazecast_msgs::msg::ForecastPubSubType> forecasts_;
+  dds::TopicReader<gazecast_msgs::msg::StatusPubSubType> status_;
   std::mutex mutex_;
+  ServerCounts counts_;
   std::map<std::pair<std::string, int64_t>, double> published_;
   RunResult result_;
 };
@@ -122,6 +163,8 @@ struct BenchArgs {
   std::string model = "constant-velocity";
   int forecasts = 1000, every = 1, domain = -1;
   double speed = 4.0;
+  std::vector<int> devices = {1, 16};
+  std::string json_file;
 };
 
 int RunBench(const BenchArgs& a) {
@@ -132,7 +175,7 @@ int RunBench(const BenchArgs& a) {
   std::filesystem::create_directories(dir);
   const int every = a.every;
   std::ofstream(dir / "server.json") << "{\"forecast_every_frames\": " << every
-                                     << ", \"status_period_s\": 5}";
+                                     << ", \"max_devices\": 10000}";
   testing::ChildProcess server(
       testing::Bin("gazecast-server"),
       {"--config", (dir / "server.json").string(), "--domain", std::to_string(domain), "--model", a.model},
@@ -149,16 +192,42 @@ int RunBench(const BenchArgs& a) {
       "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %d input frame(s), "
       "playback x%g\n",
       a.model.c_str(), every, speed);
-  std::printf("%8s %10s %10s %10s %10s %10s %14s\n", "devices", "forecasts", "p50 ms", "p90 ms", "p99 ms",
-              "max ms", "server p50 ms");
-  for (int devices : {1, 16}) {
+  std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %8s %14s\n", "devices", "due", "forecasts", "superseded",
+              "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms", "server p50 ms");
+  nlohmann::json rows = nlohmann::json::array();
+  int most_in_real_time = 0;
+  for (int devices : a.devices) {
     const RunResult r = probe.Run(devices, wanted, speed, 1);
-    std::printf("%8d %10zu %10.2f %10.2f %10.2f %10.2f %14.3f\n", devices, r.end_to_end.size(),
-                1e3 * Percentile(r.end_to_end, 0.5), 1e3 * Percentile(r.end_to_end, 0.9),
-                1e3 * Percentile(r.end_to_end, 0.99), 1e3 * Percentile(r.end_to_end, 1.0),
+    const double p50 = 1e3 * Percentile(r.end_to_end, 0.5), p99 = 1e3 * Percentile(r.end_to_end, 0.99);
+    std::printf("%8d %8llu %10zu %10llu %10llu %10.2f %10.2f %10.2f %8.2f %14.3f\n", devices,
+                static_cast<unsigned long long>(r.due), r.end_to_end.size(),
+                static_cast<unsigned long long>(r.superseded), static_cast<unsigned long long>(r.skipped),
+                p50, 1e3 * Percentile(r.end_to_end, 0.9), p99, 1e3 * Percentile(r.end_to_end, 1.0),
                 1e3 * Percentile(r.server, 0.5));
     std::fflush(stdout);
-    std::this_thread::sleep_for(std::chrono::seconds(1));
+    rows.push_back({{"devices", devices},
+                    {"due", r.due},
+                    {"forecasts", r.end_to_end.size()},
+                    {"p50_ms", p50},
+                    {"p99_ms", p99},
+                    {"superseded", r.superseded},
+                    {"skipped", r.skipped},
+                    {"server_p50_ms", 1e3 * Percentile(r.server, 0.5)},
+                    {"seconds", r.seconds}});
+    if (speed == 1.0 && p99 <= 50.0 && r.skipped == 0 && !r.end_to_end.empty())
+      most_in_real_time = std::max(most_in_real_time, devices);
+  }
+  if (speed == 1.0)
+    std::printf("most devices served in real time at p99 <= 50 ms, nothing skipped: %d (of those tried)\n",
+                most_in_real_time);
+  if (!a.json_file.empty()) {
+    std::ofstream(a.json_file) << nlohmann::json{{"model", a.model},
+                                                 {"every", every},
+                                                 {"speed", speed},
+                                                 {"rows", rows},
+                                                 {"most_devices_in_real_time_p99_50ms", most_in_real_time}}
+                                      .dump(2)
+                               << "\n";
   }
   server.Stop(10);
   std::filesystem::remove_all(dir);
@@ -185,5 +254,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--domain", a.domain, "DDS domain id (default: one derived from the pid)")
       ->check(CLI::Range(0, 232));
+  app.add_option("--devices", a.devices, "device counts, one row each, e.g. 1,16,100")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--json", a.json_file, "also write the rows to FILE as JSON");
   return gazecast::cli::RunProgram(app, argc, argv, [&] { return gazecast::bench::RunBench(a); });
 }
