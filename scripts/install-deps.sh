@@ -3,6 +3,7 @@
 # scripts/install-deps.sh               build, test and run gazecast
 # scripts/install-deps.sh --deployment  also what the deployment tests need (scripts/test-containers.sh,
 #                                       scripts/test-multihost.sh): podman with runc, debootstrap, iproute2, nftables
+# scripts/install-deps.sh --fuzzing     also clang and libFuzzer (scripts/fuzz.sh)
 set -euo pipefail
 
 # file: cpack -G DEB reads the programs' shared libraries with it (dpkg-shlibdeps).
@@ -13,6 +14,7 @@ packages=(
   libopencv-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
+  rosidl-tools python3-catkin-pkg python3-empy
 )
 # Deployment tests only (not in the image): podman with runc (docker/containers.conf) and its
 # network stack, debootstrap for the base image, namespaces, veth, tc and nftables for the multi-host test,
@@ -21,7 +23,15 @@ deployment=(
   podman runc podman-compose netavark aardvark-dns iptables catatonit debootstrap
   iproute2 nftables python3
 )
-[ "${1:-}" = "--deployment" ] && packages+=("${deployment[@]}")
+# Fuzzing only (scripts/fuzz.sh): clang with libFuzzer.
+fuzzing=(clang-14 libclang-rt-14-dev)
+for option in "$@"; do
+  case "$option" in
+    --deployment) packages+=("${deployment[@]}") ;;
+    --fuzzing) packages+=("${fuzzing[@]}") ;;
+    *) echo "install-deps.sh: unknown option $option (--deployment, --fuzzing)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do
