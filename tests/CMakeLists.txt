@@ -1,13 +1,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# gazecast_test(NAME SOURCES... [DDS] LINK LIBRARIES...): one GoogleTest binary linking the layers it tests,
+# gazecast_test(NAME SOURCES... [DDS] [TIMEOUT S] LINK LIBRARIES...): one GoogleTest binary linking the layers it tests,
 # its tests registered with ctest. DDS tests hold the lock `dds_bus`, so that `ctest -j` never runs two at once:
 # each uses a domain derived from its pid (UniqueDomain), and two of them on the same domain would receive
 # each other's samples.
 function(gazecast_test name)
-  cmake_parse_arguments(ARG "DDS" "" "LINK" ${ARGN})
-  set(properties TIMEOUT 300)
+  cmake_parse_arguments(ARG "DDS" "TIMEOUT" "LINK" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  set(properties TIMEOUT ${ARG_TIMEOUT})
   if(ARG_DDS)
     list(APPEND properties RESOURCE_LOCK dds_bus)
   endif()
@@ -58,7 +61,8 @@ if(TARGET gazecast-cyclone-listener)
   target_compile_definitions(test_interop_cyclone PRIVATE GAZECAST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   add_dependencies(test_interop_cyclone gazecast-server gazecast-cyclone-listener gazecast-cyclone-hands)
 endif()
-gazecast_test(test_eval_quick test_eval_quick.cpp LINK gazecast_eval)
+# Trains small models for every split: minutes under the sanitizers.
+gazecast_test(test_eval_quick test_eval_quick.cpp TIMEOUT 900 LINK gazecast_eval)
 gazecast_test(test_input_pipeline test_input_pipeline.cpp LINK gazecast_server_core gazecast_eval)
 add_dependencies(test_eval_quick gazecast)
 

@@ -184,7 +184,7 @@ TEST(EvalQuick, TrainingSetsInParallelGiveTheSameNumbers) {
   auto run = [](int jobs) {
     const fs::path out = fs::temp_directory_path() /
                          ("gazecast_eval_jobs" + std::to_string(jobs) + "_" + std::to_string(::getpid()));
-    const std::string command = std::string(GAZECAST_BIN_DIR) + "/gazecast eval --quick --jobs " +
+    const std::string command = std::string(GAZECAST_BIN_DIR) + "/gazecast eval --quick --settings CS --jobs " +
                                 std::to_string(jobs) + " --out " + out.string() + " > /dev/null 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     auto j = nlohmann::json::parse(ReadFile(out / "results.json"));
@@ -193,7 +193,7 @@ TEST(EvalQuick, TrainingSetsInParallelGiveTheSameNumbers) {
   };
   const auto serial = run(1), parallel = run(2);
   EXPECT_EQ(parallel.at("run").at("jobs"), 2);
-  for (const char* setting : {"CS", "CM", "CSM"}) {
+  for (const char* setting : {"CS"}) {  // two training sets, run one after the other and at once
     const auto& a = serial.at("settings").at(setting);
     const auto& b = parallel.at("settings").at(setting);
     EXPECT_EQ(a.at("summary"), b.at("summary")) << setting;

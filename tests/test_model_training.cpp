@@ -91,6 +91,7 @@ TEST(ModelTraining, TheGoalNetworkPlacesThePalmNearerThanTheObjectCentre) {
   o.goal_batch = 32;
   o.warmup_steps = 20;
   o.log_every = 100;
+  o.augment.SetAll(false);  // what is tested is learning; augmenting every sample costs minutes under ASan
   const nlohmann::json m = TrainGoalNet(run.model.get(), train, held_out, o);
   EXPECT_LT(m["final_loss"].get<double>(), 0.7 * m["first_loss"].get<double>());
   const auto& h = m["held_out"];

@@ -24,9 +24,9 @@ namespace gazecast::tool {
 namespace {
 
 struct EvalArgs {
-  std::string out, data;
-  int subjects = 15, folds = 5, run_folds = 0, jobs = 1, batch = 16;
-  long synth_seed = 1;
+  std::string out;
+  DataSource source;
+  int folds = 5, run_folds = 0, jobs = 1, batch = 16;
   bool quick = false;
   std::string command;
   std::vector<std::string> settings = {"CS", "CM", "CSM"};
@@ -60,7 +60,7 @@ int Eval(EvalArgs a) {
   const int folds = a.folds, run_folds = a.run_folds;
 
   const auto start = std::chrono::steady_clock::now();
-  const SubjectSplit data = LoadSplit(a.data, a.subjects, a.synth_seed, 0);
+  const SubjectSplit data = LoadSplit(a.source.data_dir, a.source.subjects, a.source.synth_seed, 0);
   const auto groups = eval::SubjectFolds(data.train, folds);
   std::vector<eval::EvalSplit> splits;
   for (const auto& s : settings)
@@ -167,12 +167,7 @@ Command AddEval(CLI::App& tool) {
       "ETA) "
       "on stderr.");
   app->add_option("--out", a->out, "output folder")->required();
-  app->add_option("--data", a->data, "a data set folder (default: synthetic subjects)")
-      ->check(CLI::ExistingDirectory);
-  app->add_option("--subjects", a->subjects, "synthetic subjects")
-      ->check(CLI::Range(2, 99))
-      ->capture_default_str();
-  app->add_option("--synth-seed", a->synth_seed, "seed of the synthetic subjects")->capture_default_str();
+  AddDataSourceOptions(app, &a->source);
   app->add_option("--folds", a->folds, "cross-subject folds")
       ->check(CLI::Range(2, 99))
       ->capture_default_str();
@@ -211,7 +206,9 @@ Command AddEval(CLI::App& tool) {
               ApplyQuick(*app, {16, 8, 16, 16, 2, 1, 6, 2, 16, 2}, Setup(a.get()));
               if (app->count("--frames") == 0) a->run.input_frames = {8, 16, 24};
               a->run.train.goal_steps = 6;
-              if (app->count("--subjects") == 0) a->subjects = 4;
+              a->run.serving_fit.input_frames = {8, 16, 24};  // the sanitizer build fits 19 lengths slowly
+              a->run.serving_fit.weight_step = 0.25;
+              if (app->count("--subjects") == 0) a->source.subjects = 4;
               if (app->count("--folds") == 0) a->folds = 2;
             }
             a->command = command_line;

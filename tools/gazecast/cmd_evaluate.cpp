@@ -34,12 +34,14 @@ std::string Table(const eval::ModelEvaluation& e, const std::string& title) {
     for (const auto& [n, v] : served) md += " " + std::to_string(n) + " |";
     md += "\n| --- |";
     for (size_t i = 0; i < served.size(); ++i) md += " ---: |";
+    md += "\n| trials |";
+    for (const auto& [n, v] : served) md += " " + std::to_string(v.trials) + " |";
     md += "\n";
     for (const auto& method : eval::kServingMethods) {
       md += "| " + eval::MethodLabel(method) + " |";
       for (const auto& [n, v] : e.methods.at(method)) {
         std::snprintf(buf, sizeof buf, " %.4f |", metric[0] == 'e' ? v.end_pose : v.average);
-        md += buf;
+        md += v.trials > 0 ? std::string(buf) : std::string(" – |");
       }
       md += "\n";
     }

@@ -18,10 +18,10 @@ namespace gazecast::tool {
 namespace {
 
 struct TrainArgs {
-  std::string out, data, stage = "all", init, fusion = "linear";
-  int subjects = 15, held_out = 3, train_subjects = 0, validation = 2, batch = 16;
+  std::string out, stage = "all", init, fusion = "linear";
+  DataSource source;
+  int held_out = 3, train_subjects = 0, validation = 2, batch = 16;
   bool no_augment = false;
-  long synth_seed = 1;
   bool quick = false, no_ema = false;
   model::VqConfig vq;
   model::GeneratorConfig generator;
@@ -66,8 +66,8 @@ int Train(TrainArgs a) {
   a.train.progress = &progress;
   const auto start = std::chrono::steady_clock::now();
   if (a.no_augment) a.train.augment.SetAll(false);
-  const SubjectSplit split =
-      LoadSplit(a.data, a.subjects, a.synth_seed, a.held_out, a.train_subjects, a.validation);
+  const SubjectSplit split = LoadSplit(a.source.data_dir, a.source.subjects, a.source.synth_seed, a.held_out,
+                                       a.train_subjects, a.validation);
   const OnsetConfig onset;
   int without_reach = 0;
   const auto train = train::PrepareTrials(split.train, onset, &without_reach);
@@ -132,12 +132,7 @@ Command AddTrain(CLI::App& tool) {
       "training and measured at the end. Progress goes "
       "to stderr; same seed, same model.");
   app->add_option("--out", a->out, "the model file to write")->required();
-  app->add_option("--data", a->data, "a data set folder (default: synthetic subjects)")
-      ->check(CLI::ExistingDirectory);
-  app->add_option("--subjects", a->subjects, "synthetic subjects")
-      ->check(CLI::Range(2, 99))
-      ->capture_default_str();
-  app->add_option("--synth-seed", a->synth_seed, "seed of the synthetic subjects")->capture_default_str();
+  AddDataSourceOptions(app, &a->source);
   app->add_option("--held-out", a->held_out, "subjects kept out of training, the last in name order")
       ->check(CLI::Range(1, 98))
       ->capture_default_str();
@@ -191,7 +186,7 @@ Command AddTrain(CLI::App& tool) {
             if (a->quick) {  // seconds, not minutes
               ApplyQuick(*app, {32, 16, 32, 32, 2, 1, 40, 4, 32, 5}, Setup(a.get()));
               if (app->count("--goal-steps") == 0) a->train.goal_steps = 40;
-              if (app->count("--subjects") == 0) a->subjects = 4;
+              if (app->count("--subjects") == 0) a->source.subjects = 4;
               if (app->count("--held-out") == 0) a->held_out = 1;
               if (app->count("--validation") == 0) a->validation = 1;
               a->train.log_every = 10;

@@ -87,4 +87,14 @@ std::vector<Trial> HeldOutTrials(const nlohmann::json& d, const std::string& dat
   return out;
 }
 
+void AddDataSourceOptions(CLI::App* app, DataSource* source) {
+  app->add_option("--data", source->data_dir, "a data set folder (default: synthetic subjects)")
+      ->check(CLI::ExistingDirectory);
+  app->add_option("--subjects", source->subjects, "synthetic subjects")
+      ->check(CLI::Range(2, 99))
+      ->capture_default_str();
+  app->add_option("--synth-seed", source->synth_seed, "seed of the synthetic subjects")
+      ->capture_default_str();
+}
+
 }  // namespace gazecast::tool

@@ -2,6 +2,7 @@
 // subjects generated in memory, split into training and held-out subjects.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -14,6 +15,15 @@ struct SubjectSplit {
   std::vector<Trial> train, validation, held_out;
   nlohmann::json description;  // stored in the model file's "data" metadata
 };
+
+// Where the trials come from, as `gazecast train` and `gazecast eval` take it: --data, --subjects,
+// --synth-seed.
+struct DataSource {
+  std::string data_dir;  // empty: synthetic subjects
+  int subjects = 15;
+  long synth_seed = 1;
+};
+void AddDataSourceOptions(CLI::App* app, DataSource* source);
 
 // `data_dir` empty: `subjects` synthetic subjects of seed `synth_seed`. The last `held_out` subjects (in
 // name order) are held out. `extra_train_subjects` more synthetic subjects of the same seed (indices

@@ -8,6 +8,7 @@
 
 #include "gazecast/eval/protocol.hpp"
 #include "gazecast/eval/results.hpp"
+#include "gazecast/eval/serving_fit.hpp"
 #include "gazecast/model/config.hpp"
 #include "gazecast/train/trainer.hpp"
 
@@ -23,6 +24,7 @@ struct RunConfig {
   int validation_subjects = 2;  // the split's last training subjects, kept to fit the served blend on
   std::string served_variant = "linear";  // the variant the served forecast blends with the rules
   double reach_peak_speed = 0.85;         // m/s, the minimum-jerk baseline's
+  ServingFitOptions serving_fit;
 };
 
 // One FoldResult per test group of the split; progress goes to config.train.progress.
