@@ -48,6 +48,8 @@ TEST(ServerConfig, BadValuesNameTheKeyAndWhatIsAllowed) {
                     "\"rest_speed\" must be below \"onset_speed\"");
   ExpectConfigError(R"({"devices": [1]})", "\"devices\" must be a list of non-empty device id strings");
   ExpectConfigError("{", "not valid JSON");
+  // Found by fuzz_server_config: a number too large for a double escaped as nlohmann's out_of_range.
+  ExpectConfigError(R"({"frame_rate": 777777E677})", "not valid JSON");
 }
 
 gazecast_msgs::msg::Hands GoodHands() {

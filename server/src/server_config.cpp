@@ -79,7 +79,7 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   json doc;
   try {
     doc = json::parse(json_text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number that overflows
     throw std::invalid_argument(origin + ": not valid JSON: " + e.what());
   }
   if (!doc.is_object()) throw std::invalid_argument(origin + ": expected a JSON object");

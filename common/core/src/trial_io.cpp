@@ -202,7 +202,7 @@ Trial TrialFromJsonText(const std::string& text, const std::string& origin) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number that overflows
     Fail(origin, "(file)", std::string("not valid JSON: ") + e.what());
   }
   FieldReader r(doc, origin, "");

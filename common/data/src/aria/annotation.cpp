@@ -87,7 +87,7 @@ Annotation ParseAnnotation(const std::string& json_text, const std::string& orig
   json doc;
   try {
     doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number that overflows
     throw AnnotationError(origin + ": not valid JSON: " + e.what());
   }
   if (!doc.is_object()) throw AnnotationError(origin + ": expected a JSON object");
