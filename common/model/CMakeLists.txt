@@ -12,4 +12,4 @@ set_source_files_properties(src/kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-ma
 # GCC 12's avx512fintrin.h trips -W(maybe-)uninitialized on its own _mm512_undefined values inside Eigen's
 # packet code: false positives there.
 set_source_files_properties(src/kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                            "-mavx512f;-mavx2;-mfma;-Wno-maybe-uninitialized;-Wno-uninitialized")
+                            "-mavx512f;-mavx2;-mfma;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>;-Wno-uninitialized")

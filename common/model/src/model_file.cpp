@@ -174,7 +174,10 @@ std::map<std::string, std::string> ReadModelMetadata(const std::string& path) {
 }
 
 std::unique_ptr<ForecastModel> LoadModel(const std::string& path) {
-  const std::string bytes = ReadAll(path);
+  return ParseModel(ReadAll(path), path);
+}
+
+std::unique_ptr<ForecastModel> ParseModel(const std::string& bytes, const std::string& path) {
   const ParsedFile f = Parse(path, bytes);
   const std::string& format = Require(path, f.metadata, "format");
   if (format == "gazecast-model-1")
