@@ -8,6 +8,9 @@
       Forecast latency, end to end: from the arrival of a hands sample at a logger beside the player (the
       moment it was published, give or take a local hop) to the arrival of the forecast stamped with it at
       a logger beside the clients. Both loggers read one clock (one machine). Prints percentiles in ms.
+  recording.py drift REC [--window S] [--json FILE]
+      Forecast latency over time from one logger that records both hands and forecasts: p50 and p99 of the
+      first and of the last S seconds (default 60), from the hands sample's arrival to its forecast's.
 """
 import argparse
 import json
@@ -75,6 +78,39 @@ def latency(args):
     return 0
 
 
+def latencies(path):
+    """(arrival time, latency in ms) of every forecast whose hands sample is in the same recording."""
+    arrived = {}
+    for j in samples(path, "hands"):
+        arrived[(j["sample"]["device_id"], stamp_ns(j["sample"]["header"]))] = j["received"]
+    out = []
+    for j in samples(path, "forecast"):
+        key = (j["sample"]["device_id"], stamp_ns(j["sample"]["header"]))
+        if key in arrived:
+            out.append((j["received"], (j["received"] - arrived[key]) * 1000.0))
+    return out
+
+
+def drift(args):
+    values = latencies(args.recording)
+    if not values:
+        print("drift: no forecast matched a recorded hands sample")
+        return 1
+    start, end = values[0][0], values[-1][0]
+    first = [ms for t, ms in values if t < start + args.window]
+    last = [ms for t, ms in values if t >= end - args.window]
+    result = {"forecasts": len(values), "seconds": end - start, "window_s": args.window,
+              "first": {"forecasts": len(first), "p50_ms": percentile(first, 0.5), "p99_ms": percentile(first, 0.99)},
+              "last": {"forecasts": len(last), "p50_ms": percentile(last, 0.5), "p99_ms": percentile(last, 0.99)}}
+    print(f"drift: {len(values)} forecasts over {end - start:.0f} s; first {args.window:.0f} s p50 "
+          f"{result['first']['p50_ms']:.1f} ms p99 {result['first']['p99_ms']:.1f} ms; last {args.window:.0f} s "
+          f"p50 {result['last']['p50_ms']:.1f} ms p99 {result['last']['p99_ms']:.1f} ms")
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(result, f, indent=2)
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     commands = parser.add_subparsers(dest="command", required=True)
@@ -88,6 +124,11 @@ def main():
     lat.add_argument("--clients", required=True)
     lat.add_argument("--label", default="forecast latency")
     lat.set_defaults(run=latency)
+    d = commands.add_parser("drift")
+    d.add_argument("recording")
+    d.add_argument("--window", type=float, default=60.0)
+    d.add_argument("--json")
+    d.set_defaults(run=drift)
     args = parser.parse_args()
     return args.run(args)
 
