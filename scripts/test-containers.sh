@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/steps.sh
-[ "$(id -u)" -eq 0 ] || fail "needs root (rootful podman, nftables)"
+[ "$(id -u)" -eq 0 ] || exec sudo -E "$0" "$@"  # rootful podman and nftables
 export CONTAINERS_CONF=$PWD/docker/containers.conf
 IMAGE=${IMAGE:-localhost/gazecast:latest}
 config=/opt/gazecast/share/gazecast/config

@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/steps.sh
-[ "$(id -u)" -eq 0 ] || fail "needs root (ip netns)"
+[ "$(id -u)" -eq 0 ] || exec sudo -E "$0" "$@"  # ip netns
 RATE=${RATE:-20mbit}
 LOSS_PERCENT=${LOSS_PERCENT:-1}
 TRIALS=${TRIALS:-3}
