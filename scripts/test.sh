@@ -16,9 +16,5 @@ run_suite() {  # NAME CMAKE_ARGS...
 }
 
 run_suite release -DCMAKE_BUILD_TYPE=Release
-# new_delete_type_mismatch=0: Debian's Fast DDS 2.9.1 deletes its own statistics writers and readers through a
-# base of another size (RTPSWriter::~RTPSWriter, StatisticsWriterImpl); that is inside libfastrtps, not here,
-# and every other ASan check stays on.
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0 \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  run_suite sanitize -DCMAKE_BUILD_TYPE=Debug -DGAZECAST_SANITIZE=ON
+source scripts/sanitizer-env.sh
+run_suite sanitize -DCMAKE_BUILD_TYPE=Debug -DGAZECAST_SANITIZE=ON
