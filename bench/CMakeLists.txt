@@ -12,3 +12,7 @@ if(benchmark_FOUND)
   target_link_libraries(bench_model PRIVATE gazecast_eval gazecast_data benchmark::benchmark)
   target_compile_definitions(bench_model PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The PyTorch peer's C++ side (bench/pytorch_peer.py runs it).
+add_executable(bench_peer_case peer_case.cpp)
+target_link_libraries(bench_peer_case PRIVATE gazecast_predict gazecast_data gazecast_cli)

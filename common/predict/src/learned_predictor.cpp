@@ -30,24 +30,33 @@ std::string LearnedPredictor::Variant() const {
   return ToString(model_->generator_config.fusion);
 }
 
-LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
+NetworkInput LearnedPredictor::Tokenise(const PredictorInput& input) const {
   const int n = static_cast<int>(input.frames.size());
   if (n < MinInputFrames())
     throw std::invalid_argument("learned predictor needs at least " + std::to_string(MinInputFrames()) +
                                 " input frames, got " + std::to_string(n));
   const ForecastModel& m = *model_;
-  LearnedForecast out;
-  out.window = MakeCanonicalWindow(input.frames, input.objects);
-  const CanonicalWindow& w = out.window;
-  const int codes_in = std::min(n / kFramesPerCode, m.MaxInputCodes());
-  const int begin = (n / kFramesPerCode - codes_in) * kFramesPerCode;  // the newest whole codes
+  NetworkInput in;
+  in.window = MakeCanonicalWindow(input.frames, input.objects);
+  in.codes_in = std::min(n / kFramesPerCode, m.MaxInputCodes());
+  in.begin = (n / kFramesPerCode - in.codes_in) * kFramesPerCode;
+  in.pose_features = PoseFeatures(m.normalizer, in.window, in.begin, in.codes_in * kFramesPerCode);
+  in.gaze_features = GazeFeatures(m.normalizer, in.window, in.begin, in.codes_in);
+  in.object_features = ObjectFeatures(m.normalizer, in.window);
+  return in;
+}
 
+LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
+  const ForecastModel& m = *model_;
+  NetworkInput in = Tokenise(input);
+  const int n = static_cast<int>(input.frames.size()), begin = in.begin, codes_in = in.codes_in;
+  const Mat<float>& gaze = in.gaze_features;
+  LearnedForecast out;
   CodeForecast& codes = out.codes;
-  codes.input_codes = m.vqvae->Encode(PoseFeatures(m.normalizer, w, begin, codes_in * kFramesPerCode));
-  const Mat<float> gaze = GazeFeatures(m.normalizer, w, begin, codes_in);
+  codes.input_codes = m.vqvae->Encode(in.pose_features);
   const Generator<float>& gen = *m.generator;
   Mat<float> logits;
-  DecodeState<float> state = gen.Begin(ObjectFeatures(m.normalizer, w), &logits);
+  DecodeState<float> state = gen.Begin(in.object_features, &logits);
   logits = gen.Extend(codes.input_codes, gaze, &state);
   Mat<float> held(1, kGazeFeatureDims);
   for (int f = 0; f < kFramesPerCode; ++f)
@@ -68,7 +77,10 @@ LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
 
   std::vector<int> all = codes.input_codes;
   all.insert(all.end(), codes.predicted_codes.begin(), codes.predicted_codes.end());
-  const Eigen::MatrixXd decoded = m.normalizer.Denormalise(m.vqvae->Decode(all));  // canonical, from `begin`
+  out.decoded = m.normalizer.Denormalise(m.vqvae->Decode(all));
+  const Eigen::MatrixXd& decoded = out.decoded;
+  out.window = std::move(in.window);
+  const CanonicalWindow& w = out.window;
   double recon = 0;
   int hands = 0;
   for (int r = 0; r < codes_in * kFramesPerCode; ++r)
@@ -103,7 +115,8 @@ double LearnedPredictor::Flops(int input_codes, int predicted_codes) const {
 }
 
 std::unique_ptr<LearnedPredictor> LoadLearnedPredictor(const std::string& path) {
-  return std::make_unique<LearnedPredictor>(std::shared_ptr<const ForecastModel>(LoadModel(path)));
+  return std::make_unique<LearnedPredictor>(
+      std::shared_ptr<const ForecastModel>(LoadModelForInference(path)));
 }
 
 }  // namespace gazecast

@@ -22,7 +22,7 @@ std::unique_ptr<Predictor> MakePredictor(const std::string& spec) {
   if (!std::filesystem::is_regular_file(file))
     throw std::invalid_argument(
         "model must be \"default\", \"constant-velocity\", a model file or learned:FILE; no file " + file);
-  std::shared_ptr<const model::ForecastModel> m = model::LoadModel(file);
+  std::shared_ptr<const model::ForecastModel> m = model::LoadModelForInference(file);
   if (learned_only) return std::make_unique<LearnedPredictor>(m);
   return std::make_unique<ServedPredictor>(m);
 }

@@ -21,6 +21,16 @@ struct CodeForecast {
   double end_probability = 0;
 };
 
+// What the networks are fed for one forecast: the model's input pipeline applied to a PredictorInput.
+struct NetworkInput {
+  model::CanonicalWindow window;
+  int begin = 0;     // the window row of the first encoded frame
+  int codes_in = 0;  // input codes: the newest whole codes of the window, at most MaxInputCodes
+  model::Mat<float> pose_features;    // codes_in × 4 rows from `begin`, the encoder's input
+  model::Mat<float> gaze_features;    // one row per input code
+  model::Mat<float> object_features;  // one row per object
+};
+
 // Everything one learned forecast produces.
 struct LearnedForecast {
   Forecast forecast;
@@ -29,6 +39,7 @@ struct LearnedForecast {
   // Mean palm distance between the input frames and the model's decoding of them (m, tracked hands only):
   // how well the model's view reproduces what was seen; large for inputs unlike its training data.
   double input_reconstruction_error = 0;
+  Eigen::MatrixXd decoded;  // every decoded frame from the window's row `begin`, canonical coordinates
 };
 
 class LearnedPredictor : public Predictor {
@@ -42,6 +53,7 @@ class LearnedPredictor : public Predictor {
   int MaxHorizonFrames() const override { return model_->max_horizon_frames; }
   const OnsetConfig* TrainedOnset() const override { return &model_->onset; }
 
+  NetworkInput Tokenise(const PredictorInput& input) const;
   LearnedForecast Run(const PredictorInput& input) const;
   // FLOPs of one forecast with `input_codes` observed and `predicted_codes` generated.
   double Flops(int input_codes, int predicted_codes) const;

@@ -1,0 +1,293 @@
+#!/usr/bin/python3
+"""The gazecast network in PyTorch, side by side with the C++ one.
+
+Loads the shipped safetensors file, rebuilds both networks (causal VQ-VAE encoder, codebook, decoder; the
+autoregressive transformer with its object token, token fusion and key/value cache), feeds them the C++
+pipeline's features for the same forecasts (bench_peer_case writes them), and checks that the codes are
+equal and every decoded frame is within 1e-4 m of the C++ one. Then it times both on one core in one run:
+the C++ time is a whole learned forecast (input pipeline included), the PyTorch time the networks alone.
+
+  bench/pytorch_peer.py [--model FILE] [--frames 8,44] [--repeats N] [--cpu K] [--json FILE]
+
+Needs Debian's python3-torch (the interpreter is /usr/bin/python3 on purpose) and a Release build
+(build/release/bin/bench_peer_case).
+"""
+import argparse
+import json
+import os
+import statistics
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+FRAMES_PER_CODE = 4
+LAYER_NORM_EPS = 1e-5
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def load_safetensors(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    header_size = struct.unpack("<Q", data[:8])[0]
+    header = json.loads(data[8 : 8 + header_size])
+    metadata = header.pop("__metadata__", {})
+    tensors = {}
+    for name, entry in header.items():
+        if entry["dtype"] != "F32":
+            raise ValueError(f"{path}: tensor {name} is {entry['dtype']}, expected F32")
+        begin, end = entry["data_offsets"]
+        values = np.frombuffer(data, dtype="<f4", count=(end - begin) // 4, offset=8 + header_size + begin)
+        tensors[name] = torch.from_numpy(values.copy()).reshape(entry["shape"])
+    return tensors, metadata
+
+
+class Conv1d:
+    """gazecast's convolution: weight stored (out, kernel, in), padding on each side given apart."""
+
+    def __init__(self, p, name, stride=1, dilation=1, left=1, right=1):
+        self.weight = p[name + ".weight"].permute(0, 2, 1).contiguous()
+        self.bias = p[name + ".bias"]
+        self.stride, self.dilation, self.left, self.right = stride, dilation, left, right
+
+    def __call__(self, x):  # x: (1, channels, time)
+        x = F.pad(x, (self.left, self.right))
+        return F.conv1d(x, self.weight, self.bias, stride=self.stride, dilation=self.dilation)
+
+
+def res_stack(p, name, depth, growth, causal):
+    blocks = []
+    for index in range(depth):
+        dilation = growth ** (depth - 1 - index)
+        left, right = (2 * dilation, 0) if causal else (dilation, dilation)
+        dilated = Conv1d(p, f"{name}.{index}.conv1", dilation=dilation, left=left, right=right)
+        pointwise = Conv1d(p, f"{name}.{index}.conv2", left=0, right=0)
+        blocks.append((dilated, pointwise))
+    return blocks
+
+
+def run_res_stack(blocks, x):
+    for dilated, pointwise in blocks:
+        x = x + pointwise(F.relu(dilated(F.relu(x))))
+    return x
+
+
+class VqVae:
+    def __init__(self, p, config):
+        causal = config.get("causal_encoder", False)
+        k3 = (2, 0) if causal else (1, 1)
+        depth, growth = config["res_depth"], config["dilation_growth"]
+        self.enc_in = Conv1d(p, "vq.enc.in", left=k3[0], right=k3[1])
+        self.enc_down = [
+            (
+                Conv1d(p, f"vq.enc.down{level}.conv", stride=2, left=k3[0], right=k3[1]),
+                res_stack(p, f"vq.enc.down{level}.res", depth, growth, causal),
+            )
+            for level in range(2)
+        ]
+        self.enc_out = Conv1d(p, "vq.enc.out", left=k3[0], right=k3[1])
+        self.codebook = p["vq.quantizer.codebook"]
+        self.codebook_sq = (self.codebook * self.codebook).sum(dim=1)
+        self.dec_in = Conv1d(p, "vq.dec.in")
+        self.dec_up = [
+            (res_stack(p, f"vq.dec.up{level}.res", depth, growth, False), Conv1d(p, f"vq.dec.up{level}.conv"))
+            for level in range(2)
+        ]
+        self.dec_post = Conv1d(p, "vq.dec.post")
+        self.dec_out = Conv1d(p, "vq.dec.out")
+
+    def encode(self, pose_features):  # (frames, 128) -> codes
+        h = F.relu(self.enc_in(pose_features.t().unsqueeze(0)))
+        for down, blocks in self.enc_down:
+            h = run_res_stack(blocks, down(h))
+        encoded = self.enc_out(h)[0].t()  # (codes, code_dim)
+        return torch.argmin(self.codebook_sq - 2 * encoded @ self.codebook.t(), dim=1)
+
+    def decode(self, codes):  # (n,) -> (4n, 126), normalised
+        h = F.relu(self.dec_in(self.codebook[codes].t().unsqueeze(0)))
+        for blocks, conv in self.dec_up:
+            h = conv(torch.repeat_interleave(run_res_stack(blocks, h), 2, dim=2))
+        return self.dec_out(F.relu(self.dec_post(h)))[0].t()
+
+
+class Generator:
+    def __init__(self, p, config, codes):
+        self.dim, self.heads, self.layers = config["dim"], config["heads"], config["layers"]
+        self.max_tokens, self.fusion, self.end_token = config["max_tokens"], config["fusion"], codes
+        self.p = p
+
+    def linear(self, name, x):
+        return F.linear(x, self.p[name + ".weight"], self.p.get(name + ".bias"))
+
+    def layer_norm(self, name, x):
+        return F.layer_norm(x, (self.dim,), self.p[name + ".weight"], self.p[name + ".bias"], LAYER_NORM_EPS)
+
+    def object_token(self, objects):  # (objects, 12) -> (1, dim)
+        if objects.shape[0] == 0:
+            pooled = torch.zeros(1, self.dim)
+        else:
+            pooled = F.relu(self.linear("gen.objects.embed", objects)).max(dim=0, keepdim=True).values
+        return self.linear("gen.objects.out", pooled)
+
+    def code_tokens(self, codes, gaze):  # (n,), (n, 16) -> (n, dim)
+        e = self.p["gen.fusion.code.weight"][codes]
+        if self.fusion == "none":
+            return e
+        g = self.linear("gen.fusion.gaze", gaze)
+        if self.fusion == "sum":
+            return e + g
+        if self.fusion == "conv":
+            k = self.p["gen.fusion.conv"]
+            return k[0] * e + k[1] * g + k[2]
+        return F.relu(self.linear("gen.fusion.mix", torch.cat([e, g], dim=1)))
+
+    def begin(self):
+        head_dim = self.dim // self.heads
+        return {
+            "position": 0,
+            "k": [torch.zeros(self.heads, self.max_tokens, head_dim) for _ in range(self.layers)],
+            "v": [torch.zeros(self.heads, self.max_tokens, head_dim) for _ in range(self.layers)],
+        }
+
+    def attention(self, name, x, state, layer):
+        rows, start = x.shape[0], state["position"]
+        seen, head_dim = start + rows, self.dim // self.heads
+        q, k, v = self.linear(name + ".qkv", x).split(self.dim, dim=1)
+        state["k"][layer][:, start:seen] = k.reshape(rows, self.heads, head_dim).transpose(0, 1)
+        state["v"][layer][:, start:seen] = v.reshape(rows, self.heads, head_dim).transpose(0, 1)
+        q = q.reshape(rows, self.heads, head_dim).transpose(0, 1)
+        scores = q @ state["k"][layer][:, :seen].transpose(1, 2) / head_dim**0.5
+        future = torch.arange(seen).unsqueeze(0) > (start + torch.arange(rows)).unsqueeze(1)
+        scores = scores.masked_fill(future, float("-inf"))
+        y = torch.softmax(scores, dim=-1) @ state["v"][layer][:, :seen]
+        return self.linear(name + ".proj", y.transpose(0, 1).reshape(rows, self.dim))
+
+    def head(self, tokens, state):  # tokens (rows, dim) -> logits of the last row
+        rows, start = tokens.shape[0], state["position"]
+        x = tokens + self.p["gen.position.weight"][start : start + rows]
+        for layer in range(self.layers):
+            block = f"gen.block{layer}"
+            x = x + self.attention(block + ".attn", self.layer_norm(block + ".ln1", x), state, layer)
+            hidden = F.gelu(self.linear(block + ".mlp.fc", self.layer_norm(block + ".ln2", x)), approximate="tanh")
+            x = x + self.linear(block + ".mlp.proj", hidden)
+        state["position"] += rows
+        return self.linear("gen.head", self.layer_norm("gen.final_norm", x[-1:]))
+
+
+class PeerModel:
+    def __init__(self, path):
+        tensors, metadata = load_safetensors(path)
+        architecture = json.loads(metadata["architecture"])
+        normalisation = json.loads(metadata["normalisation"])
+        self.vqvae = VqVae(tensors, architecture["vqvae"])
+        codes = architecture["vqvae"]["codes"]
+        self.generator = Generator(tensors, architecture["generator"], codes)
+        self.horizon_codes = -(-architecture["max_horizon_frames"] // FRAMES_PER_CODE)
+        self.pose_mean = np.array(normalisation["pose_mean"])
+        self.pose_std = np.array(normalisation["pose_std"])
+
+    def forecast(self, pose_features, gaze_features, object_features):
+        """Codes in, codes predicted (greedy, until End or the horizon), every frame decoded (normalised)."""
+        gen = self.generator
+        input_codes = self.vqvae.encode(pose_features)
+        state = gen.begin()
+        gen.head(gen.object_token(object_features), state)
+        logits = gen.head(gen.code_tokens(input_codes, gaze_features), state)
+        held_gaze = gaze_features[-1:, -4:].repeat(1, FRAMES_PER_CODE)  # future tokens hold the last gaze
+        predicted = []
+        for k in range(self.horizon_codes):
+            best = int(torch.argmax(logits[0]))
+            if best == gen.end_token:
+                break
+            predicted.append(best)
+            if k + 1 < self.horizon_codes:
+                logits = gen.head(gen.code_tokens(torch.tensor([best]), held_gaze), state)
+        all_codes = torch.cat([input_codes, torch.tensor(predicted, dtype=torch.long)])
+        return input_codes.tolist(), predicted, self.vqvae.decode(all_codes)
+
+    def denormalise(self, decoded):
+        return decoded.double().numpy() * self.pose_std + self.pose_mean
+
+
+def time_forecasts(model, inputs, repeats):
+    ms = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        model.forecast(*inputs)
+        ms.append((time.perf_counter() - start) * 1e3)
+    return statistics.median(ms), min(ms)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--model", default=os.path.join(ROOT, "models", "gazecast-default.safetensors"))
+    parser.add_argument("--frames", default="8,44", help="input lengths, comma separated")
+    parser.add_argument("--repeats", type=int, default=200, help="timed forecasts per input length and side")
+    parser.add_argument("--cpu", type=int, default=min(os.sched_getaffinity(0)), help="the one core both use")
+    parser.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "bin", "bench_peer_case"))
+    parser.add_argument("--json", help="also write the results to FILE")
+    args = parser.parse_args()
+
+    torch.set_num_threads(1)
+    os.sched_setaffinity(0, {args.cpu})
+    with tempfile.TemporaryDirectory() as tmp:
+        case_file = os.path.join(tmp, "cases.json")
+        subprocess.run(
+            ["taskset", "-c", str(args.cpu), args.bin, "--model", args.model, "--frames", args.frames,
+             "--repeats", str(args.repeats), "--out", case_file],
+            check=True,
+        )
+        with open(case_file) as f:
+            cases = json.load(f)["cases"]
+
+    model = PeerModel(args.model)
+    rows, agree = [], True
+    with torch.inference_mode():
+        for case in cases:
+            inputs = tuple(
+                torch.tensor(case[key], dtype=torch.float32).reshape(-1, width)
+                for key, width in (("pose_features", 128), ("gaze_features", 16), ("object_features", 12))
+            )
+            input_codes, predicted, decoded = model.forecast(*inputs)
+            codes_equal = input_codes == case["input_codes"] and predicted == case["predicted_codes"]
+            cpp_frames = np.array(case["decoded_canonical_m"]).reshape(-1, 42, 3)
+            peer_frames = model.denormalise(decoded).reshape(-1, 42, 3)
+            if peer_frames.shape == cpp_frames.shape:
+                max_joint_m = float(np.linalg.norm(peer_frames - cpp_frames, axis=2).max())
+            else:
+                max_joint_m = float("inf")
+            peer_median, peer_min = time_forecasts(model, inputs, args.repeats)
+            ok = codes_equal and max_joint_m <= 1e-4
+            agree &= ok
+            rows.append({
+                "frames": case["frames"], "input_codes": len(input_codes), "predicted_codes": len(predicted),
+                "codes_equal": codes_equal, "max_joint_difference_m": max_joint_m,
+                "cpp_median_ms": case["cpp_median_ms"], "cpp_min_ms": case["cpp_min_ms"],
+                "pytorch_median_ms": peer_median, "pytorch_min_ms": peer_min,
+                "speedup": peer_median / case["cpp_median_ms"],
+            })
+
+    print(f"PyTorch {torch.__version__}, 1 thread, core {args.cpu}, {args.repeats} forecasts per side")
+    print("frames  codes in+out  codes equal  max joint diff   C++ ms  PyTorch ms  C++ speed-up")
+    for r in rows:
+        print(f"{r['frames']:6d}  {r['input_codes']:5d}+{r['predicted_codes']:<6d}  {str(r['codes_equal']):>11s}"
+              f"  {r['max_joint_difference_m']:11.2e} m  {r['cpp_median_ms']:7.3f}  {r['pytorch_median_ms']:10.3f}"
+              f"  {r['speedup']:11.1f}x")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"torch": torch.__version__, "threads": 1, "cpu": args.cpu, "repeats": args.repeats,
+                       "rows": rows}, f, indent=2)
+            f.write("\n")
+    if not agree:
+        print("pytorch_peer: the PyTorch forecast differs from the C++ one", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
