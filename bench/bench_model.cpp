@@ -1,8 +1,10 @@
 // Speed of the default model on one core: time per forecast at 8 and 44 input frames (full horizon), its
-// FLOP count and the fraction of the core's peak; training throughput of both stages.
+// FLOP count and the fraction of the core's peak, frozen for inference (as served) and as training holds it
+// (the general matrix product, the baseline); training throughput of both stages.
 //   bench_model [MODEL]   (default: models/gazecast-default.safetensors of the source tree)
-// Peak = cpu MHz (/proc/cpuinfo) × FLOPs per cycle: 32 for AVX2 + FMA (two 256-bit FMA pipes, single
-// precision), 8 for the SSE2 code a build without -march flags emits (4-wide add and multiply pipes).
+// Peak = cpu MHz (/proc/cpuinfo) × FLOPs per cycle: 64 for AVX-512 (two 512-bit FMA pipes, single
+// precision), 32 for AVX2 + FMA (two 256-bit FMA pipes), 8 for the SSE2 code a build without -march flags
+// emits (4-wide add and multiply pipes).
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -43,14 +45,21 @@ const std::vector<Trial>& Trials() {
   return trials;
 }
 
+// As served: the model frozen for inference, its weights kept transposed for the small-batch kernel.
 LearnedPredictor& Predictor() {
   static auto predictor = LoadLearnedPredictor(g_model_path);
   return *predictor;
 }
 
-void BM_Forecast(benchmark::State& state) {
+// The baseline in the same run: the model as training holds it, every product a general matrix product.
+LearnedPredictor& UnfrozenPredictor() {
+  static LearnedPredictor predictor(
+      std::shared_ptr<const model::ForecastModel>(model::LoadModel(g_model_path)));
+  return predictor;
+}
+
+void RunForecasts(benchmark::State& state, LearnedPredictor& predictor) {
   const int frames = static_cast<int>(state.range(0));
-  auto& predictor = Predictor();
   const Trial& trial = Trials()[0];
   const PredictorInput input = TrialWindow(trial, DetectedOnset(trial, predictor.Model().onset), frames);
   const CodeForecast codes = predictor.Run(input).codes;
@@ -61,10 +70,20 @@ void BM_Forecast(benchmark::State& state) {
   state.counters["predicted_codes"] = static_cast<double>(codes.predicted_codes.size());
   state.counters["MFLOP"] = flops / 1e6;
   state.counters["GFLOPS"] = benchmark::Counter(flops / 1e9, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["peak_GFLOPS_avx512"] = cpu.mhz * 1e-3 * 64;
   state.counters["peak_GFLOPS_avx2"] = cpu.mhz * 1e-3 * 32;
   state.counters["peak_GFLOPS_sse2"] = cpu.mhz * 1e-3 * 8;
 }
+
+void BM_Forecast(benchmark::State& state) {
+  RunForecasts(state, Predictor());
+}
 BENCHMARK(BM_Forecast)->Arg(8)->Arg(44)->Unit(benchmark::kMillisecond);
+
+void BM_ForecastGeneralProduct(benchmark::State& state) {
+  RunForecasts(state, UnfrozenPredictor());
+}
+BENCHMARK(BM_ForecastGeneralProduct)->Arg(8)->Arg(44)->Unit(benchmark::kMillisecond);
 
 // A forecast that never predicts End before the horizon, whatever the model says: the worst case.
 void BM_ForecastFullHorizonFlops(benchmark::State& state) {

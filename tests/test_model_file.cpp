@@ -95,6 +95,33 @@ TEST(ModelFile, RoundTripKeepsWeightsAndMetadata) {
   std::filesystem::remove(path);
 }
 
+// Served models are frozen (weights kept transposed for the small-batch kernel, read-only): they compute
+// what the model computed before, and refuse to be changed.
+TEST(ModelFile, AModelFrozenForInferenceComputesWhatItDidAndIsReadOnly) {
+  const std::string path = TempPath("frozen.safetensors");
+  SaveModel(*TinyModel(), path);
+  const std::unique_ptr<const ForecastModel> trainable = LoadModel(path),
+                                             frozen = LoadModelForInference(path);
+  std::filesystem::remove(path);
+  Rng rng(9);
+  Mat<float> poses(24, kPoseFeatureDims), objects(3, kObjectFeatureDims), gaze(2, kGazeFeatureDims);
+  for (Mat<float>* m : {&poses, &objects, &gaze})
+    for (Eigen::Index i = 0; i < m->size(); ++i) m->data()[i] = static_cast<float>(rng.Normal(0.0, 1.0));
+  const std::vector<int> codes = trainable->vqvae->Encode(poses);
+  EXPECT_EQ(frozen->vqvae->Encode(poses), codes);
+  EXPECT_LT((frozen->vqvae->Decode(codes) - trainable->vqvae->Decode(codes)).cwiseAbs().maxCoeff(), 1e-5);
+  Mat<float> logits_trainable, logits_frozen;
+  DecodeState<float> a = trainable->generator->Begin(objects, &logits_trainable);
+  DecodeState<float> b = frozen->generator->Begin(objects, &logits_frozen);
+  EXPECT_LT((logits_frozen - logits_trainable).cwiseAbs().maxCoeff(), 1e-5);
+  logits_trainable = trainable->generator->Extend({codes[0], codes[1]}, gaze, &a);
+  logits_frozen = frozen->generator->Extend({codes[0], codes[1]}, gaze, &b);
+  EXPECT_LT((logits_frozen - logits_trainable).cwiseAbs().maxCoeff(), 1e-5);
+  auto& writable = const_cast<ForecastModel&>(*frozen);
+  EXPECT_THROW(writable.generator->arena().values(), std::logic_error);
+  EXPECT_NO_THROW(const_cast<ForecastModel&>(*trainable).generator->arena().values());
+}
+
 TEST(ModelFile, RefusesDamagedFiles) {
   const auto m = TinyModel();
   const std::string good = TempPath("good.safetensors"), bad = TempPath("bad.safetensors");

@@ -212,35 +212,81 @@ TEST(ModelLayers, SmoothL1BothBranches) {
 namespace gazecast::model {
 namespace {
 
-// Every Affine variant the CPU can run gives what Eigen's product gives, for the shapes the model uses.
+// Every Affine variant the CPU can run, from weights as stored and from weights transposed, gives what a
+// double-precision product gives, for the shapes the model uses and ragged ones.
 TEST(Kernels, EveryInstructionSetComputesTheSameAffineMap) {
   Rng rng(31);
   struct Variant {
     const char* name;
     bool runs;
     void (*affine)(const float*, int, int, const float*, int, const float*, float*);
+    void (*affine_transposed)(const float*, int, int, const float*, int, int, const float*, float*);
   };
   __builtin_cpu_init();
-  const Variant variants[] = {
-      {"baseline", true, kernels::AffineBaseline},
-      {"avx2+fma", __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"), kernels::AffineAvx2},
-      {"avx512f", __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma"), kernels::AffineAvx512}};
-  for (const auto& [rows, in, out] : {std::tuple{1, 128, 384}, {13, 128, 512}, {44, 384, 96}, {3, 7, 5}}) {
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma");
+  const Variant variants[] = {{"baseline", true, kernels::AffineBaseline, kernels::AffineTransposedBaseline},
+                              {"avx2+fma", avx2, kernels::AffineAvx2, kernels::AffineTransposedAvx2},
+                              {"avx512f", avx512, kernels::AffineAvx512, kernels::AffineTransposedAvx512},
+                              {"dispatched", true, kernels::Affine, kernels::AffineTransposed}};
+  for (const auto& [rows, in, out] : {std::tuple{1, 128, 384},
+                                      {13, 128, 512},
+                                      {44, 384, 96},
+                                      {11, 288, 126},
+                                      {3, 7, 5},
+                                      {6, 12, 257},
+                                      {2, 16, 33}}) {
     const Mat<float> x = RandomMat(rows, in, rng).cast<float>(), w = RandomMat(out, in, rng).cast<float>();
+    const int stride =
+        (out + kernels::kTransposedAlign - 1) / kernels::kTransposedAlign * kernels::kTransposedAlign;
+    Mat<float> wt = Mat<float>::Zero(in, stride);
+    wt.leftCols(out) = w.transpose();
     const Mat<float> b = RandomMat(1, out, rng).cast<float>();
     Mat<float> reference = (x.cast<double>() * w.cast<double>().transpose()).cast<float>();
     reference.rowwise() += b.row(0);
+    const double tolerance = 1e-4 * std::sqrt(in);
     for (const Variant& v : variants) {
       if (!v.runs) continue;
-      Mat<float> y(rows, out);
+      const std::string shape = std::string(v.name) + " " + std::to_string(rows) + "x" + std::to_string(in) +
+                                "->" + std::to_string(out);
+      Mat<float> y = Mat<float>::Constant(rows, out, 1e9f);
       v.affine(x.data(), rows, in, w.data(), out, b.data(), y.data());
-      EXPECT_LT((y - reference).cwiseAbs().maxCoeff(), 1e-4 * std::sqrt(in))
-          << v.name << " " << rows << "x" << in;
+      EXPECT_LT((y - reference).cwiseAbs().maxCoeff(), tolerance) << shape;
       v.affine(x.data(), rows, in, w.data(), out, nullptr, y.data());
-      EXPECT_LT((y.rowwise() + b.row(0) - reference).cwiseAbs().maxCoeff(), 1e-4 * std::sqrt(in)) << v.name;
+      EXPECT_LT((y.rowwise() + b.row(0) - reference).cwiseAbs().maxCoeff(), tolerance) << shape;
+      y.setConstant(1e9f);
+      v.affine_transposed(x.data(), rows, in, wt.data(), stride, out, b.data(), y.data());
+      EXPECT_LT((y - reference).cwiseAbs().maxCoeff(), tolerance) << "transposed " << shape;
+      v.affine_transposed(x.data(), rows, in, wt.data(), stride, out, nullptr, y.data());
+      EXPECT_LT((y.rowwise() + b.row(0) - reference).cwiseAbs().maxCoeff(), tolerance)
+          << "transposed " << shape;
     }
   }
   EXPECT_NE(std::string(kernels::InstructionSet()), "");
+}
+
+// A frozen arena keeps every matrix transposed beside it, and refuses changes that would leave the copy
+// stale; a layer gives the same output frozen as not.
+TEST(Kernels, AFrozenArenaServesTransposedWeightsAndIsReadOnly) {
+  Rng rng(5);
+  ParamArena<float> arena;
+  Linear<float> layer(&arena, "fc", 12, 40, rng);
+  const Mat<float> x = RandomMat(5, 12, rng).cast<float>();
+  const Mat<float> before = layer.Apply(x);
+  const size_t w = arena.Find("fc.weight")->offset;
+  EXPECT_EQ(arena.Transposed(w).values, nullptr);
+  arena.FreezeForInference();
+  const auto wt = arena.Transposed(w);
+  ASSERT_NE(wt.values, nullptr);
+  EXPECT_EQ(wt.stride, 64);  // 40 outputs padded to whole 32-float rows
+  const ParamArena<float>& read_only = arena;
+  EXPECT_EQ(wt.values[1 * 64 + 3], read_only.Value(w)[3 * 12 + 1]);  // wᵀ(1, 3) = w(3, 1)
+  EXPECT_EQ(wt.values[1 * 64 + 45], 0.0f);
+  EXPECT_EQ(arena.Transposed(arena.Find("fc.bias")->offset).values, nullptr);
+  EXPECT_LT((layer.Apply(x) - before).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_THROW(arena.Value(w), std::logic_error);
+  EXPECT_THROW(arena.values(), std::logic_error);
+  EXPECT_THROW(arena.Fill(w, 1, 0.0f), std::logic_error);
 }
 
 }  // namespace

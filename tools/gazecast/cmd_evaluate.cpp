@@ -65,7 +65,7 @@ std::string Table(const eval::ModelEvaluation& e, const std::string& title) {
 
 int Evaluate(const EvaluateArgs& a) {
   const std::string file = a.model == "default" ? DefaultModelFile() : a.model;
-  const auto m = model::LoadModel(file);
+  const auto m = model::LoadModelForInference(file);
   const std::vector<Trial> trials = LoadDataset(a.data);
   if (trials.empty()) throw std::invalid_argument(a.data + ": no trial files");
   const eval::ModelEvaluation e = eval::EvaluateModel(*m, trials, a.frames, a.lead);

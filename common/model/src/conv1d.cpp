@@ -32,12 +32,16 @@ Mat<S> Conv1d<S>::Columns(const Mat<S>& x) const {
 
 template <class S>
 Mat<S> Conv1d<S>::Affine(const Mat<S>& cols) const {
-  auto* a = const_cast<ParamArena<S>*>(arena_);
+  const ParamArena<S>* a = arena_;
   const int width = shape_.kernel * shape_.in;
-  if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernel
+  if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernels
     Mat<S> y(cols.rows(), shape_.out);
-    kernels::Affine(cols.data(), static_cast<int>(cols.rows()), width, a->Value(w_), shape_.out, a->Value(b_),
-                    y.data());
+    const int rows = static_cast<int>(cols.rows());
+    if (const auto wt = a->Transposed(w_); wt.values)
+      kernels::AffineTransposed(cols.data(), rows, width, wt.values, wt.stride, shape_.out, a->Value(b_),
+                                y.data());
+    else
+      kernels::Affine(cols.data(), rows, width, a->Value(w_), shape_.out, a->Value(b_), y.data());
     return y;
   } else {
     Mat<S> y = cols * a->ValueMat(w_, shape_.out, width).transpose();

@@ -14,7 +14,7 @@ Embedding<S>::Embedding(ParamArena<S>* arena, const std::string& name, int count
 
 template <class S>
 Mat<S> Embedding<S>::Apply(const std::vector<int>& ids) const {
-  auto* a = const_cast<ParamArena<S>*>(arena_);
+  const ParamArena<S>* a = arena_;
   const auto table = a->ValueMat(w_, count_, dim_);
   Mat<S> y(static_cast<Eigen::Index>(ids.size()), dim_);
   for (size_t i = 0; i < ids.size(); ++i) {

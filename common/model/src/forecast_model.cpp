@@ -14,6 +14,12 @@ std::unique_ptr<ForecastModel> ForecastModel::Create(const VqConfig& vq, const G
   return m;
 }
 
+void ForecastModel::FreezeForInference() {
+  vqvae->arena().FreezeForInference();
+  generator->arena().FreezeForInference();
+  if (goal_net) goal_net->arena().FreezeForInference();
+}
+
 int ForecastModel::MaxInputCodes() const {
   const int horizon_codes = (max_horizon_frames + kFramesPerCode - 1) / kFramesPerCode;
   return std::max(1, generator_config.max_tokens - 1 - horizon_codes);

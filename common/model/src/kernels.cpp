@@ -5,6 +5,8 @@
 
 #define GAZECAST_EIGEN Eigen
 #define GAZECAST_AFFINE AffineBaseline
+#define GAZECAST_AFFINE_TRANSPOSED AffineTransposedBaseline
+#define GAZECAST_VECTOR_BYTES 16
 #include "kernels_variant.inc"
 
 namespace gazecast::model::kernels {
@@ -12,8 +14,11 @@ namespace {
 
 using AffineFn = void (*)(const float*, int, int, const float*, int, const float*, float*);
 
+using AffineTransposedFn = void (*)(const float*, int, int, const float*, int, int, const float*, float*);
+
 struct Choice {
   AffineFn affine;
+  AffineTransposedFn affine_transposed;
   const char* name;
 };
 
@@ -23,10 +28,10 @@ Choice Choose() {
   const bool allow_avx2 = allow_avx512 || std::strcmp(cap, "avx2") == 0;
   __builtin_cpu_init();
   if (allow_avx512 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma"))
-    return {AffineAvx512, "avx512f"};
+    return {AffineAvx512, AffineTransposedAvx512, "avx512f"};
   if (allow_avx2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-    return {AffineAvx2, "avx2+fma"};
-  return {AffineBaseline, "baseline"};
+    return {AffineAvx2, AffineTransposedAvx2, "avx2+fma"};
+  return {AffineBaseline, AffineTransposedBaseline, "baseline"};
 }
 
 const Choice& Chosen() {
@@ -38,6 +43,11 @@ const Choice& Chosen() {
 
 void Affine(const float* x, int rows, int in, const float* w, int out, const float* b, float* y) {
   Chosen().affine(x, rows, in, w, out, b, y);
+}
+
+void AffineTransposed(const float* x, int rows, int in, const float* wt, int stride, int out, const float* b,
+                      float* y) {
+  Chosen().affine_transposed(x, rows, in, wt, stride, out, b, y);
 }
 
 const char* InstructionSet() {

@@ -18,7 +18,7 @@ LayerNorm<S>::LayerNorm(ParamArena<S>* arena, const std::string& name, int chann
 
 template <class S>
 Mat<S> LayerNorm<S>::Apply(const Mat<S>& x) const {
-  auto* a = const_cast<ParamArena<S>*>(arena_);
+  const ParamArena<S>* a = arena_;
   Mat<S> y(x.rows(), x.cols());
   for (Eigen::Index t = 0; t < x.rows(); ++t) {
     const S mean = x.row(t).mean();

@@ -32,8 +32,8 @@ Mat<S> Gelu<S>::Forward(const Mat<S>& x) {
 
 template <class S>
 Mat<S> Gelu<S>::Apply(const Mat<S>& x) const {
-  return x.unaryExpr(
-      [](S v) { return S(0.5) * v * (S(1) + std::tanh(S(kGeluC) * (v + S(0.044715) * v * v * v))); });
+  const auto v = x.array();
+  return (S(0.5) * v * (S(1) + (S(kGeluC) * (v + S(0.044715) * v.cube())).tanh())).matrix();
 }
 
 template <class S>

@@ -17,11 +17,15 @@ Linear<S>::Linear(ParamArena<S>* arena, const std::string& name, int in, int out
 
 template <class S>
 Mat<S> Linear<S>::Apply(const Mat<S>& x) const {
-  auto* a = const_cast<ParamArena<S>*>(arena_);
-  if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernel
+  const ParamArena<S>* a = arena_;
+  if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernels
     Mat<S> y(x.rows(), out_);
-    kernels::Affine(x.data(), static_cast<int>(x.rows()), in_, a->Value(w_), out_,
-                    bias_ ? a->Value(b_) : nullptr, y.data());
+    const float* b = bias_ ? a->Value(b_) : nullptr;
+    if (const auto wt = a->Transposed(w_); wt.values)
+      kernels::AffineTransposed(x.data(), static_cast<int>(x.rows()), in_, wt.values, wt.stride, out_, b,
+                                y.data());
+    else
+      kernels::Affine(x.data(), static_cast<int>(x.rows()), in_, a->Value(w_), out_, b, y.data());
     return y;
   } else {
     Mat<S> y = x * a->ValueMat(w_, out_, in_).transpose();

@@ -177,6 +177,12 @@ std::unique_ptr<ForecastModel> LoadModel(const std::string& path) {
   return ParseModel(ReadAll(path), path);
 }
 
+std::unique_ptr<ForecastModel> LoadModelForInference(const std::string& path) {
+  auto m = LoadModel(path);
+  m->FreezeForInference();
+  return m;
+}
+
 std::unique_ptr<ForecastModel> ParseModel(const std::string& bytes, const std::string& path) {
   const ParsedFile f = Parse(path, bytes);
   const std::string& format = Require(path, f.metadata, "format");

@@ -16,7 +16,7 @@ Quantizer<S>::Quantizer(ParamArena<S>* arena, const std::string& name, const VqC
 
 template <class S>
 std::vector<int> Quantizer<S>::Nearest(const Mat<S>& e) const {
-  const auto book = const_cast<ParamArena<S>*>(arena_)->ValueMat(w_, k_, d_);
+  const auto book = static_cast<const ParamArena<S>*>(arena_)->ValueMat(w_, k_, d_);
   const Vec<S> book_sq = book.rowwise().squaredNorm();
   const Mat<S> cross = e * book.transpose();
   std::vector<int> codes(e.rows());
@@ -30,7 +30,7 @@ std::vector<int> Quantizer<S>::Nearest(const Mat<S>& e) const {
 
 template <class S>
 Mat<S> Quantizer<S>::Lookup(const std::vector<int>& codes) const {
-  const auto book = const_cast<ParamArena<S>*>(arena_)->ValueMat(w_, k_, d_);
+  const auto book = static_cast<const ParamArena<S>*>(arena_)->ValueMat(w_, k_, d_);
   Mat<S> q(static_cast<Eigen::Index>(codes.size()), d_);
   for (size_t t = 0; t < codes.size(); ++t) q.row(static_cast<Eigen::Index>(t)) = book.row(codes[t]);
   return q;

@@ -63,7 +63,7 @@ Mat<S> TokenFusion<S>::Apply(const std::vector<int>& codes, const Mat<S>& gaze) 
   const Mat<S> g = gaze_.Apply(gaze);
   if (fusion_ == Fusion::kSum) return e + g;
   if (fusion_ == Fusion::kConv) {
-    const S* k = const_cast<ParamArena<S>*>(arena_)->Value(conv_);
+    const S* k = static_cast<const ParamArena<S>*>(arena_)->Value(conv_);
     return (k[0] * e + k[1] * g).array() + k[2];
   }
   Mat<S> both(e.rows(), 2 * dim_);

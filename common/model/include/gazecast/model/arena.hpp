@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ template <class S>
 using MatMap = Eigen::Map<Mat<S>>;
 template <class S>
 using RowVecMap = Eigen::Map<RowVec<S>>;
+template <class S>
+using ConstMatMap = Eigen::Map<const Mat<S>>;
+template <class S>
+using ConstRowVecMap = Eigen::Map<const RowVec<S>>;
 
 struct ParamInfo {
   std::string name;
@@ -38,19 +43,36 @@ class ParamArena {
   // Adds a zero-initialised tensor and returns its offset.
   size_t Add(const std::string& name, const std::vector<int>& shape, bool decay);
 
-  S* Value(size_t offset) { return values_.data() + offset; }
+  S* Value(size_t offset) { return MutableValues() + offset; }
   const S* Value(size_t offset) const { return values_.data() + offset; }
   S* Grad(size_t offset) { return grads_.data() + offset; }
   MatMap<S> ValueMat(size_t offset, int rows, int cols) { return MatMap<S>(Value(offset), rows, cols); }
+  ConstMatMap<S> ValueMat(size_t offset, int rows, int cols) const {
+    return ConstMatMap<S>(Value(offset), rows, cols);
+  }
   MatMap<S> GradMat(size_t offset, int rows, int cols) { return MatMap<S>(Grad(offset), rows, cols); }
   RowVecMap<S> ValueRow(size_t offset, int n) { return RowVecMap<S>(Value(offset), n); }
+  ConstRowVecMap<S> ValueRow(size_t offset, int n) const { return ConstRowVecMap<S>(Value(offset), n); }
   RowVecMap<S> GradRow(size_t offset, int n) { return RowVecMap<S>(Grad(offset), n); }
+
+  // For inference: keeps every matrix parameter (shape out × ...) also transposed, (...) × out with its
+  // rows padded by zeros to a multiple of kernels::kTransposedAlign, which the small-batch affine kernel
+  // streams without repacking; from then on the values are read-only (changing one throws
+  // std::logic_error, as the copies would go stale).
+  void FreezeForInference();
+  bool Frozen() const { return frozen_; }
+  struct TransposedMatrix {
+    const S* values = nullptr;  // null: not frozen, or not a matrix
+    int stride = 0;             // floats from one row of the transposed matrix to the next
+  };
+  // The transposed copy of the matrix at `offset`.
+  TransposedMatrix Transposed(size_t offset) const;
 
   void ZeroGrad();
   void FillNormal(size_t offset, size_t size, double sd, Rng& rng);
   void Fill(size_t offset, size_t size, S value);
 
-  std::vector<S>& values() { return values_; }
+  std::vector<S>& values() { return MutableValues(), values_; }
   const std::vector<S>& values() const { return values_; }
   std::vector<S>& grads() { return grads_; }
   const std::vector<ParamInfo>& params() const { return params_; }
@@ -58,7 +80,20 @@ class ParamArena {
   size_t size() const { return values_.size(); }
 
  private:
+  S* MutableValues() {
+    if (Frozen()) throw std::logic_error("model parameters are frozen for inference");
+    return values_.data();
+  }
+
+  struct TransposedEntry {
+    size_t offset, transposed_offset;
+    int stride;
+  };
+
   std::vector<S> values_;
+  bool frozen_ = false;
+  std::vector<S> transposed_;
+  std::vector<TransposedEntry> transposed_entries_;  // by offset
   std::vector<S> grads_;
   std::vector<ParamInfo> params_;
 };

@@ -33,6 +33,8 @@ struct ForecastModel {
   // Fresh networks for the configurations, initialised from `seed`.
   static std::unique_ptr<ForecastModel> Create(const VqConfig& vq, const GeneratorConfig& generator,
                                                uint64_t seed);
+  // Makes the networks read-only and fast for forecasting (ParamArena::FreezeForInference).
+  void FreezeForInference();
   // Longest input, in codes, that still leaves room in the position table for the full horizon and End.
   int MaxInputCodes() const;
 };

@@ -27,6 +27,8 @@ class ModelFileError : public std::runtime_error {
 void SaveModel(const ForecastModel& model, const std::string& path);
 // Throws ModelFileError naming the file and what is wrong: truncated, bad header, missing tensor, shape.
 std::unique_ptr<ForecastModel> LoadModel(const std::string& path);
+// LoadModel, then frozen for inference: what a predictor runs (ForecastModel::FreezeForInference).
+std::unique_ptr<ForecastModel> LoadModelForInference(const std::string& path);
 // The same from a file's bytes; `origin` names it in errors.
 std::unique_ptr<ForecastModel> ParseModel(const std::string& bytes, const std::string& origin);
 std::map<std::string, std::string> ReadModelMetadata(const std::string& path);
