@@ -4,6 +4,8 @@
 # scripts/install-deps.sh --deployment  also what the deployment tests need (scripts/test-containers.sh,
 #                                       scripts/test-multihost.sh): podman with runc, debootstrap, iproute2, nftables
 # scripts/install-deps.sh --fuzzing     also clang and libFuzzer (scripts/fuzz.sh)
+# scripts/install-deps.sh --stress      also stress (scripts/stress-dds-tests.sh)
+# scripts/install-deps.sh --pytorch     also PyTorch for the PyTorch peer (bench/pytorch_peer.py)
 set -euo pipefail
 
 # file: cpack -G DEB reads the programs' shared libraries with it (dpkg-shlibdeps).
@@ -25,11 +27,14 @@ deployment=(
 )
 # Fuzzing only (scripts/fuzz.sh): clang with libFuzzer.
 fuzzing=(clang-14 libclang-rt-14-dev)
+pytorch=(python3-torch)
 for option in "$@"; do
   case "$option" in
     --deployment) packages+=("${deployment[@]}") ;;
     --fuzzing) packages+=("${fuzzing[@]}") ;;
-    *) echo "install-deps.sh: unknown option $option (--deployment, --fuzzing)" >&2; exit 2 ;;
+    --stress) packages+=(stress) ;;
+    --pytorch) packages+=("${pytorch[@]}") ;;
+    *) echo "install-deps.sh: unknown option $option (--deployment, --fuzzing, --stress, --pytorch)" >&2; exit 2 ;;
   esac
 done
 

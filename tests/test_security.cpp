@@ -216,14 +216,16 @@ TEST_P(SecurityTest, ALoggersPermissionsPublishNeitherHandsNorForecasts) {
   EXPECT_NE(robot.Output().find("of role 'sensor' do not allow it"), std::string::npos) << robot.Output();
 }
 
+// The capture sees every program on lo, so the device id is one no other program uses.
 TEST_P(SecurityTest, TheWireNeverShowsADeviceId) {
+  const std::string device_prefix = "wire-" + std::to_string(::getpid()) + (Secured() ? "-s" : "-o");
   LoopbackCapture capture;
   ASSERT_TRUE(capture.Open()) << "a raw socket on lo needs CAP_NET_RAW (run the tests as root)";
   ChildProcess server = Server();
   ChildProcess logger(Bin("gazecast-logger"), Args({"--out", Path("log.jsonl")}), Path("logger.txt"));
   ChildProcess player(Bin("gazecast-player"),
-                      Args({"--synth-subjects", "1", "--trials", "1", "--devices", "1", "--speed", "3",
-                            "--readers", "2", "--wait-for-server", "60"}),
+                      Args({"--synth-subjects", "1", "--trials", "1", "--devices", "1", "--device-prefix",
+                            device_prefix, "--speed", "3", "--readers", "2", "--wait-for-server", "60"}),
                       Path("player.txt"));
   ASSERT_EQ(player.Wait(90), 0) << player.Output();
   EXPECT_TRUE(testing::WaitForEveryForecast(Path("log.jsonl"), 30)) << server.Output();
@@ -232,7 +234,7 @@ TEST_P(SecurityTest, TheWireNeverShowsADeviceId) {
   const std::string& wire = capture.Stop();
   ASSERT_GT(wire.size(), 100000u) << "the capture saw no traffic";
   ASSERT_FALSE(RecordedSamples(Path("log.jsonl"), "forecast").empty());
-  const bool clear_text = wire.find("glasses-01") != std::string::npos;
+  const bool clear_text = wire.find(device_prefix + "01") != std::string::npos;
   EXPECT_EQ(clear_text, !Secured()) << wire.size() << " bytes captured";
 }
 

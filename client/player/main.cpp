@@ -138,6 +138,11 @@ int main(int argc, char** argv) {
   app.add_option("--devices", a.schedule.devices, "play as N devices at once (glasses-01 ..)")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
+  app.add_option("--device-prefix", a.schedule.device_prefix, "device ids are PREFIX01, PREFIX02, ..")
+      ->check([](const std::string& prefix) {
+        return prefix.empty() ? std::string("must not be empty") : std::string();
+      })
+      ->capture_default_str();
   app.add_option("--trials", a.schedule.trials_per_device, "at most K trials per device (0: all)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
