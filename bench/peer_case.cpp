@@ -1,6 +1,7 @@
 // One forecast's network input and the C++ result, for bench/pytorch_peer.py: the features the networks
-// are fed, the codes they chose, every decoded frame (canonical, m), and the time of a whole learned forecast
-// (input pipeline, encoder, transformer, decoder) on the calling thread. Run it pinned to one core.
+// are fed, the codes they chose, every decoded frame (canonical, m), and on the calling thread the time of
+// the networks alone (encoder, transformer, decoder: what the peer computes) and of a whole learned
+// forecast (input pipeline and world frames too). Run it pinned to one core.
 //   bench_peer_case [--model FILE] [--frames 8,44] [--repeats N] --out FILE
 #include <algorithm>
 #include <chrono>
@@ -41,13 +42,13 @@ struct Timing {
   double median_ms = 0, min_ms = 0;
 };
 
-Timing TimeForecasts(const LearnedPredictor& predictor, const PredictorInput& input, int repeats) {
+template <class Work>
+Timing Time(const Work& work, int repeats) {
   std::vector<double> ms;
   for (int i = 0; i < repeats; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    const LearnedForecast f = predictor.Run(input);
+    work();
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    if (f.forecast.frames.empty()) throw std::runtime_error("empty forecast");
   }
   std::sort(ms.begin(), ms.end());
   return {ms[ms.size() / 2], ms.front()};
@@ -62,7 +63,16 @@ int WritePeerCase(const PeerCaseArgs& a) {
     const PredictorInput input = TrialWindow(trial, onset, frames);
     const NetworkInput in = predictor->Tokenise(input);
     const LearnedForecast f = predictor->Run(input);
-    const Timing t = TimeForecasts(*predictor, input, a.repeats);
+    const Timing networks = Time(
+        [&] {
+          if (predictor->RunNetworks(in).decoded.rows() == 0) throw std::runtime_error("nothing decoded");
+        },
+        a.repeats);
+    const Timing whole = Time(
+        [&] {
+          if (predictor->Run(input).forecast.frames.empty()) throw std::runtime_error("empty forecast");
+        },
+        a.repeats);
     cases.push_back({{"frames", static_cast<int>(input.frames.size())},
                      {"pose_features", Rows(in.pose_features)},
                      {"gaze_features", Rows(in.gaze_features)},
@@ -71,11 +81,16 @@ int WritePeerCase(const PeerCaseArgs& a) {
                      {"predicted_codes", f.codes.predicted_codes},
                      {"ended", f.codes.ended},
                      {"decoded_canonical_m", Rows(f.decoded)},
-                     {"cpp_median_ms", t.median_ms},
-                     {"cpp_min_ms", t.min_ms},
+                     {"cpp_networks_median_ms", networks.median_ms},
+                     {"cpp_networks_min_ms", networks.min_ms},
+                     {"cpp_forecast_median_ms", whole.median_ms},
+                     {"cpp_forecast_min_ms", whole.min_ms},
                      {"repeats", a.repeats}});
-    std::printf("bench_peer_case: %d frames: %zu input + %zu predicted codes, C++ forecast median %.3f ms\n",
-                frames, f.codes.input_codes.size(), f.codes.predicted_codes.size(), t.median_ms);
+    std::printf(
+        "bench_peer_case: %d frames: %zu input + %zu predicted codes, C++ median: networks %.3f ms, forecast "
+        "%.3f ms\n",
+        frames, f.codes.input_codes.size(), f.codes.predicted_codes.size(), networks.median_ms,
+        whole.median_ms);
   }
   std::ofstream out(a.out);
   out << nlohmann::json{{"model", a.model}, {"cases", cases}}.dump() << "\n";

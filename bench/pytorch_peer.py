@@ -4,8 +4,9 @@
 Loads the shipped safetensors file, rebuilds both networks (causal VQ-VAE encoder, codebook, decoder; the
 autoregressive transformer with its object token, token fusion and key/value cache), feeds them the C++
 pipeline's features for the same forecasts (bench_peer_case writes them), and checks that the codes are
-equal and every decoded frame is within 1e-4 m of the C++ one. Then it times both on one core in one run:
-the C++ time is a whole learned forecast (input pipeline included), the PyTorch time the networks alone.
+equal and every decoded frame is within 1e-4 m of the C++ one. Then it times both on one core in one run,
+the same work on each side: the networks from the features to the decoded frames (the C++ side also reports
+its whole forecast, input pipeline and world frames included).
 
   bench/pytorch_peer.py [--model FILE] [--frames 8,44] [--repeats N] [--cpu K] [--json FILE]
 
@@ -267,17 +268,19 @@ def main():
             rows.append({
                 "frames": case["frames"], "input_codes": len(input_codes), "predicted_codes": len(predicted),
                 "codes_equal": codes_equal, "max_joint_difference_m": max_joint_m,
-                "cpp_median_ms": case["cpp_median_ms"], "cpp_min_ms": case["cpp_min_ms"],
+                "cpp_networks_median_ms": case["cpp_networks_median_ms"],
+                "cpp_forecast_median_ms": case["cpp_forecast_median_ms"],
                 "pytorch_median_ms": peer_median, "pytorch_min_ms": peer_min,
-                "speedup": peer_median / case["cpp_median_ms"],
+                "speedup": peer_median / case["cpp_networks_median_ms"],
+                "speedup_whole_forecast": peer_median / case["cpp_forecast_median_ms"],
             })
 
     print(f"PyTorch {torch.__version__}, 1 thread, core {args.cpu}, {args.repeats} forecasts per side")
-    print("frames  codes in+out  codes equal  max joint diff   C++ ms  PyTorch ms  C++ speed-up")
+    print("frames  codes in+out  codes equal  max joint diff  C++ networks (forecast) ms  PyTorch ms  C++ speed-up")
     for r in rows:
         print(f"{r['frames']:6d}  {r['input_codes']:5d}+{r['predicted_codes']:<6d}  {str(r['codes_equal']):>11s}"
-              f"  {r['max_joint_difference_m']:11.2e} m  {r['cpp_median_ms']:7.3f}  {r['pytorch_median_ms']:10.3f}"
-              f"  {r['speedup']:11.1f}x")
+              f"  {r['max_joint_difference_m']:11.2e} m  {r['cpp_networks_median_ms']:12.3f} ({r['cpp_forecast_median_ms']:.3f})"
+              f"  {r['pytorch_median_ms']:10.3f}  {r['speedup']:7.1f}x ({r['speedup_whole_forecast']:.1f}x)")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"torch": torch.__version__, "threads": 1, "cpu": args.cpu, "repeats": args.repeats,

@@ -46,12 +46,10 @@ NetworkInput LearnedPredictor::Tokenise(const PredictorInput& input) const {
   return in;
 }
 
-LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
+NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in) const {
   const ForecastModel& m = *model_;
-  NetworkInput in = Tokenise(input);
-  const int n = static_cast<int>(input.frames.size()), begin = in.begin, codes_in = in.codes_in;
   const Mat<float>& gaze = in.gaze_features;
-  LearnedForecast out;
+  NetworkOutput out;
   CodeForecast& codes = out.codes;
   codes.input_codes = m.vqvae->Encode(in.pose_features);
   const Generator<float>& gen = *m.generator;
@@ -61,7 +59,7 @@ LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
   Mat<float> held(1, kGazeFeatureDims);
   for (int f = 0; f < kFramesPerCode; ++f)
     held.block<1, kGazeFrameDims>(0, kGazeFrameDims * f) =
-        gaze.block<1, kGazeFrameDims>(codes_in - 1, kGazeFeatureDims - kGazeFrameDims);
+        gaze.block<1, kGazeFrameDims>(in.codes_in - 1, kGazeFeatureDims - kGazeFrameDims);
   const int horizon_codes = (m.max_horizon_frames + kFramesPerCode - 1) / kFramesPerCode;
   for (int k = 0; k < horizon_codes; ++k) {
     Eigen::Index best;
@@ -74,10 +72,20 @@ LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
     codes.predicted_codes.push_back(static_cast<int>(best));
     if (k + 1 < horizon_codes) logits = gen.Step(static_cast<int>(best), held, &state);
   }
-
   std::vector<int> all = codes.input_codes;
   all.insert(all.end(), codes.predicted_codes.begin(), codes.predicted_codes.end());
   out.decoded = m.normalizer.Denormalise(m.vqvae->Decode(all));
+  return out;
+}
+
+LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
+  const ForecastModel& m = *model_;
+  NetworkInput in = Tokenise(input);
+  const int n = static_cast<int>(input.frames.size()), begin = in.begin, codes_in = in.codes_in;
+  NetworkOutput networks = RunNetworks(in);
+  LearnedForecast out;
+  out.codes = std::move(networks.codes);
+  out.decoded = std::move(networks.decoded);
   const Eigen::MatrixXd& decoded = out.decoded;
   out.window = std::move(in.window);
   const CanonicalWindow& w = out.window;

@@ -31,6 +31,13 @@ struct NetworkInput {
   model::Mat<float> object_features;  // one row per object
 };
 
+// What the networks make of it: the codes and every decoded frame from the window's row `begin`
+// (canonical coordinates).
+struct NetworkOutput {
+  CodeForecast codes;
+  Eigen::MatrixXd decoded;
+};
+
 // Everything one learned forecast produces.
 struct LearnedForecast {
   Forecast forecast;
@@ -53,7 +60,9 @@ class LearnedPredictor : public Predictor {
   int MaxHorizonFrames() const override { return model_->max_horizon_frames; }
   const OnsetConfig* TrainedOnset() const override { return &model_->onset; }
 
+  // Run is Tokenise, RunNetworks (encoder, transformer, decoder), then the forecast in world coordinates.
   NetworkInput Tokenise(const PredictorInput& input) const;
+  NetworkOutput RunNetworks(const NetworkInput& in) const;
   LearnedForecast Run(const PredictorInput& input) const;
   // FLOPs of one forecast with `input_codes` observed and `predicted_codes` generated.
   double Flops(int input_codes, int predicted_codes) const;
