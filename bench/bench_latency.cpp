@@ -2,6 +2,9 @@
 // completes an input window to the arrival of its forecast, for each device count of --devices streaming at
 // once. Starts its own gazecast-server (constant velocity baseline unless --model is given). Per row, from
 // the server's status: forecasts due, superseded, and skipped (due, neither superseded nor received).
+// Each row plays for at least --min-seconds and until --forecasts are measured; the forecasts of hands
+// samples published in its first --warm-up seconds (devices joining, sessions starting) are received and
+// accounted for but not in the latency percentiles.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -38,9 +41,16 @@ double Percentile(std::vector<double> v, double p) {
 
 struct RunResult {
   int devices = 0;
-  std::vector<double> end_to_end, server;
+  std::vector<double> end_to_end, server;  // after the warm-up
+  uint64_t received = 0;                   // every forecast of this row, warm-up included
   double seconds = 0.0;
   uint64_t due = 0, superseded = 0, skipped = 0;
+};
+
+struct RowLength {
+  int forecasts = 1000;     // measured, at least
+  double min_seconds = 10;  // played, at least
+  double warm_up_s = 3;     // not measured
 };
 
 // The server's counters from its newest status, and how many statuses have come.
@@ -72,7 +82,7 @@ class LatencyProbe {
     return false;
   }
 
-  RunResult Run(int devices, int wanted, double speed, uint64_t seed) {
+  RunResult Run(int devices, const RowLength& length, double speed, uint64_t seed) {
     const ServerCounts before = Settled();
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -92,6 +102,12 @@ class LatencyProbe {
     const auto events = player::ScheduleTrials(trials, schedule);
 
     const auto start = std::chrono::steady_clock::now();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      measure_from_ = dds::WallClockSeconds() + length.warm_up_s;
+    }
+    const auto min_end = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(length.warm_up_s + length.min_seconds));
     for (const auto& event : events) {
       std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                 std::chrono::duration<double>(event.at / speed)));
@@ -107,7 +123,9 @@ class LatencyProbe {
         objects_.Write(std::get<gazecast_msgs::msg::Objects>(event.message));
       }
       std::lock_guard<std::mutex> lock(mutex_);
-      if (static_cast<int>(result_.end_to_end.size()) >= wanted) break;
+      if (static_cast<int>(result_.end_to_end.size()) >= length.forecasts &&
+          std::chrono::steady_clock::now() >= min_end)
+        break;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const ServerCounts after = Settled();
@@ -115,7 +133,7 @@ class LatencyProbe {
     result_.seconds = seconds;
     result_.due = after.due - before.due;
     result_.superseded = after.superseded - before.superseded;
-    const uint64_t accounted = result_.superseded + result_.end_to_end.size();
+    const uint64_t accounted = result_.superseded + result_.received;
     result_.skipped = result_.due > accounted ? result_.due - accounted : 0;
     return result_;
   }
@@ -144,6 +162,8 @@ class LatencyProbe {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = published_.find({f.device_id(), StampKey(f.header().stamp())});
     if (it == published_.end()) return;  // an earlier run's, kept for late joiners
+    ++result_.received;
+    if (it->second < measure_from_) return;
     result_.end_to_end.push_back(now - it->second);
     result_.server.push_back(f.server_latency());
   }
@@ -156,19 +176,20 @@ class LatencyProbe {
   std::mutex mutex_;
   ServerCounts counts_;
   std::map<std::pair<std::string, int64_t>, double> published_;
+  double measure_from_ = 0;  // wall clock: hands published before it are the warm-up
   RunResult result_;
 };
 
 struct BenchArgs {
   std::string model = "constant-velocity";
-  int forecasts = 1000, every = 1, domain = -1;
+  RowLength length;
+  int every = 1, domain = -1;
   double speed = 4.0;
   std::vector<int> devices = {1, 16};
   std::string json_file;
 };
 
 int RunBench(const BenchArgs& a) {
-  const int wanted = a.forecasts;
   const double speed = a.speed;
   const int domain = a.domain >= 0 ? a.domain : testing::UniqueDomain(17);
   const auto dir = std::filesystem::temp_directory_path() / ("gazecast_bench_" + std::to_string(getpid()));
@@ -192,21 +213,22 @@ int RunBench(const BenchArgs& a) {
       "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %d input frame(s), "
       "playback x%g\n",
       a.model.c_str(), every, speed);
-  std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %8s %14s\n", "devices", "due", "forecasts", "superseded",
-              "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms", "server p50 ms");
+  std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %10s %8s %14s\n", "devices", "due", "received",
+              "measured", "superseded", "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms", "server p50 ms");
   nlohmann::json rows = nlohmann::json::array();
   int most_in_real_time = 0;
   for (int devices : a.devices) {
-    const RunResult r = probe.Run(devices, wanted, speed, 1);
+    const RunResult r = probe.Run(devices, a.length, speed, 1);
     const double p50 = 1e3 * Percentile(r.end_to_end, 0.5), p99 = 1e3 * Percentile(r.end_to_end, 0.99);
-    std::printf("%8d %8llu %10zu %10llu %10llu %10.2f %10.2f %10.2f %8.2f %14.3f\n", devices,
-                static_cast<unsigned long long>(r.due), r.end_to_end.size(),
-                static_cast<unsigned long long>(r.superseded), static_cast<unsigned long long>(r.skipped),
-                p50, 1e3 * Percentile(r.end_to_end, 0.9), p99, 1e3 * Percentile(r.end_to_end, 1.0),
-                1e3 * Percentile(r.server, 0.5));
+    std::printf("%8d %8llu %10llu %10zu %10llu %10llu %10.2f %10.2f %10.2f %8.2f %14.3f\n", devices,
+                static_cast<unsigned long long>(r.due), static_cast<unsigned long long>(r.received),
+                r.end_to_end.size(), static_cast<unsigned long long>(r.superseded),
+                static_cast<unsigned long long>(r.skipped), p50, 1e3 * Percentile(r.end_to_end, 0.9), p99,
+                1e3 * Percentile(r.end_to_end, 1.0), 1e3 * Percentile(r.server, 0.5));
     std::fflush(stdout);
     rows.push_back({{"devices", devices},
                     {"due", r.due},
+                    {"received", r.received},
                     {"forecasts", r.end_to_end.size()},
                     {"p50_ms", p50},
                     {"p99_ms", p99},
@@ -243,8 +265,14 @@ int main(int argc, char** argv) {
                "bench_latency"};
   app.add_option("--model", a.model, "the server's predictor: constant-velocity, default or a model file")
       ->capture_default_str();
-  app.add_option("--forecasts", a.forecasts, "forecasts measured per row")
+  app.add_option("--forecasts", a.length.forecasts, "forecasts measured per row, at least")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--min-seconds", a.length.min_seconds, "each row plays at least S s after its warm-up")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--warm-up", a.length.warm_up_s, "the first S s of a row are not measured")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--speed", a.speed, "playback speed, 1 = real time")
       ->check(CLI::PositiveNumber)

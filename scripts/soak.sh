@@ -2,7 +2,7 @@
 # Soak: MINUTES (default 2) of 16 devices in real time against the shipped model, with a logger and a robot,
 # on a loopback domain of its own. The player is restarted as often as it takes to fill the time (a new
 # participant each round, as sensors come and go). At the end it checks that the server's RSS grew at most
-# 5 % after warm-up (the first quarter, at most 1 minute), that nothing was rejected, that the logger saw no
+# 5 % after warm-up (the first half, at most 5 minutes: the allocator's warm-up, docs/service.md), that nothing was rejected, that the logger saw no
 # gap, and that the forecast latency did not drift: the last minute's p99 at most 1.5 x the first minute's
 # + 5 ms. Writes out/soak/soak.json (RSS series, latency windows) and prints it.
 #   scripts/soak.sh [MINUTES]
@@ -33,7 +33,7 @@ pids+=("$robot")
 
 start=$(date +%s)
 end=$((start + minutes * 60))
-warm_up=$((minutes * 15 < 60 ? minutes * 15 : 60))
+warm_up=$((minutes * 30 < 300 ? minutes * 30 : 300))
 rss=()
 rounds=0
 sample_rss() { rss+=("$(($(date +%s) - start)):$(ps -o rss= -p "$server" | tr -d ' ')"); }
