@@ -70,6 +70,14 @@ const ParamInfo* ParamArena<S>::Find(const std::string& name) const {
   return nullptr;
 }
 
+void ArenaAffine(const ParamArena<float>& arena, size_t w, const float* x, int rows, int in, int out,
+                 const float* b, float* y) {
+  if (const auto wt = arena.Transposed(w); wt.values)
+    kernels::AffineTransposed(x, rows, in, wt.values, wt.stride, out, b, y);
+  else
+    kernels::Affine(x, rows, in, arena.Value(w), out, b, y);
+}
+
 template class ParamArena<float>;
 template class ParamArena<double>;
 

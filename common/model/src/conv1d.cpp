@@ -3,7 +3,6 @@
 #include <cmath>
 #include <type_traits>
 
-#include "gazecast/model/kernels.hpp"
 
 namespace gazecast::model {
 
@@ -36,12 +35,8 @@ Mat<S> Conv1d<S>::Affine(const Mat<S>& cols) const {
   const int width = shape_.kernel * shape_.in;
   if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernels
     Mat<S> y(cols.rows(), shape_.out);
-    const int rows = static_cast<int>(cols.rows());
-    if (const auto wt = a->Transposed(w_); wt.values)
-      kernels::AffineTransposed(cols.data(), rows, width, wt.values, wt.stride, shape_.out, a->Value(b_),
-                                y.data());
-    else
-      kernels::Affine(cols.data(), rows, width, a->Value(w_), shape_.out, a->Value(b_), y.data());
+    ArenaAffine(*a, w_, cols.data(), static_cast<int>(cols.rows()), width, shape_.out, a->Value(b_),
+                y.data());
     return y;
   } else {
     Mat<S> y = cols * a->ValueMat(w_, shape_.out, width).transpose();

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <type_traits>
 
-#include "gazecast/model/kernels.hpp"
 
 namespace gazecast::model {
 
@@ -20,12 +19,8 @@ Mat<S> Linear<S>::Apply(const Mat<S>& x) const {
   const ParamArena<S>* a = arena_;
   if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernels
     Mat<S> y(x.rows(), out_);
-    const float* b = bias_ ? a->Value(b_) : nullptr;
-    if (const auto wt = a->Transposed(w_); wt.values)
-      kernels::AffineTransposed(x.data(), static_cast<int>(x.rows()), in_, wt.values, wt.stride, out_, b,
-                                y.data());
-    else
-      kernels::Affine(x.data(), static_cast<int>(x.rows()), in_, a->Value(w_), out_, b, y.data());
+    ArenaAffine(*a, w_, x.data(), static_cast<int>(x.rows()), in_, out_, bias_ ? a->Value(b_) : nullptr,
+                y.data());
     return y;
   } else {
     Mat<S> y = x * a->ValueMat(w_, out_, in_).transpose();

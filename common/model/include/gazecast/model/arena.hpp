@@ -98,4 +98,9 @@ class ParamArena {
   std::vector<ParamInfo> params_;
 };
 
+// y (rows × out) = x · wᵀ + b for the matrix parameter at `w` (out × in), b possibly null: the small-batch
+// kernel on its transposed copy once the arena is frozen, the general one before (kernels.hpp).
+void ArenaAffine(const ParamArena<float>& arena, size_t w, const float* x, int rows, int in, int out,
+                 const float* b, float* y);
+
 }  // namespace gazecast::model
