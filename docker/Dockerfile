@@ -36,8 +36,10 @@ RUN groupadd --system --gid 10001 gazecast \
  && useradd --system --uid 10001 --gid gazecast --home-dir /var/lib/gazecast --create-home gazecast \
  && install -d -o gazecast -g gazecast /var/lib/gazecast/recordings /var/lib/gazecast/pictures
 COPY --from=build /opt/gazecast /opt/gazecast
+COPY docker/entrypoint.sh /usr/local/bin/gazecast-entrypoint
 ENV PATH=/opt/gazecast/bin:/usr/local/bin:/usr/bin:/bin \
     FASTRTPS_DEFAULT_PROFILES_FILE=/opt/gazecast/share/gazecast/config/gazecast_qos_udp.xml
 USER gazecast
 WORKDIR /var/lib/gazecast
+ENTRYPOINT ["gazecast-entrypoint"]
 CMD ["gazecast-server", "--config", "/opt/gazecast/share/gazecast/config/server.json"]

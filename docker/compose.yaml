@@ -32,10 +32,12 @@ services:
     depends_on: [gazecast-discovery]
     command: ["gazecast-server", "--config", "/opt/gazecast/share/gazecast/config/server.json",
               "--domain", "${GAZECAST_DOMAIN:-0}"]
-    # Healthy while a status of at most 3 s ago arrives over DDS (the server publishes one a second).
+    # Healthy while a status of at most 3 s ago arrives over DDS (the server publishes one a second). A
+    # health check is exec'd, not started through the image's entry point, so it names it to get the
+    # profile's host names resolved with retries (docker/entrypoint.sh).
     healthcheck:
-      test: ["CMD", "gazecast-status-probe", "--domain", "${GAZECAST_DOMAIN:-0}", "--timeout", "8",
-             "--max-age", "3"]
+      test: ["CMD", "gazecast-entrypoint", "gazecast-status-probe", "--domain", "${GAZECAST_DOMAIN:-0}",
+             "--timeout", "8", "--max-age", "3"]
       interval: 15s
       timeout: 10s
       retries: 3

@@ -54,6 +54,20 @@ network() {
   install -d -o 10001 -g 10001 "$out/$1"
 }
 
+# save_logs SCENARIO: every container's log of the scenario into its folder.
+save_logs() {
+  local name
+  for name in $(podman ps -a --filter "label=gazecast-test=$tag" --filter "name=$tag-$1-" --format '{{.Names}}'); do
+    podman logs "$name" >"$out/$1/${name#"$tag-$1-"}.log" 2>&1 || true
+  done
+}
+# scenario_fail SCENARIO MESSAGE: fails with the end of every log of the scenario printed.
+scenario_fail() {
+  save_logs "$1"
+  tail -n 5 "$out/$1"/*.log >&2 || true
+  fail "$1: $2"
+}
+
 # serve SCENARIO QOS: server, robot, logger, player (2 devices); checks what arrived.
 serve() {
   local s=$1 qos=$2 dir=$out/$1
@@ -62,15 +76,15 @@ serve() {
   container "$s" logger "$qos" gazecast-logger --out out/recording.jsonl
   container "$s" player "$qos" gazecast-player --synth-subjects 2 --seed 7 --devices 2 --trials 2 --speed 2 \
     --readers 2 --wait-for-server 60
-  [ "$(podman wait "$tag-$s-player")" -eq 0 ] || fail "$s: the player failed: $(podman logs "$tag-$s-player")"
+  [ "$(podman wait "$tag-$s-player")" -eq 0 ] || scenario_fail "$s" "the player failed"
   python3 scripts/recording.py complete "$dir/recording.jsonl" --devices 2 --timeout 60 ||
-    fail "$s: the logger did not get every forecast"
-  # The health check's probe (docker/compose.yaml), in the server's container, asked for both devices too.
-  podman exec "$tag-$s-server" gazecast-status-probe --timeout 8 --max-age 3 --device glasses-01 \
-    --device glasses-02 | tee "$dir/status.txt" || fail "$s: no fresh status listing both devices"
+    scenario_fail "$s" "the logger did not get every forecast"
+  # The health check's probe (docker/compose.yaml), in the server's container, asked for both devices too;
+  # exec'd through the entry point like the health check, which resolves the profile's names with retries.
+  podman exec "$tag-$s-server" gazecast-entrypoint gazecast-status-probe --timeout 8 --max-age 3 --device glasses-01 \
+    --device glasses-02 | tee "$dir/status.txt" || scenario_fail "$s" "no fresh status listing both devices"
   podman stop -t 15 "$tag-$s-robot" "$tag-$s-logger" "$tag-$s-server" >/dev/null
-  local name
-  for name in server robot logger player; do podman logs "$tag-$s-$name" >"$dir/$name.log" 2>&1; done
+  save_logs "$s"
   [ "$(exit_code "$s-logger")" -eq 0 ] || fail "$s: the logger saw gaps: $(grep gap "$dir/logger.log" | head -n 3)"
   [ "$(exit_code "$s-server")" -eq 0 ] || fail "$s: the server failed: $(tail -n 3 "$dir/server.log")"
   [ "$(exit_code "$s-robot")" -eq 0 ] || fail "$s: the robot failed: $(tail -n 3 "$dir/robot.log")"
