@@ -3,7 +3,6 @@
 #include <cmath>
 #include <type_traits>
 
-
 namespace gazecast::model {
 
 template <class S>
