@@ -184,8 +184,9 @@ TEST(EvalQuick, TrainingSetsInParallelGiveTheSameNumbers) {
   auto run = [](int jobs) {
     const fs::path out = fs::temp_directory_path() /
                          ("gazecast_eval_jobs" + std::to_string(jobs) + "_" + std::to_string(::getpid()));
-    const std::string command = std::string(GAZECAST_BIN_DIR) + "/gazecast eval --quick --settings CS --jobs " +
-                                std::to_string(jobs) + " --out " + out.string() + " > /dev/null 2>&1";
+    const std::string command = std::string(GAZECAST_BIN_DIR) +
+                                "/gazecast eval --quick --settings CS --jobs " + std::to_string(jobs) +
+                                " --out " + out.string() + " > /dev/null 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     auto j = nlohmann::json::parse(ReadFile(out / "results.json"));
     fs::remove_all(out);

@@ -16,7 +16,8 @@ Recorder::~Recorder() {
   if (file_) std::fclose(file_);
 }
 
-void Recorder::Record(const char* topic, const nlohmann::json& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+void Recorder::Record(const char* topic, const nlohmann::json& sample,
+                      const eprosima::fastdds::dds::SampleInfo& info) {
   std::ostringstream writer;
   writer << info.sample_identity.writer_guid();
   const int64_t sequence = info.sample_identity.sequence_number().to64long();

@@ -16,7 +16,8 @@ class Recorder {
   explicit Recorder(const std::string& path);
   ~Recorder();
 
-  void Record(const char* topic, const nlohmann::json& sample, const eprosima::fastdds::dds::SampleInfo& info);
+  void Record(const char* topic, const nlohmann::json& sample,
+              const eprosima::fastdds::dds::SampleInfo& info);
   void Flush();
 
   uint64_t Samples() const;

@@ -55,9 +55,12 @@ std::vector<Event> ScheduleRecording(const std::string& path) {
       const double received = j.at("received").get<double>();
       if (first < 0) first = received;
       const auto& sample = j.at("sample");
-      if (topic == "hands") events.push_back({received - first, dds::HandsFromJson(sample)});
-      else if (topic == "gaze") events.push_back({received - first, dds::GazeFromJson(sample)});
-      else if (topic == "objects") events.push_back({received - first, dds::ObjectsFromJson(sample)});
+      if (topic == "hands")
+        events.push_back({received - first, dds::HandsFromJson(sample)});
+      else if (topic == "gaze")
+        events.push_back({received - first, dds::GazeFromJson(sample)});
+      else if (topic == "objects")
+        events.push_back({received - first, dds::ObjectsFromJson(sample)});
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(path + ":" + std::to_string(line_number) + ": " + e.what());
     }

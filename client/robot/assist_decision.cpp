@@ -18,7 +18,8 @@ AssistDecision Decide(const gazecast_msgs::msg::Forecast& forecast, const std::v
   d.target_label = target->label;
   const Side hand = forecast.moving_hand() == 0 ? Side::kLeft : Side::kRight;
   for (const auto& pose : forecast.frames())
-    if (target->DistanceTo(PalmPosition(dds::FromHandPose(pose), hand)) <= options.zone_radius) d.will_enter_zone = true;
+    if (target->DistanceTo(PalmPosition(dds::FromHandPose(pose), hand)) <= options.zone_radius)
+      d.will_enter_zone = true;
   if (target->DistanceTo(PalmPosition(dds::FromHandPose(forecast.end_pose()), hand)) <= options.zone_radius)
     d.will_enter_zone = true;
   return d;

@@ -12,8 +12,10 @@ class LatencyWindow {
   explicit LatencyWindow(size_t capacity = 1000) : capacity_(capacity) {}
 
   void Add(double seconds) {
-    if (values_.size() < capacity_) values_.push_back(seconds);
-    else values_[next_++ % capacity_] = seconds;
+    if (values_.size() < capacity_)
+      values_.push_back(seconds);
+    else
+      values_[next_++ % capacity_] = seconds;
   }
   // p in [0, 1]; 0 when empty.
   double Percentile(double p) const {

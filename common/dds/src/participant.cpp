@@ -82,7 +82,8 @@ DdsParticipant::DdsParticipant(const DdsOptions& options)
   if (options.domain_id < 0 || options.domain_id > 232)
     throw std::invalid_argument("DDS domain id must be in 0..232, got " + std::to_string(options.domain_id));
   auto* factory = DomainParticipantFactory::get_instance();
-  factory->load_profiles();  // $FASTRTPS_DEFAULT_PROFILES_FILE, which only participant creation loads by itself
+  // $FASTRTPS_DEFAULT_PROFILES_FILE, which only participant creation loads by itself
+  factory->load_profiles();
   eprosima::fastdds::dds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options.participant_profile, qos) != ReturnCode_t::RETCODE_OK)
     throw std::runtime_error("no participant profile '" + options.participant_profile + "' in " + qos_file_);
