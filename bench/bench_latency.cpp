@@ -213,18 +213,20 @@ int RunBench(const BenchArgs& a) {
       "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %d input frame(s), "
       "playback x%g\n",
       a.model.c_str(), every, speed);
-  std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %10s %8s %14s\n", "devices", "due", "received",
-              "measured", "superseded", "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms", "server p50 ms");
+  std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %10s %8s %14s %14s\n", "devices", "due", "received",
+              "measured", "superseded", "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms", "server p50 ms",
+              "server p99 ms");
   nlohmann::json rows = nlohmann::json::array();
   int most_in_real_time = 0;
   for (int devices : a.devices) {
     const RunResult r = probe.Run(devices, a.length, speed, 1);
     const double p50 = 1e3 * Percentile(r.end_to_end, 0.5), p99 = 1e3 * Percentile(r.end_to_end, 0.99);
-    std::printf("%8d %8llu %10llu %10zu %10llu %10llu %10.2f %10.2f %10.2f %8.2f %14.3f\n", devices,
+    const double server_p50 = 1e3 * Percentile(r.server, 0.5), server_p99 = 1e3 * Percentile(r.server, 0.99);
+    std::printf("%8d %8llu %10llu %10zu %10llu %10llu %10.2f %10.2f %10.2f %8.2f %14.3f %14.3f\n", devices,
                 static_cast<unsigned long long>(r.due), static_cast<unsigned long long>(r.received),
                 r.end_to_end.size(), static_cast<unsigned long long>(r.superseded),
                 static_cast<unsigned long long>(r.skipped), p50, 1e3 * Percentile(r.end_to_end, 0.9), p99,
-                1e3 * Percentile(r.end_to_end, 1.0), 1e3 * Percentile(r.server, 0.5));
+                1e3 * Percentile(r.end_to_end, 1.0), server_p50, server_p99);
     std::fflush(stdout);
     rows.push_back({{"devices", devices},
                     {"due", r.due},
@@ -234,7 +236,8 @@ int RunBench(const BenchArgs& a) {
                     {"p99_ms", p99},
                     {"superseded", r.superseded},
                     {"skipped", r.skipped},
-                    {"server_p50_ms", 1e3 * Percentile(r.server, 0.5)},
+                    {"server_p50_ms", server_p50},
+                    {"server_p99_ms", server_p99},
                     {"seconds", r.seconds}});
     if (speed == 1.0 && p99 <= 50.0 && r.skipped == 0 && !r.end_to_end.empty())
       most_in_real_time = std::max(most_in_real_time, devices);

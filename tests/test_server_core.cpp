@@ -5,6 +5,7 @@
 #include <regex>
 #include <set>
 
+#include <chrono>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -280,7 +281,7 @@ TEST(ForecastWorkers, ANewerInputSupersedesTheWaitingForecastOfItsDevice) {
   EXPECT_EQ(gate.Entered(), (std::vector<std::string>{"a@1.000000", "a@3.000000", "b@2.000000"}));
 }
 
-TEST(ForecastWorkers, AFullShardDropsItsOldestWaitingForecast) {
+TEST(ForecastWorkers, AFullQueueDropsItsOldestWaitingForecast) {
   Gate gate;
   ForecastWorkers workers(1, 2, [&](const ForecastJob& j) { gate.Enter(j); });
   workers.Submit(Job("a", 1));
@@ -312,6 +313,33 @@ TEST(ForecastWorkers, EveryCoreWorksAndEachDeviceStaysInOrder) {
   EXPECT_GT(threads.size(), 1u);
   for (const auto& [device, stamps] : seen)
     EXPECT_TRUE(std::is_sorted(stamps.begin(), stamps.end())) << device;
+}
+
+TEST(ForecastWorkers, AnIdleWorkerTakesOtherDevicesWhileOneDeviceIsBeingComputed) {
+  Gate gate;
+  std::mutex mutex;
+  std::vector<std::string> done;
+  ForecastWorkers workers(2, 16, [&](const ForecastJob& j) {
+    if (j.device == "slow") gate.Enter(j);
+    std::lock_guard<std::mutex> lock(mutex);
+    done.push_back(j.device + "@" + std::to_string(static_cast<int>(j.newest_stamp)));
+  });
+  workers.Submit(Job("slow", 1));
+  gate.WaitEntered(1);
+  workers.Submit(Job("slow", 2));  // must wait for slow@1: one forecast of a device at a time
+  for (int d = 0; d < 6; ++d) workers.Submit(Job("d" + std::to_string(d), 1));
+  auto finished = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return done.size();
+  };
+  for (int spin = 0; spin < 10000 && finished() < 6; ++spin)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(finished(), 6u) << "the second worker computes every other device meanwhile";
+  EXPECT_EQ(workers.Waiting(), 1u);
+  gate.Open();
+  workers.WaitIdle();
+  EXPECT_EQ(gate.Entered(), (std::vector<std::string>{"slow@1.000000", "slow@2.000000"}));
+  EXPECT_EQ(done.back(), "slow@2");
 }
 
 TEST(PeerDirectory, EachDeviceHasOneLiveOwnerAndAServerThatGoesHandsItsDevicesOver) {

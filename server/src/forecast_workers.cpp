@@ -6,80 +6,78 @@ namespace gazecast::server {
 
 ForecastWorkers::ForecastWorkers(int threads, size_t capacity, Compute compute)
     : capacity_(std::max<size_t>(1, capacity)), compute_(std::move(compute)) {
-  for (int i = 0; i < std::max(1, threads); ++i) shards_.push_back(std::make_unique<Shard>());
-  for (auto& shard : shards_) shard->thread = std::thread([this, s = shard.get()] { Work(s); });
+  for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { Work(); });
 }
 
 ForecastWorkers::~ForecastWorkers() {
-  for (auto& shard : shards_) {
-    {
-      std::lock_guard<std::mutex> lock(shard->mutex);
-      shard->stopping = true;
-    }
-    shard->ready.notify_all();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
   }
-  for (auto& shard : shards_) shard->thread.join();
-}
-
-ForecastWorkers::Shard& ForecastWorkers::ShardOf(const std::string& device) {
-  return *shards_[std::hash<std::string>{}(device) % shards_.size()];
+  ready_.notify_all();
+  for (auto& thread : threads_) thread.join();
 }
 
 ForecastWorkers::Outcome ForecastWorkers::Submit(ForecastJob job, std::string* dropped_device) {
-  Shard& shard = ShardOf(job.device);
   Outcome outcome = Outcome::kQueued;
   {
-    std::lock_guard<std::mutex> lock(shard.mutex);
-    auto it = shard.waiting.find(job.device);
-    if (it != shard.waiting.end()) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = waiting_.find(job.device);
+    if (it != waiting_.end()) {
       it->second = std::move(job);
       outcome = Outcome::kSupersededOne;
     } else {
-      if (shard.order.size() >= capacity_) {
-        if (dropped_device) *dropped_device = shard.order.front();
-        shard.waiting.erase(shard.order.front());
-        shard.order.pop_front();
+      if (order_.size() >= capacity_) {
+        if (dropped_device) *dropped_device = order_.front();
+        waiting_.erase(order_.front());
+        order_.pop_front();
         outcome = Outcome::kDroppedOldest;
       }
-      shard.order.push_back(job.device);
-      shard.waiting.emplace(job.device, std::move(job));
+      order_.push_back(job.device);
+      waiting_.emplace(job.device, std::move(job));
     }
   }
-  shard.ready.notify_one();
+  if (outcome != Outcome::kSupersededOne) ready_.notify_one();
   return outcome;
 }
 
-void ForecastWorkers::Work(Shard* shard) {
-  std::unique_lock<std::mutex> lock(shard->mutex);
+std::deque<std::string>::iterator ForecastWorkers::NextRunnable() {
+  return std::find_if(order_.begin(), order_.end(),
+                      [this](const std::string& device) { return computing_.count(device) == 0; });
+}
+
+void ForecastWorkers::Work() {
+  std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    shard->ready.wait(lock, [shard] { return shard->stopping || !shard->order.empty(); });
-    if (shard->order.empty()) return;  // stopping, nothing left
-    ForecastJob job = std::move(shard->waiting.at(shard->order.front()));
-    shard->waiting.erase(shard->order.front());
-    shard->order.pop_front();
-    shard->busy = true;
+    auto next = order_.end();
+    ready_.wait(lock, [&] {
+      next = NextRunnable();
+      return next != order_.end() || (stopping_ && order_.empty());
+    });
+    if (next == order_.end()) return;  // stopping, nothing left
+    const std::string device = *next;
+    order_.erase(next);
+    auto it = waiting_.find(device);
+    ForecastJob job = std::move(it->second);
+    waiting_.erase(it);
+    computing_.insert(device);
     lock.unlock();
     compute_(job);
     lock.lock();
-    shard->busy = false;
-    if (shard->order.empty()) shard->idle.notify_all();
+    computing_.erase(device);
+    if (stopping_) ready_.notify_all();  // workers waiting for the last jobs to end
+    if (order_.empty() && computing_.empty()) idle_.notify_all();
   }
 }
 
 void ForecastWorkers::WaitIdle() {
-  for (auto& shard : shards_) {
-    std::unique_lock<std::mutex> lock(shard->mutex);
-    shard->idle.wait(lock, [&] { return shard->order.empty() && !shard->busy; });
-  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return order_.empty() && computing_.empty(); });
 }
 
 size_t ForecastWorkers::Waiting() const {
-  size_t n = 0;
-  for (const auto& shard : shards_) {
-    std::lock_guard<std::mutex> lock(shard->mutex);
-    n += shard->order.size();
-  }
-  return n;
+  std::lock_guard<std::mutex> lock(mutex_);
+  return order_.size();
 }
 
 }  // namespace gazecast::server
