@@ -17,6 +17,10 @@
           <address>127.0.0.1</address>
         </interfaceWhiteList>
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <!-- 4 MiB socket buffers (the kernel caps them at net.core.[rw]mem_max): at the default 208 KiB a burst
+             of forecasts (~30 KB each, many devices due at once) overflowed the receiver and waited for repair -->
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
 

@@ -13,6 +13,9 @@
       <transport_descriptor>
         <transport_id>network_udp</transport_id>
         <type>UDPv4</type>
+        <!-- 4 MiB socket buffers: why in gazecast_qos.xml -->
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
 
