@@ -82,7 +82,8 @@ class LatencyProbe {
     return false;
   }
 
-  RunResult Run(int devices, const RowLength& length, double speed, uint64_t seed) {
+  // `independent_clocks`: the devices' camera ticks spread evenly over a frame period, else all at once.
+  RunResult Run(int devices, const RowLength& length, double speed, bool independent_clocks, uint64_t seed) {
     const ServerCounts before = Settled();
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -98,6 +99,7 @@ class LatencyProbe {
     player::ScheduleOptions schedule;
     schedule.devices = devices;
     schedule.device_prefix = "bench" + std::to_string(devices) + "-";
+    schedule.start_spread_s = independent_clocks ? 1.0 / trials.front().frame_rate : 0.0;
     schedule.stamp_base = dds::WallClockSeconds();
     const auto events = player::ScheduleTrials(trials, schedule);
 
@@ -186,6 +188,7 @@ struct BenchArgs {
   int every = 1, domain = -1;
   double speed = 4.0;
   std::vector<int> devices = {1, 16};
+  std::string clocks = "aligned";  // or "independent": the devices' camera ticks spread over a frame period
   std::string json_file;
 };
 
@@ -211,15 +214,15 @@ int RunBench(const BenchArgs& a) {
   }
   std::printf(
       "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %d input frame(s), "
-      "playback x%g\n",
-      a.model.c_str(), every, speed);
+      "playback x%g, %s camera clocks\n",
+      a.model.c_str(), every, speed, a.clocks.c_str());
   std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %10s %8s %14s %14s\n", "devices", "due", "received",
               "measured", "superseded", "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms", "server p50 ms",
               "server p99 ms");
   nlohmann::json rows = nlohmann::json::array();
   int most_in_real_time = 0;
   for (int devices : a.devices) {
-    const RunResult r = probe.Run(devices, a.length, speed, 1);
+    const RunResult r = probe.Run(devices, a.length, speed, a.clocks == "independent", 1);
     const double p50 = 1e3 * Percentile(r.end_to_end, 0.5), p99 = 1e3 * Percentile(r.end_to_end, 0.99);
     const double server_p50 = 1e3 * Percentile(r.server, 0.5), server_p99 = 1e3 * Percentile(r.server, 0.99);
     std::printf("%8d %8llu %10llu %10zu %10llu %10llu %10.2f %10.2f %10.2f %8.2f %14.3f %14.3f\n", devices,
@@ -249,6 +252,7 @@ int RunBench(const BenchArgs& a) {
     std::ofstream(a.json_file) << nlohmann::json{{"model", a.model},
                                                  {"every", every},
                                                  {"speed", speed},
+                                                 {"clocks", a.clocks},
                                                  {"rows", rows},
                                                  {"most_devices_in_real_time_p99_50ms", most_in_real_time}}
                                       .dump(2)
@@ -288,6 +292,11 @@ int main(int argc, char** argv) {
   app.add_option("--devices", a.devices, "device counts, one row each, e.g. 1,16,100")
       ->delimiter(',')
       ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--clocks", a.clocks,
+                 "aligned: every device's camera ticks at the same instant (the worst case); independent: "
+                 "the ticks spread evenly over a frame period")
+      ->check(CLI::IsMember({"aligned", "independent"}))
       ->capture_default_str();
   app.add_option("--json", a.json_file, "also write the rows to FILE as JSON");
   return gazecast::cli::RunProgram(app, argc, argv, [&] { return gazecast::bench::RunBench(a); });

@@ -146,6 +146,10 @@ int main(int argc, char** argv) {
   app.add_option("--trials", a.schedule.trials_per_device, "at most K trials per device (0: all)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--start-spread", a.schedule.start_spread_s,
+                 "device i starts i/N of S s late (S = a frame period spreads the camera ticks evenly)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--speed", a.speed, "1 = real time, 4 = four times faster, 0 = as fast as possible")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

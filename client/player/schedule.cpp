@@ -20,7 +20,7 @@ std::vector<Event> ScheduleTrials(const std::vector<Trial>& trials, const Schedu
   std::vector<Event> events;
   for (int d = 0; d < options.devices; ++d) {
     const std::string device = DeviceName(options, d);
-    double start = 0.0;
+    double start = options.start_spread_s * d / options.devices;
     uint32_t frame_index = 0;
     int played = 0;
     for (size_t i = static_cast<size_t>(d); i < trials.size(); i += static_cast<size_t>(options.devices)) {

@@ -24,6 +24,9 @@ struct ScheduleOptions {
   double stamp_base = 0.0;            // stamps are stamp_base + stream time
   double pause_between_trials = 0.5;  // s of silence, which the server reads as the end of a reach
   int trials_per_device = 0;          // 0: all
+  // Device i starts i / devices of this many seconds late: 0 has every device's camera tick at the same
+  // instant (the worst case for a server); a frame period spreads the ticks evenly, as independent clocks do.
+  double start_spread_s = 0.0;
 };
 
 // Device i plays trials i, i + devices, i + 2 devices, ...; each trial's scene is published at its start.
