@@ -58,11 +58,15 @@ int Play(PlayerArgs a) {
   auto matched = [&] {
     return std::min({hands.MatchedReaders(), gaze.MatchedReaders(), objects.MatchedReaders()});
   };
+  const auto wait_start = std::chrono::steady_clock::now();
   while (!stop && matched() < a.readers && std::chrono::steady_clock::now() < wait_until)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
   if (matched() < a.readers)
-    std::fprintf(stderr, "gazecast-player: %d of %d subscriber(s) matched; playing anyway\n", matched(),
-                 a.readers);
+    std::fprintf(stderr, "gazecast-player: %d of %d subscriber(s) matched in %.1f s; playing anyway\n",
+                 matched(), a.readers, waited);
+  else if (a.readers > 0)
+    std::fprintf(stderr, "gazecast-player: %d subscriber(s) matched in %.1f s\n", matched(), waited);
 
   FaultInjector injector(a.faults);
   uint64_t sent[3] = {0, 0, 0};
