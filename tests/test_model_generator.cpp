@@ -65,6 +65,33 @@ TEST_P(ModelGenerator, CachedDecodingGivesTheSameLogits) {
   EXPECT_LT((logits - full.row(5)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+// A server continues a device's kept transformer state with the newly observed codes instead of reading the
+// whole prefix again; that must be exactly what reading it again computes, at a served model's size (float,
+// products large enough for Eigen to choose other paths for one row than for many).
+TEST(ModelGeneratorCache, ExtendingAKeptStateEqualsExtendingAtOnceToTheBit) {
+  GeneratorConfig c;
+  c.dim = 128, c.heads = 4, c.layers = 3, c.max_tokens = 32, c.fusion = Fusion::kLinear;
+  Generator<float> gen(c, 64, 21);
+  Rng rng(22);
+  gen.arena().FillNormal(0, gen.arena().size(), 0.2, rng);
+  const GeneratorInput<double> in = RandomInput(rng, 12, 3);
+  const Mat<float> objects = in.objects.cast<float>(), gaze = in.gaze.cast<float>();
+  for (int kept : {1, 5, 11}) {
+    Mat<float> logits;
+    DecodeState<float> at_once = gen.Begin(objects, &logits);
+    const Mat<float> all = gen.Extend(in.codes, gaze, &at_once);
+    DecodeState<float> continued = gen.Begin(objects, &logits);
+    gen.Extend({in.codes.begin(), in.codes.begin() + kept}, gaze.topRows(kept), &continued);
+    const Mat<float> rest =
+        gen.Extend({in.codes.begin() + kept, in.codes.end()}, gaze.bottomRows(12 - kept), &continued);
+    EXPECT_TRUE(rest == all) << kept << " tokens kept: " << (rest - all).cwiseAbs().maxCoeff();
+    for (int l = 0; l < c.layers; ++l)
+      EXPECT_TRUE(continued.caches[l].k == at_once.caches[l].k &&
+                  continued.caches[l].v == at_once.caches[l].v)
+          << "layer " << l;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Fusions, ModelGenerator,
                          ::testing::Values(Fusion::kLinear, Fusion::kConv, Fusion::kSum, Fusion::kNone),
                          [](const auto& info) { return std::string(ToString(info.param)); });

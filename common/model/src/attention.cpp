@@ -73,19 +73,18 @@ Mat<S> CausalSelfAttention<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
   cache->v.middleRows(start, rows) = qkv.middleCols(2 * dim_, dim_);
   cache->length = n;
   Mat<S> y(rows, dim_);
-  for (int h = 0; h < heads_; ++h) {
-    const auto q = qkv.middleCols(h * hd, hd);
-    const auto k = cache->k.block(0, h * hd, n, hd);
-    const auto v = cache->v.block(0, h * hd, n, hd);
-    Mat<S> a = (q * k.transpose()) * scale;
-    for (int i = 0; i < rows; ++i) {  // row i sees the cache and itself, not the rows after it
-      const int seen = start + i + 1;
-      auto r = a.row(i).head(seen);
-      r = (r.array() - r.maxCoeff()).exp();
-      r /= r.sum();
-      a.row(i).tail(n - seen).setZero();
+  // Row i sees the cache and itself, not the rows after it, and is computed with the same products as a
+  // Step of that row alone: extending by several rows gives what stepping through them does, to the bit.
+  for (int i = 0; i < rows; ++i) {
+    const int seen = start + i + 1;
+    for (int h = 0; h < heads_; ++h) {
+      const auto k = cache->k.block(0, h * hd, seen, hd);
+      const auto v = cache->v.block(0, h * hd, seen, hd);
+      Mat<S> a = (qkv.block(i, h * hd, 1, hd) * k.transpose()) * scale;
+      a = (a.array() - a.maxCoeff()).exp();
+      a /= a.sum();
+      y.block(i, h * hd, 1, hd) = a * v;
     }
-    y.middleCols(h * hd, hd) = a * v;
   }
   return proj_.Apply(y);
 }
