@@ -1,6 +1,7 @@
 // Speed of the default model on one core: time per forecast at 8 and 44 input frames (full horizon), its
 // FLOP count and the fraction of the core's peak, frozen for inference (as served) and as training holds it
-// (the general matrix product, the baseline); training throughput of both stages.
+// (the general matrix product, the baseline); one reach as served, with and without the device's memory;
+// training throughput of both stages.
 //   bench_model [MODEL]   (default: models/gazecast-default.safetensors of the source tree)
 // Peak = cpu MHz (/proc/cpuinfo) × FLOPs per cycle: 64 for AVX-512 (two 512-bit FMA pipes, single
 // precision), 32 for AVX2 + FMA (two 256-bit FMA pipes), 8 for the SSE2 code a build without -march flags
@@ -15,6 +16,7 @@
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/predict/learned_predictor.hpp"
+#include "gazecast/predict/served_predictor.hpp"
 #include "gazecast/train/trainer.hpp"
 
 namespace {
@@ -93,6 +95,32 @@ void BM_ForecastFullHorizonFlops(benchmark::State& state) {
   state.counters["MFLOP_44in_full_horizon"] = predictor.Flops(11, horizon_codes) / 1e6;
 }
 BENCHMARK(BM_ForecastFullHorizonFlops)->Iterations(1);
+
+// One reach as the server forecasts it: every 2 frames from 8 to 44 input frames, the served predictor,
+// without (0) and with (1) the device's memory of its previous forecast. Time per forecast.
+void BM_ServedReach(benchmark::State& state) {
+  static const ServedPredictor served(
+      std::shared_ptr<const model::ForecastModel>(model::LoadModelForInference(g_model_path)));
+  const bool remember = state.range(0) == 1;
+  const Trial& trial = Trials()[0];
+  const int onset = DetectedOnset(trial, served.Model().onset);
+  std::vector<PredictorInput> inputs;
+  for (int n = 8; n <= 44; n += 2) inputs.push_back(TrialWindow(trial, onset, n));
+  std::unique_ptr<ForecastMemory> memory;
+  for (auto _ : state) {
+    memory = remember ? served.NewMemory() : nullptr;  // a new reach of a new device
+    for (const PredictorInput& input : inputs)
+      benchmark::DoNotOptimize(served.PredictReusing(input, memory.get()));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(inputs.size()));
+  if (const auto* kept = dynamic_cast<const NetworkMemory*>(memory.get())) {
+    state.counters["networks_reused"] =
+        static_cast<double>(kept->Reused()) / static_cast<double>(kept->Reused() + kept->Computed());
+    state.counters["prefix_tokens_reused_per_computed"] =
+        static_cast<double>(kept->PrefixTokensReused()) / static_cast<double>(kept->Computed());
+  }
+}
+BENCHMARK(BM_ServedReach)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 struct TrainingSetup {
   std::unique_ptr<model::ForecastModel> model;

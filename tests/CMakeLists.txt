@@ -65,6 +65,7 @@ endif()
 # Trains small models for every split: minutes under the sanitizers.
 gazecast_test(test_eval_quick test_eval_quick.cpp TIMEOUT 900 LINK gazecast_eval)
 gazecast_test(test_input_pipeline test_input_pipeline.cpp LINK gazecast_server_core gazecast_eval)
+target_compile_definitions(test_input_pipeline PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_eval_quick gazecast)
 
 # Deployment (docs/deployment.md): the install moved to another folder runs and serves, an out-of-tree

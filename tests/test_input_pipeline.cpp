@@ -13,6 +13,7 @@
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/eval/serving_fit.hpp"
+#include "gazecast/model/model_file.hpp"
 #include "gazecast/predict/served_predictor.hpp"
 #include "gazecast/train/trainer.hpp"
 
@@ -155,6 +156,53 @@ TEST(InputPipeline, TheServerSessionCutsAndTokenisesLikeTraining) {
     }
   }
   EXPECT_GT(compared, 100);
+}
+
+// One memory per device, as the server keeps it, across trial after trial: every forecast equals the one
+// made without it to the bit, the networks ran only for inputs they had not just seen (a new whole code
+// observed, a new scene), and the transformer read again only the tokens it had not read for the previous
+// forecast.
+void ExpectMemoryChangesNoForecast(const ServedPredictor& served) {
+  server::ServerConfig config;
+  ASSERT_GT(config.forecast_every_frames % model::kFramesPerCode, 0);  // so some forecasts see no new code
+  std::unique_ptr<ForecastMemory> memory = served.NewMemory();
+  const auto* networks = dynamic_cast<const NetworkMemory*>(memory.get());
+  ASSERT_NE(networks, nullptr);
+  int forecasts = 0;
+  for (const Trial& trial : Subject(6)) {
+    server::DeviceSession session("glasses-01", config);
+    session.SetObjects(trial.objects);
+    for (const Frame& f : trial.frames) session.AddGaze({f.t, f.gaze, f.gaze_valid});
+    for (const Frame& f : trial.frames) {
+      if (!session.AddHands(f, 0.0)) continue;
+      const PredictorInput input = session.BuildInput();
+      const Forecast reusing = served.PredictReusing(input, memory.get()), fresh = served.Predict(input);
+      ASSERT_EQ(reusing.frames.size(), fresh.frames.size()) << trial.motion;
+      for (size_t k = 0; k < fresh.frames.size(); ++k)
+        ASSERT_EQ(reusing.frames[k], fresh.frames[k])
+            << trial.motion << ", " << input.frames.size() << " frames";
+      ASSERT_EQ(reusing.target_object_id, fresh.target_object_id);
+      ASSERT_EQ(reusing.target_probability, fresh.target_probability);
+      ASSERT_EQ(reusing.out_of_distribution, fresh.out_of_distribution);
+      ++forecasts;
+    }
+  }
+  ASSERT_GT(forecasts, 200);
+  EXPECT_EQ(networks->Reused() + networks->Computed(), static_cast<uint64_t>(forecasts));
+  // Forecasting every 2 frames, every other forecast has no new code to see.
+  EXPECT_GT(networks->Reused(), static_cast<uint64_t>(forecasts) / 3);
+  EXPECT_GT(networks->Computed(), static_cast<uint64_t>(forecasts) / 3);
+  EXPECT_GT(networks->PrefixTokensReused(), networks->Computed());  // more than one token per computed input
+}
+
+TEST(InputPipeline, ADevicesMemoryChangesNoForecastOfASmallModel) {
+  ExpectMemoryChangesNoForecast(ServedPredictor(TrainedModel()));
+}
+
+// The shipped model's products are large enough for Eigen to take other paths than the small model's.
+TEST(InputPipeline, ADevicesMemoryChangesNoForecastOfTheShippedModel) {
+  ExpectMemoryChangesNoForecast(ServedPredictor(std::shared_ptr<const model::ForecastModel>(
+      model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors"))));
 }
 
 TEST(InputPipeline, ARigidMotionOfTheWorldChangesNoForecast) {

@@ -117,6 +117,7 @@ DeviceSession* PredictionServer::SessionFor(const std::string& device, const cha
   slot = std::make_unique<DeviceSession>(device, config_);
   std::lock_guard<std::mutex> lock(totals_mutex_);
   counters_[device] = slot->counters;
+  if (!memories_.count(device)) memories_[device] = predictor_->NewMemory();
   return slot.get();
 }
 
@@ -204,14 +205,16 @@ void PredictionServer::SubmitForecast(DeviceSession& session) {
 
 void PredictionServer::ComputeForecast(const ForecastJob& job) {
   std::shared_ptr<ForecastCounters> counters;
+  std::shared_ptr<ForecastMemory> memory;
   {
     std::lock_guard<std::mutex> lock(totals_mutex_);
     counters = counters_.at(job.device);
+    memory = memories_.at(job.device);
   }
   if (static_cast<int>(job.input.frames.size()) < predictor_->MinInputFrames()) return;
   Forecast forecast;
   try {
-    forecast = predictor_->Predict(job.input);
+    forecast = predictor_->PredictReusing(job.input, memory.get());
   } catch (const std::exception& e) {
     ++counters->failed;
     return log_.Report("predict", "forecast for '" + Printable(job.device) + "' failed: " + e.what());

@@ -19,7 +19,53 @@ double Probability(const Mat<float>& logits, int index) {
   return 1.0 / (logits.array() - top).exp().sum() * std::exp(logits(0, index) - top);
 }
 
+bool Same(const Mat<float>& a, const Mat<float>& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+}
+
 }  // namespace
+
+const NetworkOutput* NetworkMemory::Reuse(const NetworkInput& in) {
+  if (!has_ || !Same(pose_, in.pose_features) || !Same(gaze_, in.gaze_features) ||
+      !Same(objects_, in.object_features))
+    return nullptr;
+  ++reused_;
+  return &output_;
+}
+
+int NetworkMemory::ReusePrefix(const Mat<float>& objects, const std::vector<int>& codes,
+                               const Mat<float>& gaze, DecodeState<float>* state, Mat<float>* logits) {
+  const int kept = static_cast<int>(prefix_codes_.size());
+  if (!has_prefix_ || kept > static_cast<int>(codes.size()) || kept > gaze.rows() ||
+      !Same(prefix_objects_, objects) ||
+      !std::equal(prefix_codes_.begin(), prefix_codes_.end(), codes.begin()) ||
+      prefix_gaze_ != gaze.topRows(kept))
+    return -1;
+  *state = prefix_state_;
+  *logits = prefix_logits_;
+  prefix_tokens_reused_ += static_cast<uint64_t>(kept);
+  return kept;
+}
+
+void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>& codes,
+                               const Mat<float>& gaze, const DecodeState<float>& state,
+                               const Mat<float>& logits) {
+  prefix_objects_ = objects;
+  prefix_codes_ = codes;
+  prefix_gaze_ = gaze.topRows(static_cast<Eigen::Index>(codes.size()));
+  prefix_state_ = state;
+  prefix_logits_ = logits;
+  has_prefix_ = true;
+}
+
+void NetworkMemory::Keep(const NetworkInput& in, const NetworkOutput& out) {
+  pose_ = in.pose_features;
+  gaze_ = in.gaze_features;
+  objects_ = in.object_features;
+  output_ = out;
+  has_ = true;
+  ++computed_;
+}
 
 LearnedPredictor::LearnedPredictor(std::shared_ptr<const ForecastModel> model) : model_(std::move(model)) {
   if (!model_ || !model_->vqvae || !model_->generator)
@@ -46,7 +92,7 @@ NetworkInput LearnedPredictor::Tokenise(const PredictorInput& input) const {
   return in;
 }
 
-NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in) const {
+NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in, NetworkMemory* memory) const {
   const ForecastModel& m = *model_;
   const Mat<float>& gaze = in.gaze_features;
   NetworkOutput out;
@@ -54,8 +100,17 @@ NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in) const {
   codes.input_codes = m.vqvae->Encode(in.pose_features);
   const Generator<float>& gen = *m.generator;
   Mat<float> logits;
-  DecodeState<float> state = gen.Begin(in.object_features, &logits);
-  logits = gen.Extend(codes.input_codes, gaze, &state);
+  DecodeState<float> state;
+  const int read =
+      memory ? memory->ReusePrefix(in.object_features, codes.input_codes, gaze, &state, &logits) : -1;
+  if (read < 0) {
+    state = gen.Begin(in.object_features, &logits);
+    logits = gen.Extend(codes.input_codes, gaze, &state);
+  } else if (read < in.codes_in) {
+    logits = gen.Extend(std::vector<int>(codes.input_codes.begin() + read, codes.input_codes.end()),
+                        gaze.bottomRows(in.codes_in - read), &state);
+  }
+  if (memory) memory->KeepPrefix(in.object_features, codes.input_codes, gaze, state, logits);
   Mat<float> held(1, kGazeFeatureDims);
   for (int f = 0; f < kFramesPerCode; ++f)
     held.block<1, kGazeFrameDims>(0, kGazeFrameDims * f) =
@@ -78,14 +133,21 @@ NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in) const {
   return out;
 }
 
-LearnedForecast LearnedPredictor::Run(const PredictorInput& input) const {
+LearnedForecast LearnedPredictor::Run(const PredictorInput& input, ForecastMemory* memory) const {
   const ForecastModel& m = *model_;
   NetworkInput in = Tokenise(input);
   const int n = static_cast<int>(input.frames.size()), begin = in.begin, codes_in = in.codes_in;
-  NetworkOutput networks = RunNetworks(in);
   LearnedForecast out;
-  out.codes = std::move(networks.codes);
-  out.decoded = std::move(networks.decoded);
+  auto* kept = dynamic_cast<NetworkMemory*>(memory);
+  if (const NetworkOutput* same = kept ? kept->Reuse(in) : nullptr) {
+    out.codes = same->codes;
+    out.decoded = same->decoded;
+  } else {
+    NetworkOutput networks = RunNetworks(in, kept);
+    if (kept) kept->Keep(in, networks);
+    out.codes = std::move(networks.codes);
+    out.decoded = std::move(networks.decoded);
+  }
   const Eigen::MatrixXd& decoded = out.decoded;
   out.window = std::move(in.window);
   const CanonicalWindow& w = out.window;

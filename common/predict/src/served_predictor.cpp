@@ -101,10 +101,10 @@ ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> mod
       constant_velocity_(model->max_horizon_frames),
       gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed) {}
 
-ServedParts ServedPredictor::Parts(const PredictorInput& input) const {
+ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* memory) const {
   ServedParts parts;
   parts.input_frames = static_cast<int>(input.frames.size());
-  const LearnedForecast learned = learned_.Run(input);
+  const LearnedForecast learned = learned_.Run(input, memory);
   parts.input_reconstruction_error = learned.input_reconstruction_error;
   const model::ServingParams& serving = learned_.Model().serving;
   parts.out_of_distribution = serving.fitted && learned.input_reconstruction_error > serving.ood_threshold_m;
@@ -124,8 +124,8 @@ ServedParts ServedPredictor::Parts(const PredictorInput& input) const {
   return parts;
 }
 
-Forecast ServedPredictor::Predict(const PredictorInput& input) const {
-  const ServedParts parts = Parts(input);
+Forecast ServedPredictor::PredictReusing(const PredictorInput& input, ForecastMemory* memory) const {
+  const ServedParts parts = Parts(input, memory);
   const model::ServingParams& serving = learned_.Model().serving;
   BlendWeights weights = RuleWeights(parts.agreement);
   if (serving.fitted) {

@@ -38,6 +38,40 @@ struct NetworkOutput {
   Eigen::MatrixXd decoded;
 };
 
+// One device's network results kept for its next forecast. An input that feeds the networks exactly what
+// the previous one fed them (no new whole code observed since, the same canonical frame and objects) reuses
+// their whole output. Otherwise, when the objects and the first codes and gaze rows are the ones of the
+// previous input (a code was added), the transformer continues from its state after those tokens instead
+// of reading them again. Either way the output is what running the networks afresh computes, to the bit.
+class NetworkMemory : public ForecastMemory {
+ public:
+  // The kept output if `in` feeds the networks what the kept input did (counted as reused), else null.
+  const NetworkOutput* Reuse(const NetworkInput& in);
+  void Keep(const NetworkInput& in, const NetworkOutput& out);  // counted as computed
+
+  // How many leading tokens of (objects, codes, gaze) the kept transformer state has read, if they are the
+  // leading tokens of this input (at most codes.size()), else -1; `state` and `logits` become that state.
+  int ReusePrefix(const model::Mat<float>& objects, const std::vector<int>& codes,
+                  const model::Mat<float>& gaze, model::DecodeState<float>* state, model::Mat<float>* logits);
+  void KeepPrefix(const model::Mat<float>& objects, const std::vector<int>& codes,
+                  const model::Mat<float>& gaze, const model::DecodeState<float>& state,
+                  const model::Mat<float>& logits);
+
+  uint64_t Reused() const { return reused_; }
+  uint64_t Computed() const { return computed_; }
+  uint64_t PrefixTokensReused() const { return prefix_tokens_reused_; }
+
+ private:
+  bool has_ = false;
+  model::Mat<float> pose_, gaze_, objects_;
+  NetworkOutput output_;
+  bool has_prefix_ = false;
+  model::Mat<float> prefix_objects_, prefix_gaze_, prefix_logits_;
+  std::vector<int> prefix_codes_;
+  model::DecodeState<float> prefix_state_;
+  uint64_t reused_ = 0, computed_ = 0, prefix_tokens_reused_ = 0;
+};
+
 // Everything one learned forecast produces.
 struct LearnedForecast {
   Forecast forecast;
@@ -54,16 +88,21 @@ class LearnedPredictor : public Predictor {
   explicit LearnedPredictor(std::shared_ptr<const model::ForecastModel> model);
 
   Forecast Predict(const PredictorInput& input) const override { return Run(input).forecast; }
+  Forecast PredictReusing(const PredictorInput& input, ForecastMemory* memory) const override {
+    return Run(input, memory).forecast;
+  }
+  std::unique_ptr<ForecastMemory> NewMemory() const override { return std::make_unique<NetworkMemory>(); }
   std::string ModelId() const override { return model_->id; }
   std::string Variant() const override;
   int MinInputFrames() const override { return model::kFramesPerCode; }
   int MaxHorizonFrames() const override { return model_->max_horizon_frames; }
   const OnsetConfig* TrainedOnset() const override { return &model_->onset; }
 
-  // Run is Tokenise, RunNetworks (encoder, transformer, decoder), then the forecast in world coordinates.
+  // Run is Tokenise, RunNetworks (encoder, transformer, decoder) unless `memory` (a NetworkMemory, or
+  // null) holds their output for this input, then the forecast in world coordinates.
   NetworkInput Tokenise(const PredictorInput& input) const;
-  NetworkOutput RunNetworks(const NetworkInput& in) const;
-  LearnedForecast Run(const PredictorInput& input) const;
+  NetworkOutput RunNetworks(const NetworkInput& in, NetworkMemory* memory = nullptr) const;
+  LearnedForecast Run(const PredictorInput& input, ForecastMemory* memory = nullptr) const;
   // FLOPs of one forecast with `input_codes` observed and `predicted_codes` generated.
   double Flops(int input_codes, int predicted_codes) const;
   const model::ForecastModel& Model() const { return *model_; }

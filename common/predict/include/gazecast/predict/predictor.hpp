@@ -10,11 +10,24 @@
 
 namespace gazecast {
 
+// What a predictor keeps of one device's forecasts for the next one of the same device. Created by
+// Predictor::NewMemory, owned by the caller, used by one forecast at a time.
+class ForecastMemory {
+ public:
+  virtual ~ForecastMemory() = default;
+};
+
 class Predictor {
  public:
   virtual ~Predictor() = default;
   // Needs at least MinInputFrames() frames; throws std::invalid_argument otherwise.
   virtual Forecast Predict(const PredictorInput& input) const = 0;
+  // The forecast Predict(input) makes, reusing what `memory` (from NewMemory, or null) holds of the
+  // device's previous forecast and keeping there what the next one may reuse.
+  virtual Forecast PredictReusing(const PredictorInput& input, ForecastMemory* /*memory*/) const {
+    return Predict(input);
+  }
+  virtual std::unique_ptr<ForecastMemory> NewMemory() const { return nullptr; }
   virtual std::string ModelId() const = 0;  // names the model, e.g. "constant-velocity" or a file's id
   virtual std::string Variant() const = 0;  // fusion variant ("linear", "conv", "sum", "none") or "baseline"
   virtual int MinInputFrames() const { return 2; }

@@ -36,14 +36,16 @@ class ServedPredictor : public Predictor {
  public:
   explicit ServedPredictor(std::shared_ptr<const model::ForecastModel> model);
 
-  Forecast Predict(const PredictorInput& input) const override;
+  Forecast Predict(const PredictorInput& input) const override { return PredictReusing(input, nullptr); }
+  Forecast PredictReusing(const PredictorInput& input, ForecastMemory* memory) const override;
+  std::unique_ptr<ForecastMemory> NewMemory() const override { return learned_.NewMemory(); }
   std::string ModelId() const override { return learned_.ModelId(); }
   std::string Variant() const override { return "served-" + learned_.Variant(); }
   int MinInputFrames() const override { return learned_.MinInputFrames(); }
   int MaxHorizonFrames() const override { return learned_.MaxHorizonFrames(); }
   const OnsetConfig* TrainedOnset() const override { return learned_.TrainedOnset(); }
 
-  ServedParts Parts(const PredictorInput& input) const;
+  ServedParts Parts(const PredictorInput& input, ForecastMemory* memory = nullptr) const;
   const model::ForecastModel& Model() const { return learned_.Model(); }
 
  private:
