@@ -67,13 +67,15 @@ TEST_P(ModelGenerator, CachedDecodingGivesTheSameLogits) {
 
 // A server continues a device's kept transformer state with the newly observed codes instead of reading the
 // whole prefix again; that must be exactly what reading it again computes, at a served model's size (float,
-// products large enough for Eigen to choose other paths for one row than for many).
+// frozen for inference as served; products large enough for Eigen to choose other paths for one row than
+// for many).
 TEST(ModelGeneratorCache, ExtendingAKeptStateEqualsExtendingAtOnceToTheBit) {
   GeneratorConfig c;
   c.dim = 128, c.heads = 4, c.layers = 3, c.max_tokens = 32, c.fusion = Fusion::kLinear;
   Generator<float> gen(c, 64, 21);
   Rng rng(22);
   gen.arena().FillNormal(0, gen.arena().size(), 0.2, rng);
+  gen.arena().FreezeForInference();
   const GeneratorInput<double> in = RandomInput(rng, 12, 3);
   const Mat<float> objects = in.objects.cast<float>(), gaze = in.gaze.cast<float>();
   for (int kept : {1, 5, 11}) {
