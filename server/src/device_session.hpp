@@ -36,8 +36,10 @@ struct ForecastCounters {
 
 class DeviceSession {
  public:
-  DeviceSession(std::string device_id, const ServerConfig& config)
-      : id_(std::move(device_id)), config_(config), tracker_(config.onset) {}
+  // `memory`: what the device's forecasts leave for the next (Predictor::NewMemory), or none.
+  DeviceSession(std::string device_id, const ServerConfig& config,
+                std::shared_ptr<ForecastMemory> memory = nullptr)
+      : memory(std::move(memory)), id_(std::move(device_id)), config_(config), tracker_(config.onset) {}
 
   // Time checks before a sample is accepted: backwards samples are rejected (until so many arrive in a row
   // that the device's clock must have been reset), a forward jump restarts the reach.
@@ -64,6 +66,7 @@ class DeviceSession {
 
   TopicCounters hands, gaze, objects;
   const std::shared_ptr<ForecastCounters> counters = std::make_shared<ForecastCounters>();
+  const std::shared_ptr<ForecastMemory> memory;  // used only by the worker computing its forecast
   uint64_t clock_jumps = 0;
 
  private:

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -18,13 +19,22 @@
 
 #include "gazecast/core/forecast.hpp"
 
+namespace gazecast {
+class ForecastMemory;
+}
+
 namespace gazecast::server {
+
+struct ForecastCounters;
 
 struct ForecastJob {
   std::string device;
   PredictorInput input;
   double newest_stamp = 0;  // of the newest input sample, s
   double received_at = 0;   // when it arrived, wall clock s
+  // The device's, shared with its session: what the worker counts, and what its previous forecast left.
+  std::shared_ptr<ForecastCounters> counters;
+  std::shared_ptr<ForecastMemory> memory;
 };
 
 class ForecastWorkers {

@@ -114,10 +114,7 @@ DeviceSession* PredictionServer::SessionFor(const std::string& device, const cha
     return nullptr;
   }
   auto& slot = sessions_[device];
-  slot = std::make_unique<DeviceSession>(device, config_);
-  std::lock_guard<std::mutex> lock(totals_mutex_);
-  counters_[device] = slot->counters;
-  if (!memories_.count(device)) memories_[device] = predictor_->NewMemory();
+  slot = std::make_unique<DeviceSession>(device, config_, predictor_->NewMemory());
   return slot.get();
 }
 
@@ -189,7 +186,8 @@ void PredictionServer::SubmitForecast(DeviceSession& session) {
   }
   ForecastCounters& c = *session.counters;
   ++c.due;
-  ForecastJob job{session.Id(), session.BuildInput(), session.NewestStamp(), session.NewestReceivedAt()};
+  ForecastJob job{session.Id(),     session.BuildInput(), session.NewestStamp(), session.NewestReceivedAt(),
+                  session.counters, session.memory};
   std::string dropped;
   const ForecastWorkers::Outcome outcome = workers_->Submit(std::move(job), &dropped);
   std::lock_guard<std::mutex> lock(totals_mutex_);
@@ -198,23 +196,17 @@ void PredictionServer::SubmitForecast(DeviceSession& session) {
     ++c.superseded;
     ++totals_.superseded;
   } else if (outcome == ForecastWorkers::Outcome::kDroppedOldest) {
-    ++counters_.at(dropped)->dropped;
+    ++sessions_.at(dropped)->counters->dropped;
     ++totals_.forecasts_dropped;
   }
 }
 
 void PredictionServer::ComputeForecast(const ForecastJob& job) {
-  std::shared_ptr<ForecastCounters> counters;
-  std::shared_ptr<ForecastMemory> memory;
-  {
-    std::lock_guard<std::mutex> lock(totals_mutex_);
-    counters = counters_.at(job.device);
-    memory = memories_.at(job.device);
-  }
+  ForecastCounters* counters = job.counters.get();
   if (static_cast<int>(job.input.frames.size()) < predictor_->MinInputFrames()) return;
   Forecast forecast;
   try {
-    forecast = predictor_->PredictReusing(job.input, memory.get());
+    forecast = predictor_->PredictReusing(job.input, job.memory.get());
   } catch (const std::exception& e) {
     ++counters->failed;
     return log_.Report("predict", "forecast for '" + Printable(job.device) + "' failed: " + e.what());

@@ -77,10 +77,7 @@ class PredictionServer {
   std::condition_variable queue_ready_;
   std::deque<Arrival> queue_;
 
-  std::map<std::string, std::unique_ptr<DeviceSession>> sessions_;     // the ingest thread's alone
-  std::map<std::string, std::shared_ptr<ForecastCounters>> counters_;  // by device; read by PublishStatus
-  // by device: what its previous forecast left for the next, used by the worker computing its forecast
-  std::map<std::string, std::shared_ptr<ForecastMemory>> memories_;
+  std::map<std::string, std::unique_ptr<DeviceSession>> sessions_;  // the ingest thread's alone
   mutable std::mutex latency_mutex_;
   LatencyWindow latency_;
   RateLimitedLog log_;
