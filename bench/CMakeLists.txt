@@ -13,6 +13,10 @@ if(benchmark_FOUND)
   target_compile_definitions(bench_model PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# How long the machine itself pauses a running thread (the floor under latency tails).
+add_executable(bench_pauses bench_pauses.cpp)
+target_link_libraries(bench_pauses PRIVATE gazecast_cli nlohmann_json::nlohmann_json)
+
 # The PyTorch peer's C++ side (bench/pytorch_peer.py runs it).
 add_executable(bench_peer_case peer_case.cpp)
 target_link_libraries(bench_peer_case PRIVATE gazecast_predict gazecast_data gazecast_cli)
