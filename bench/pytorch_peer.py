@@ -32,6 +32,16 @@ LAYER_NORM_EPS = 1e-5
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def processor():
+    """The CPU's name and family as /proc/cpuinfo gives them: hosts of one name differ (speeds vary by host)."""
+    fields = {}
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            key, _, value = line.partition(":")
+            fields.setdefault(key.strip(), value.strip())
+    return f"{fields.get('model name', '?')} (family {fields.get('cpu family', '?')}, model {fields.get('model', '?')})"
+
+
 def load_safetensors(path):
     with open(path, "rb") as f:
         data = f.read()
@@ -275,7 +285,7 @@ def main():
                 "speedup_whole_forecast": peer_median / case["cpp_forecast_median_ms"],
             })
 
-    print(f"PyTorch {torch.__version__}, 1 thread, core {args.cpu}, {args.repeats} forecasts per side")
+    print(f"PyTorch {torch.__version__}, 1 thread, core {args.cpu} of {processor()}, {args.repeats} forecasts per side")
     print("frames  codes in+out  codes equal  max joint diff  C++ networks (forecast) ms  PyTorch ms  C++ speed-up")
     for r in rows:
         print(f"{r['frames']:6d}  {r['input_codes']:5d}+{r['predicted_codes']:<6d}  {str(r['codes_equal']):>11s}"
@@ -283,8 +293,8 @@ def main():
               f"  {r['pytorch_median_ms']:10.3f}  {r['speedup']:7.1f}x ({r['speedup_whole_forecast']:.1f}x)")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"torch": torch.__version__, "threads": 1, "cpu": args.cpu, "repeats": args.repeats,
-                       "rows": rows}, f, indent=2)
+            json.dump({"torch": torch.__version__, "threads": 1, "cpu": args.cpu, "processor": processor(),
+                       "repeats": args.repeats, "rows": rows}, f, indent=2)
             f.write("\n")
     if not agree:
         print("pytorch_peer: the PyTorch forecast differs from the C++ one", file=sys.stderr)
