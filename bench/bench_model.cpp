@@ -1,7 +1,7 @@
 // Speed of the default model on one core: time per forecast at 8 and 44 input frames (full horizon), its
 // FLOP count and the fraction of the core's peak, frozen for inference (as served) and as training holds it
 // (the general matrix product, the baseline); one reach as served, with and without the device's memory;
-// training throughput of both stages.
+// several devices' decoding steps, one after another and in one pass; training throughput of both stages.
 //   bench_model [MODEL]   (default: models/gazecast-default.safetensors of the source tree)
 // Peak = cpu MHz (/proc/cpuinfo) × FLOPs per cycle: 64 for AVX-512 (two 512-bit FMA pipes, single
 // precision), 32 for AVX2 + FMA (two 256-bit FMA pipes), 8 for the SSE2 code a build without -march flags
@@ -121,6 +121,45 @@ void BM_ServedReach(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ServedReach)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The decoding steps of several devices' forecasts, each device's own Step one after another (0) or one
+// StepEach for all (1): five steps after two observed codes, as an 8-frame forecast decodes. Time per
+// device; the same logits either way (tests/test_model_generator.cpp).
+void BM_DecodingSteps(benchmark::State& state) {
+  const model::Generator<float>& gen = *Predictor().Model().generator;
+  const int devices = static_cast<int>(state.range(0));
+  const bool together = state.range(1) == 1;
+  const Trial& trial = Trials()[0];
+  const NetworkInput in =
+      Predictor().Tokenise(TrialWindow(trial, DetectedOnset(trial, Predictor().Model().onset), 8));
+  const std::vector<int> observed = Predictor().Model().vqvae->Encode(in.pose_features);
+  const model::Mat<float> held = in.gaze_features.bottomRows(1);
+  const std::vector<int> codes = {3, 14, 15, 92, 65};
+  model::Mat<float> logits;
+  model::DecodeState<float> prefix = gen.Begin(in.object_features, &logits);
+  gen.Extend(observed, in.gaze_features, &prefix);
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::vector<model::DecodeState<float>> decodings(static_cast<size_t>(devices), prefix);
+    std::vector<model::DecodeState<float>*> all;
+    for (auto& d : decodings) all.push_back(&d);
+    const model::Mat<float> held_rows = held.replicate(devices, 1);
+    state.ResumeTiming();
+    for (int code : codes) {
+      if (together) {
+        benchmark::DoNotOptimize(
+            gen.StepEach(std::vector<int>(static_cast<size_t>(devices), code), held_rows, all));
+      } else {
+        for (auto* d : all) benchmark::DoNotOptimize(gen.Step(code, held, d));
+      }
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * devices);
+}
+BENCHMARK(BM_DecodingSteps)
+    ->ArgsProduct({{1, 2, 4, 8, 16}, {0, 1}})
+    ->ArgNames({"devices", "together"})
+    ->Unit(benchmark::kMicrosecond);
 
 struct TrainingSetup {
   std::unique_ptr<model::ForecastModel> model;

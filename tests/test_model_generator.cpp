@@ -94,6 +94,51 @@ TEST(ModelGeneratorCache, ExtendingAKeptStateEqualsExtendingAtOnceToTheBit) {
   }
 }
 
+// Several devices' decoding steps in one pass over the weights must each be what the device's own Step
+// computes, as devices come and go between steps (a decoding ends when it predicts End).
+TEST(ModelGeneratorCache, StepsOfSeveralDecodingsAtOnceEqualEachAloneToTheBit) {
+  GeneratorConfig c;
+  c.dim = 128, c.heads = 4, c.layers = 3, c.max_tokens = 32, c.fusion = Fusion::kLinear;
+  Generator<float> gen(c, 64, 23);
+  Rng rng(24);
+  gen.arena().FillNormal(0, gen.arena().size(), 0.2, rng);
+  gen.arena().FreezeForInference();
+  const int devices = 5;
+  std::vector<DecodeState<float>> together, alone;
+  for (int d = 0; d < devices; ++d) {
+    const GeneratorInput<double> in = RandomInput(rng, d + 1, d + 1);
+    Mat<float> logits;
+    together.push_back(gen.Begin(in.objects.cast<float>(), &logits));
+    gen.Extend(in.codes, in.gaze.cast<float>(), &together.back());
+  }
+  alone = together;
+  for (int round = 0; round < 4; ++round) {
+    std::vector<int> codes, which;
+    std::vector<DecodeState<float>*> states;
+    for (int d = round % 2; d < devices - round / 2; ++d) {
+      which.push_back(d);
+      codes.push_back(rng.Int(0, 63));
+      states.push_back(&together[static_cast<size_t>(d)]);
+    }
+    const Mat<float> gaze = RandomMat(static_cast<int>(codes.size()), kGazeFeatureDims, rng).cast<float>();
+    const Mat<float> batched = gen.StepEach(codes, gaze, states);
+    ASSERT_EQ(batched.rows(), static_cast<int>(codes.size()));
+    for (size_t i = 0; i < which.size(); ++i) {
+      DecodeState<float>& own = alone[static_cast<size_t>(which[i])];
+      const Mat<float> single = gen.Step(codes[i], gaze.row(static_cast<int>(i)), &own);
+      EXPECT_TRUE(batched.row(static_cast<int>(i)) == single)
+          << "round " << round << ", device " << which[i] << ": "
+          << (batched.row(static_cast<int>(i)) - single).cwiseAbs().maxCoeff();
+      EXPECT_EQ(states[i]->position, own.position);
+      for (int l = 0; l < c.layers; ++l)
+        EXPECT_TRUE(states[i]->caches[l].k == own.caches[l].k && states[i]->caches[l].v == own.caches[l].v)
+            << "round " << round << ", device " << which[i] << ", layer " << l;
+    }
+  }
+  EXPECT_THROW(gen.StepEach({1, 2}, Mat<float>::Zero(1, kGazeFeatureDims), {&together[0], &together[1]}),
+               std::invalid_argument);
+}
+
 INSTANTIATE_TEST_SUITE_P(Fusions, ModelGenerator,
                          ::testing::Values(Fusion::kLinear, Fusion::kConv, Fusion::kSum, Fusion::kNone),
                          [](const auto& info) { return std::string(ToString(info.param)); });

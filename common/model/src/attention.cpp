@@ -1,6 +1,8 @@
 #include "gazecast/model/attention.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace gazecast::model {
 
@@ -64,9 +66,22 @@ Mat<S> CausalSelfAttention<S>::Backward(const Mat<S>& dy) {
 }
 
 template <class S>
-Mat<S> CausalSelfAttention<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
+void CausalSelfAttention<S>::Attend(const Mat<S>& qkv, int row, const KvCache<S>& cache, int seen,
+                                    Mat<S>* y) const {
   const int hd = dim_ / heads_;
   const S scale = S(1) / std::sqrt(static_cast<S>(hd));
+  for (int h = 0; h < heads_; ++h) {
+    const auto k = cache.k.block(0, h * hd, seen, hd);
+    const auto v = cache.v.block(0, h * hd, seen, hd);
+    Mat<S> a = (qkv.block(row, h * hd, 1, hd) * k.transpose()) * scale;
+    a = (a.array() - a.maxCoeff()).exp();
+    a /= a.sum();
+    y->block(row, h * hd, 1, hd) = a * v;
+  }
+}
+
+template <class S>
+Mat<S> CausalSelfAttention<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
   const int rows = static_cast<int>(x.rows()), start = cache->length, n = start + rows;
   const Mat<S> qkv = qkv_.Apply(x);
   cache->k.middleRows(start, rows) = qkv.middleCols(dim_, dim_);
@@ -75,16 +90,25 @@ Mat<S> CausalSelfAttention<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
   Mat<S> y(rows, dim_);
   // Row i sees the cache and itself, not the rows after it, and is computed with the same products as a
   // Step of that row alone: extending by several rows gives what stepping through them does, to the bit.
+  for (int i = 0; i < rows; ++i) Attend(qkv, i, *cache, start + i + 1, &y);
+  return proj_.Apply(y);
+}
+
+template <class S>
+Mat<S> CausalSelfAttention<S>::StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const {
+  const int rows = static_cast<int>(x.rows());
+  if (rows != static_cast<int>(caches.size()))
+    throw std::invalid_argument("attention: " + std::to_string(rows) + " rows for " +
+                                std::to_string(caches.size()) + " caches");
+  const Mat<S> qkv = qkv_.Apply(x);
+  Mat<S> y(rows, dim_);
   for (int i = 0; i < rows; ++i) {
-    const int seen = start + i + 1;
-    for (int h = 0; h < heads_; ++h) {
-      const auto k = cache->k.block(0, h * hd, seen, hd);
-      const auto v = cache->v.block(0, h * hd, seen, hd);
-      Mat<S> a = (qkv.block(i, h * hd, 1, hd) * k.transpose()) * scale;
-      a = (a.array() - a.maxCoeff()).exp();
-      a /= a.sum();
-      y.block(i, h * hd, 1, hd) = a * v;
-    }
+    KvCache<S>& cache = *caches[static_cast<size_t>(i)];
+    if (cache.length >= cache.k.rows()) throw std::out_of_range("attention: a key/value cache is full");
+    cache.k.row(cache.length) = qkv.block(i, dim_, 1, dim_);
+    cache.v.row(cache.length) = qkv.block(i, 2 * dim_, 1, dim_);
+    ++cache.length;
+    Attend(qkv, i, cache, cache.length, &y);
   }
   return proj_.Apply(y);
 }

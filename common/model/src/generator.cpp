@@ -78,6 +78,30 @@ Mat<S> Generator<S>::Extend(const std::vector<int>& codes, const Mat<S>& gaze_ro
 }
 
 template <class S>
+Mat<S> Generator<S>::StepEach(const std::vector<int>& codes, const Mat<S>& gaze_rows,
+                              const std::vector<DecodeState<S>*>& states) const {
+  const size_t rows = codes.size();
+  if (static_cast<size_t>(gaze_rows.rows()) != rows || states.size() != rows)
+    throw std::invalid_argument("generator: " + std::to_string(rows) + " codes, " +
+                                std::to_string(gaze_rows.rows()) + " gaze rows and " +
+                                std::to_string(states.size()) + " decodings");
+  std::vector<int> positions(rows);
+  for (size_t i = 0; i < rows; ++i) {
+    if (states[i]->position + 1 > config_.max_tokens)
+      throw std::out_of_range("decoding past the position table");
+    positions[i] = states[i]->position;
+  }
+  Mat<S> x = fusion_.Apply(codes, gaze_rows) + position_.Apply(positions);
+  std::vector<KvCache<S>*> caches(rows);
+  for (size_t l = 0; l < blocks_.size(); ++l) {
+    for (size_t i = 0; i < rows; ++i) caches[i] = &states[i]->caches[l];
+    x = blocks_[l].StepEach(x, caches);
+  }
+  for (DecodeState<S>* state : states) ++state->position;
+  return head_.Apply(final_norm_.Apply(x));
+}
+
+template <class S>
 double Generator<S>::TokenFlops(int position) const {
   // Per layer: the q/k/v and output projections, the MLP, and attention over position + 1 keys.
   const double d = config_.dim;

@@ -30,9 +30,18 @@ Mat<S> TransformerBlock<S>::Backward(const Mat<S>& dy) {
 }
 
 template <class S>
-Mat<S> TransformerBlock<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
-  const Mat<S> h = x + attn_.Step(ln1_.Apply(x), cache);
+Mat<S> TransformerBlock<S>::WithMlp(const Mat<S>& h) const {
   return h + proj_.Apply(gelu_.Apply(fc_.Apply(ln2_.Apply(h))));
+}
+
+template <class S>
+Mat<S> TransformerBlock<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
+  return WithMlp(x + attn_.Step(ln1_.Apply(x), cache));
+}
+
+template <class S>
+Mat<S> TransformerBlock<S>::StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const {
+  return WithMlp(x + attn_.StepEach(ln1_.Apply(x), caches));
 }
 
 template class TransformerBlock<float>;

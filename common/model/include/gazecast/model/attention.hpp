@@ -33,10 +33,17 @@ class CausalSelfAttention {
   // x: the next rows' positions (one when decoding, the whole prefix when prefilling); their keys and values
   // are appended to the cache and each row attends to the cache and the rows before it.
   Mat<S> Step(const Mat<S>& x, KvCache<S>* cache) const;
+  // One new position for each of several sequences: row i of x extends caches[i]. Row i comes out as Step
+  // of that row alone on caches[i] computes it, to the bit, once the projections are frozen (their kernel
+  // computes each row on its own); several sequences share one pass over the weights.
+  Mat<S> StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const;
 
   double Flops(int t) const;
 
  private:
+  // Row `row` of the heads' outputs y: row `row` of qkv's queries against the first `seen` keys and values.
+  void Attend(const Mat<S>& qkv, int row, const KvCache<S>& cache, int seen, Mat<S>* y) const;
+
   int dim_ = 0, heads_ = 0;
   Linear<S> qkv_, proj_;
   Mat<S> qkv_out_;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gazecast/model/attention.hpp"
 #include "gazecast/model/layer_norm.hpp"
@@ -18,9 +19,13 @@ class TransformerBlock {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
   Mat<S> Step(const Mat<S>& x, KvCache<S>* cache) const;
+  // Row i of x is the next position of the sequence of caches[i] (CausalSelfAttention::StepEach).
+  Mat<S> StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const;
   double Flops(int t) const { return attn_.Flops(t) + fc_.Flops(t) + proj_.Flops(t); }
 
  private:
+  Mat<S> WithMlp(const Mat<S>& h) const;  // h + MLP(LN₂(h)), row by row
+
   LayerNorm<S> ln1_, ln2_;
   CausalSelfAttention<S> attn_;
   Linear<S> fc_, proj_;
