@@ -2,6 +2,8 @@
 // inputs), cached against uncached decoding, and invariance to the order objects arrive in.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "gazecast/model/generator.hpp"
 #include "model_grad_check.hpp"
 
@@ -25,6 +27,18 @@ GeneratorInput<double> RandomInput(Rng& rng, int tokens, int objects) {
   in.gaze = RandomMat(tokens, kGazeFeatureDims, rng);
   in.objects = RandomMat(objects, kObjectFeatureDims, rng);
   return in;
+}
+
+// A generator of the served size (float, 3 layers of 128, 64 codes), frozen for inference as served; its
+// products are large enough for Eigen to choose other paths for one row than for many.
+constexpr int kServedLayers = 3;
+std::unique_ptr<Generator<float>> FrozenServedSizeGenerator(uint64_t seed, Rng& rng) {
+  GeneratorConfig c;
+  c.dim = 128, c.heads = 4, c.layers = kServedLayers, c.max_tokens = 32, c.fusion = Fusion::kLinear;
+  auto gen = std::make_unique<Generator<float>>(c, 64, seed);
+  gen->arena().FillNormal(0, gen->arena().size(), 0.2, rng);
+  gen->arena().FreezeForInference();
+  return gen;
 }
 
 class ModelGenerator : public ::testing::TestWithParam<Fusion> {};
@@ -70,12 +84,9 @@ TEST_P(ModelGenerator, CachedDecodingGivesTheSameLogits) {
 // frozen for inference as served; products large enough for Eigen to choose other paths for one row than
 // for many).
 TEST(ModelGeneratorCache, ExtendingAKeptStateEqualsExtendingAtOnceToTheBit) {
-  GeneratorConfig c;
-  c.dim = 128, c.heads = 4, c.layers = 3, c.max_tokens = 32, c.fusion = Fusion::kLinear;
-  Generator<float> gen(c, 64, 21);
   Rng rng(22);
-  gen.arena().FillNormal(0, gen.arena().size(), 0.2, rng);
-  gen.arena().FreezeForInference();
+  const std::unique_ptr<Generator<float>> frozen = FrozenServedSizeGenerator(21, rng);
+  const Generator<float>& gen = *frozen;
   const GeneratorInput<double> in = RandomInput(rng, 12, 3);
   const Mat<float> objects = in.objects.cast<float>(), gaze = in.gaze.cast<float>();
   for (int kept : {1, 5, 11}) {
@@ -87,7 +98,7 @@ TEST(ModelGeneratorCache, ExtendingAKeptStateEqualsExtendingAtOnceToTheBit) {
     const Mat<float> rest =
         gen.Extend({in.codes.begin() + kept, in.codes.end()}, gaze.bottomRows(12 - kept), &continued);
     EXPECT_TRUE(rest == all) << kept << " tokens kept: " << (rest - all).cwiseAbs().maxCoeff();
-    for (int l = 0; l < c.layers; ++l)
+    for (int l = 0; l < kServedLayers; ++l)
       EXPECT_TRUE(continued.caches[l].k == at_once.caches[l].k &&
                   continued.caches[l].v == at_once.caches[l].v)
           << "layer " << l;
@@ -97,12 +108,9 @@ TEST(ModelGeneratorCache, ExtendingAKeptStateEqualsExtendingAtOnceToTheBit) {
 // Several devices' decoding steps in one pass over the weights must each be what the device's own Step
 // computes, as devices come and go between steps (a decoding ends when it predicts End).
 TEST(ModelGeneratorCache, StepsOfSeveralDecodingsAtOnceEqualEachAloneToTheBit) {
-  GeneratorConfig c;
-  c.dim = 128, c.heads = 4, c.layers = 3, c.max_tokens = 32, c.fusion = Fusion::kLinear;
-  Generator<float> gen(c, 64, 23);
   Rng rng(24);
-  gen.arena().FillNormal(0, gen.arena().size(), 0.2, rng);
-  gen.arena().FreezeForInference();
+  const std::unique_ptr<Generator<float>> frozen = FrozenServedSizeGenerator(23, rng);
+  const Generator<float>& gen = *frozen;
   const int devices = 5;
   std::vector<DecodeState<float>> together, alone;
   for (int d = 0; d < devices; ++d) {
@@ -130,7 +138,7 @@ TEST(ModelGeneratorCache, StepsOfSeveralDecodingsAtOnceEqualEachAloneToTheBit) {
           << "round " << round << ", device " << which[i] << ": "
           << (batched.row(static_cast<int>(i)) - single).cwiseAbs().maxCoeff();
       EXPECT_EQ(states[i]->position, own.position);
-      for (int l = 0; l < c.layers; ++l)
+      for (int l = 0; l < kServedLayers; ++l)
         EXPECT_TRUE(states[i]->caches[l].k == own.caches[l].k && states[i]->caches[l].v == own.caches[l].v)
             << "round " << round << ", device " << which[i] << ", layer " << l;
     }
