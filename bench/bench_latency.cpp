@@ -185,7 +185,7 @@ class LatencyProbe {
 struct BenchArgs {
   std::string model = "constant-velocity";
   RowLength length;
-  int every = 1, domain = -1;
+  int every = 1, domain = -1, batch = 16;
   double speed = 4.0;
   std::vector<int> devices = {1, 16};
   std::string clocks = "aligned";  // or "independent": the devices' camera ticks spread over a frame period
@@ -199,6 +199,7 @@ int RunBench(const BenchArgs& a) {
   std::filesystem::create_directories(dir);
   const int every = a.every;
   std::ofstream(dir / "server.json") << "{\"forecast_every_frames\": " << every
+                                     << ", \"max_forecast_batch\": " << a.batch
                                      << ", \"max_devices\": 10000}";
   testing::ChildProcess server(
       testing::Bin("gazecast-server"),
@@ -214,8 +215,8 @@ int RunBench(const BenchArgs& a) {
   }
   std::printf(
       "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %d input frame(s), "
-      "playback x%g, %s camera clocks\n",
-      a.model.c_str(), every, speed, a.clocks.c_str());
+      "playback x%g, %s camera clocks, batches of at most %d\n",
+      a.model.c_str(), every, speed, a.clocks.c_str(), a.batch);
   std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %10s %8s %14s %14s\n", "devices", "due", "received",
               "measured", "superseded", "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms", "server p50 ms",
               "server p99 ms");
@@ -253,6 +254,7 @@ int RunBench(const BenchArgs& a) {
                                                  {"every", every},
                                                  {"speed", speed},
                                                  {"clocks", a.clocks},
+                                                 {"max_forecast_batch", a.batch},
                                                  {"rows", rows},
                                                  {"most_devices_in_real_time_p99_50ms", most_in_real_time}}
                                       .dump(2)
@@ -297,6 +299,9 @@ int main(int argc, char** argv) {
                  "aligned: every device's camera ticks at the same instant (the worst case); independent: "
                  "the ticks spread evenly over a frame period")
       ->check(CLI::IsMember({"aligned", "independent"}))
+      ->capture_default_str();
+  app.add_option("--batch", a.batch, "the server's max_forecast_batch: forecasts a worker computes together")
+      ->check(CLI::Range(1, 1024))
       ->capture_default_str();
   app.add_option("--json", a.json_file, "also write the rows to FILE as JSON");
   return gazecast::cli::RunProgram(app, argc, argv, [&] { return gazecast::bench::RunBench(a); });

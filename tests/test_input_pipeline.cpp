@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "device_session.hpp"
 #include "gazecast/core/canonical_frame.hpp"
@@ -203,6 +204,70 @@ TEST(InputPipeline, ADevicesMemoryChangesNoForecastOfASmallModel) {
 TEST(InputPipeline, ADevicesMemoryChangesNoForecastOfTheShippedModel) {
   ExpectMemoryChangesNoForecast(ServedPredictor(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors"))));
+}
+
+// Several devices' forecasts asked at once, as a server worker asks for a batch, each device with its own
+// memory: every one equals the forecast that device gets alone to the bit, while devices' reaches end at
+// different times, and an input too short to forecast fails alone.
+TEST(InputPipeline, SeveralDevicesForecastTogetherExactlyAsEachAlone) {
+  const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
+      model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
+  server::ServerConfig config;
+  const std::vector<Trial> trials = Subject(6);
+  constexpr size_t kDevices = 5, kRounds = 3;  // each device plays a trial per round
+  ASSERT_GE(trials.size(), kDevices * kRounds);
+  std::vector<std::unique_ptr<ForecastMemory>> together, alone;
+  for (size_t d = 0; d < kDevices; ++d)
+    together.push_back(served.NewMemory()), alone.push_back(served.NewMemory());
+  PredictorInput too_short = TrialWindow(trials[0], 0, 8);
+  too_short.frames.resize(1);
+  int batches = 0, compared = 0;
+  size_t largest = 0;
+  for (size_t round = 0; round < kRounds; ++round) {
+    std::vector<std::vector<PredictorInput>> due(kDevices);  // each device's inputs in order
+    for (size_t d = 0; d < kDevices; ++d) {
+      const Trial& trial = trials[round * kDevices + d];
+      server::DeviceSession session("glasses-" + std::to_string(d), config);
+      session.SetObjects(trial.objects);
+      for (const Frame& f : trial.frames) session.AddGaze({f.t, f.gaze, f.gaze_valid});
+      for (const Frame& f : trial.frames)
+        if (session.AddHands(f, 0.0)) due[d].push_back(session.BuildInput());
+    }
+    // Batch k holds the k-th forecast of each device that has one: devices drop out as their reaches end.
+    for (size_t k = 0;; ++k) {
+      std::vector<ForecastRequest> requests;
+      std::vector<size_t> devices;
+      for (size_t d = 0; d < kDevices; ++d)
+        if (k < due[d].size()) requests.push_back({&due[d][k], together[d].get()}), devices.push_back(d);
+      if (requests.empty()) break;
+      const size_t n = requests.size();
+      requests.insert(requests.begin() + static_cast<long>(n / 2), {&too_short, nullptr});
+      const std::vector<ForecastResult> results = served.PredictEach(requests);
+      ASSERT_EQ(results.size(), requests.size());
+      for (size_t r = 0, i = 0; r < results.size(); ++r) {
+        if (requests[r].input == &too_short) {
+          EXPECT_NE(results[r].error.find("input frames"), std::string::npos) << results[r].error;
+          continue;
+        }
+        ASSERT_EQ(results[r].error, "");
+        const Forecast& f = results[r].forecast;
+        const Forecast own = served.PredictReusing(*requests[r].input, alone[devices[i]].get());
+        ASSERT_EQ(f.frames.size(), own.frames.size());
+        for (size_t j = 0; j < f.frames.size(); ++j)
+          ASSERT_EQ(f.frames[j], own.frames[j]) << "device " << devices[i] << ", frame " << j;
+        ASSERT_EQ(f.target_object_id, own.target_object_id);
+        ASSERT_EQ(f.target_probability, own.target_probability);
+        ASSERT_EQ(f.time_to_contact, own.time_to_contact);
+        ++compared, ++i;
+      }
+      largest = std::max(largest, n);
+      ++batches;
+    }
+  }
+  std::cout << compared << " forecasts in " << batches << " batches, at most " << largest << " devices\n";
+  EXPECT_GT(compared, 150);
+  EXPECT_EQ(largest, kDevices);
+  EXPECT_GT(batches, 20);
 }
 
 TEST(InputPipeline, ARigidMotionOfTheWorldChangesNoForecast) {

@@ -261,6 +261,13 @@ class Gate {
   std::vector<std::string> entered_;
 };
 
+// A compute that runs `each` on every job of a batch, in order.
+ForecastWorkers::Compute EachJob(std::function<void(const ForecastJob&)> each) {
+  return [each = std::move(each)](std::vector<ForecastJob>& batch) {
+    for (const ForecastJob& job : batch) each(job);
+  };
+}
+
 ForecastJob Job(const std::string& device, double stamp) {
   ForecastJob j;
   j.device = device, j.newest_stamp = stamp;
@@ -269,7 +276,7 @@ ForecastJob Job(const std::string& device, double stamp) {
 
 TEST(ForecastWorkers, ANewerInputSupersedesTheWaitingForecastOfItsDevice) {
   Gate gate;
-  ForecastWorkers workers(1, 16, [&](const ForecastJob& j) { gate.Enter(j); });
+  ForecastWorkers workers(1, 16, 16, EachJob([&](const ForecastJob& j) { gate.Enter(j); }));
   EXPECT_EQ(workers.Submit(Job("a", 1)), ForecastWorkers::Outcome::kQueued);
   gate.WaitEntered(1);  // "a"@1 is being computed
   EXPECT_EQ(workers.Submit(Job("a", 2)), ForecastWorkers::Outcome::kQueued);
@@ -281,9 +288,27 @@ TEST(ForecastWorkers, ANewerInputSupersedesTheWaitingForecastOfItsDevice) {
   EXPECT_EQ(gate.Entered(), (std::vector<std::string>{"a@1.000000", "a@3.000000", "b@2.000000"}));
 }
 
+TEST(ForecastWorkers, ABacklogIsComputedInBatchesOfAtMostTheLimitOldestFirst) {
+  Gate gate;
+  std::vector<std::vector<std::string>> batches;
+  ForecastWorkers workers(1, 16, 3, [&](std::vector<ForecastJob>& batch) {
+    std::vector<std::string> devices;
+    for (const ForecastJob& j : batch) devices.push_back(j.device);
+    batches.push_back(devices);
+    gate.Enter(batch.front());
+  });
+  workers.Submit(Job("a", 1));
+  gate.WaitEntered(1);  // alone: nothing else was waiting
+  for (const char* device : {"b", "c", "d", "e", "f"}) workers.Submit(Job(device, 1));
+  workers.Submit(Job("a", 2));  // a's device is being computed: it waits for the next batch
+  gate.Open();
+  workers.WaitIdle();
+  EXPECT_EQ(batches, (std::vector<std::vector<std::string>>{{"a"}, {"b", "c", "d"}, {"e", "f", "a"}}));
+}
+
 TEST(ForecastWorkers, AFullQueueDropsItsOldestWaitingForecast) {
   Gate gate;
-  ForecastWorkers workers(1, 2, [&](const ForecastJob& j) { gate.Enter(j); });
+  ForecastWorkers workers(1, 2, 16, EachJob([&](const ForecastJob& j) { gate.Enter(j); }));
   workers.Submit(Job("a", 1));
   gate.WaitEntered(1);
   workers.Submit(Job("b", 1));
@@ -303,17 +328,18 @@ TEST(ForecastWorkers, EveryCoreWorksAndEachDeviceStaysInOrder) {
   std::set<std::thread::id> threads;
   bool gave_up = false;
   {
-    ForecastWorkers workers(4, 1000, [&](const ForecastJob& j) {
-      std::unique_lock<std::mutex> lock(mutex);
-      seen[j.device].push_back(j.newest_stamp);
-      threads.insert(std::this_thread::get_id());
-      second_thread.notify_all();
-      // The jobs are too short for a second worker to wake before one worker drains them all; so each job
-      // waits until another worker has started one too (once; a pool that never does fails below).
-      if (!gave_up &&
-          !second_thread.wait_for(lock, std::chrono::seconds(10), [&] { return threads.size() > 1; }))
-        gave_up = true;
-    });
+    ForecastWorkers workers(4, 1000, 16, EachJob([&](const ForecastJob& j) {
+                              std::unique_lock<std::mutex> lock(mutex);
+                              seen[j.device].push_back(j.newest_stamp);
+                              threads.insert(std::this_thread::get_id());
+                              second_thread.notify_all();
+                              // The jobs are too short for a second worker to wake before one worker drains
+                              // them all; so each job waits until another worker has started one too (once; a
+                              // pool that never does fails below).
+                              if (!gave_up && !second_thread.wait_for(lock, std::chrono::seconds(10),
+                                                                      [&] { return threads.size() > 1; }))
+                                gave_up = true;
+                            }));
     for (int k = 0; k < 50; ++k)
       for (int d = 0; d < 40; ++d) workers.Submit(Job("d" + std::to_string(d), k));
     workers.WaitIdle();
@@ -327,11 +353,11 @@ TEST(ForecastWorkers, AnIdleWorkerTakesOtherDevicesWhileOneDeviceIsBeingComputed
   Gate gate;
   std::mutex mutex;
   std::vector<std::string> done;
-  ForecastWorkers workers(2, 16, [&](const ForecastJob& j) {
-    if (j.device == "slow") gate.Enter(j);
-    std::lock_guard<std::mutex> lock(mutex);
-    done.push_back(j.device + "@" + std::to_string(static_cast<int>(j.newest_stamp)));
-  });
+  ForecastWorkers workers(2, 16, 16, EachJob([&](const ForecastJob& j) {
+                            if (j.device == "slow") gate.Enter(j);
+                            std::lock_guard<std::mutex> lock(mutex);
+                            done.push_back(j.device + "@" + std::to_string(static_cast<int>(j.newest_stamp)));
+                          }));
   workers.Submit(Job("slow", 1));
   gate.WaitEntered(1);
   workers.Submit(Job("slow", 2));  // must wait for slow@1: one forecast of a device at a time

@@ -4,8 +4,10 @@
 
 namespace gazecast::server {
 
-ForecastWorkers::ForecastWorkers(int threads, size_t capacity, Compute compute)
-    : capacity_(std::max<size_t>(1, capacity)), compute_(std::move(compute)) {
+ForecastWorkers::ForecastWorkers(int threads, size_t capacity, size_t max_batch, Compute compute)
+    : capacity_(std::max<size_t>(1, capacity)),
+      max_batch_(std::max<size_t>(1, max_batch)),
+      compute_(std::move(compute)) {
   for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { Work(); });
 }
 
@@ -41,31 +43,43 @@ ForecastWorkers::Outcome ForecastWorkers::Submit(ForecastJob job, std::string* d
   return outcome;
 }
 
-std::deque<std::string>::iterator ForecastWorkers::NextRunnable() {
-  return std::find_if(order_.begin(), order_.end(),
-                      [this](const std::string& device) { return computing_.count(device) == 0; });
+std::vector<ForecastJob> ForecastWorkers::TakeBatch() {
+  const auto runnable = [this](const std::string& device) { return computing_.count(device) == 0; };
+  const size_t idle_workers = threads_.size() - busy_workers_;
+  const auto share =
+      (static_cast<size_t>(std::count_if(order_.begin(), order_.end(), runnable)) + idle_workers - 1) /
+      idle_workers;
+  std::vector<ForecastJob> batch;
+  for (auto it = order_.begin(); it != order_.end() && batch.size() < std::min(max_batch_, share);) {
+    if (!runnable(*it)) {
+      ++it;
+      continue;
+    }
+    auto job = waiting_.find(*it);
+    batch.push_back(std::move(job->second));
+    waiting_.erase(job);
+    it = order_.erase(it);
+  }
+  for (const ForecastJob& job : batch) computing_.insert(job.device);
+  return batch;
 }
 
 void ForecastWorkers::Work() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    auto next = order_.end();
+    std::vector<ForecastJob> batch;
     ready_.wait(lock, [&] {
-      next = NextRunnable();
-      return next != order_.end() || (stopping_ && order_.empty());
+      batch = TakeBatch();
+      return !batch.empty() || (stopping_ && order_.empty());
     });
-    if (next == order_.end()) return;  // stopping, nothing left
-    const std::string device = *next;
-    order_.erase(next);
-    auto it = waiting_.find(device);
-    ForecastJob job = std::move(it->second);
-    waiting_.erase(it);
-    computing_.insert(device);
+    if (batch.empty()) return;  // stopping, nothing left
+    ++busy_workers_;
     lock.unlock();
-    compute_(job);
+    compute_(batch);
     lock.lock();
-    computing_.erase(device);
-    if (stopping_) ready_.notify_all();  // workers waiting for the last jobs to end
+    --busy_workers_;
+    for (const ForecastJob& job : batch) computing_.erase(job.device);
+    if (!order_.empty() || stopping_) ready_.notify_all();  // jobs of those devices may be waiting
     if (order_.empty() && computing_.empty()) idle_.notify_all();
   }
 }

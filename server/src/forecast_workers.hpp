@@ -1,8 +1,10 @@
-// The forecasts the server owes, computed on every core. Any idle worker takes the oldest waiting job whose
-// device is not being computed, so no core idles while work waits and a device's forecasts stay in order
-// (one at a time, oldest first); a job still waiting when a newer one of its device arrives is superseded by
-// it (the newer input holds all the older one did); at capacity the oldest waiting job is dropped. The caller
-// counts both.
+// The forecasts the server owes, computed on every core. Any idle worker takes the oldest waiting jobs whose
+// devices are not being computed, so no core idles while work waits and a device's forecasts stay in order
+// (one at a time, oldest first). It takes its share of them, at most `max_batch`: the runnable jobs divided
+// among the idle workers, so that one job waits for no other when there is a worker for each, and a burst is
+// computed in batches that share passes over the model's weights. A job still waiting when a newer one of
+// its device arrives is superseded by it (the newer input holds all the older one did); at capacity the
+// oldest waiting job is dropped. The caller counts both.
 #pragma once
 
 #include <condition_variable>
@@ -39,11 +41,12 @@ struct ForecastJob {
 
 class ForecastWorkers {
  public:
-  using Compute = std::function<void(const ForecastJob&)>;
+  using Compute = std::function<void(std::vector<ForecastJob>& batch)>;  // one job per device
   enum class Outcome { kQueued, kSupersededOne, kDroppedOldest };
 
-  // `threads` workers (at least one), at most `capacity` waiting jobs in all; `compute` runs on a worker.
-  ForecastWorkers(int threads, size_t capacity, Compute compute);
+  // `threads` workers (at least one), at most `capacity` waiting jobs in all, batches of 1 to `max_batch`
+  // jobs; `compute` runs on a worker.
+  ForecastWorkers(int threads, size_t capacity, size_t max_batch, Compute compute);
   ~ForecastWorkers();  // finishes the waiting jobs, then joins
   ForecastWorkers(const ForecastWorkers&) = delete;
   ForecastWorkers& operator=(const ForecastWorkers&) = delete;
@@ -55,16 +58,17 @@ class ForecastWorkers {
 
  private:
   void Work();
-  // The oldest waiting device that no worker is computing, or order_.end().
-  std::deque<std::string>::iterator NextRunnable();
+  // The oldest waiting jobs whose devices no worker is computing, this worker's share of them; taken.
+  std::vector<ForecastJob> TakeBatch();
 
-  size_t capacity_;
+  size_t capacity_, max_batch_;
   Compute compute_;
   mutable std::mutex mutex_;
   std::condition_variable ready_, idle_;
   std::deque<std::string> order_;                         // devices with a waiting job, oldest first
   std::unordered_map<std::string, ForecastJob> waiting_;  // by device
   std::unordered_set<std::string> computing_;             // devices a worker is computing
+  size_t busy_workers_ = 0;
   bool stopping_ = false;
   std::vector<std::thread> threads_;
 };

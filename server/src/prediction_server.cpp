@@ -21,8 +21,10 @@ PredictionServer::PredictionServer(const ServerConfig& config, std::unique_ptr<P
       log_(config.log_interval_s) {
   const int threads = config.forecast_threads > 0 ? config.forecast_threads
                                                   : std::max(1u, std::thread::hardware_concurrency());
-  workers_ = std::make_unique<ForecastWorkers>(threads, static_cast<size_t>(config.max_waiting_forecasts),
-                                               [this](const ForecastJob& job) { ComputeForecast(job); });
+  workers_ =
+      std::make_unique<ForecastWorkers>(threads, static_cast<size_t>(config.max_waiting_forecasts),
+                                        static_cast<size_t>(config.max_forecast_batch),
+                                        [this](std::vector<ForecastJob>& batch) { ComputeForecasts(batch); });
   status_reader_ = std::make_unique<dds::TopicReader<gazecast_msgs::msg::StatusPubSubType>>(
       participant_, topic::kStatus, "status_reader",
       [this](const auto& m, const auto&) { peers_.Heard(m.server_id(), dds::WallClockSeconds()); });
@@ -201,16 +203,28 @@ void PredictionServer::SubmitForecast(DeviceSession& session) {
   }
 }
 
-void PredictionServer::ComputeForecast(const ForecastJob& job) {
-  ForecastCounters* counters = job.counters.get();
-  if (static_cast<int>(job.input.frames.size()) < predictor_->MinInputFrames()) return;
-  Forecast forecast;
-  try {
-    forecast = predictor_->PredictReusing(job.input, job.memory.get());
-  } catch (const std::exception& e) {
-    ++counters->failed;
-    return log_.Report("predict", "forecast for '" + Printable(job.device) + "' failed: " + e.what());
+void PredictionServer::ComputeForecasts(std::vector<ForecastJob>& batch) {
+  std::vector<ForecastJob*> computed;
+  std::vector<ForecastRequest> requests;
+  for (ForecastJob& job : batch) {
+    if (static_cast<int>(job.input.frames.size()) < predictor_->MinInputFrames()) continue;
+    computed.push_back(&job);
+    requests.push_back({&job.input, job.memory.get()});
   }
+  const std::vector<ForecastResult> results = predictor_->PredictEach(requests);
+  for (size_t i = 0; i < computed.size(); ++i) {
+    const ForecastJob& job = *computed[i];
+    if (results[i].error.empty()) {
+      PublishForecast(job, results[i].forecast);
+    } else {
+      ++job.counters->failed;
+      log_.Report("predict", "forecast for '" + Printable(job.device) + "' failed: " + results[i].error);
+    }
+  }
+}
+
+void PredictionServer::PublishForecast(const ForecastJob& job, const Forecast& forecast) {
+  ForecastCounters* counters = job.counters.get();
   gazecast_msgs::msg::Forecast m;
   m.header(dds::MakeHeader(job.newest_stamp));
   m.device_id(job.device);

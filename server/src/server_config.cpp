@@ -103,6 +103,7 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   r.Read("peer_lease_s", &c.peer_lease_s, 0.0, 3600.0);
   r.Read("forecast_threads", &c.forecast_threads, 0, 256);
   r.Read("max_waiting_forecasts", &c.max_waiting_forecasts, 1, 1000000);
+  r.Read("max_forecast_batch", &c.max_forecast_batch, 1, 1024);
   r.Read("max_queued_samples", &c.max_queued_samples, 1, 100000000);
   r.Read("max_devices", &c.max_devices, 1, 100000);
   r.Read("devices", &c.devices);

@@ -27,6 +27,7 @@ struct ServerConfig {
   double peer_lease_s = 1.0;         // a server whose status has not come for this long is gone
   int forecast_threads = 0;          // workers computing forecasts; 0: one per core
   int max_waiting_forecasts = 1024;  // in all; beyond, the oldest waiting forecast is dropped
+  int max_forecast_batch = 16;       // forecasts a worker computes together, at most
   int max_queued_samples = 200000;   // received, not yet processed; beyond, new samples are dropped
   int max_devices = 64;
   std::vector<std::string> devices;  // if not empty, only these device ids are accepted

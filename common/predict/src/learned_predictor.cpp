@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "gazecast/model/features.hpp"
@@ -92,62 +93,177 @@ NetworkInput LearnedPredictor::Tokenise(const PredictorInput& input) const {
   return in;
 }
 
-NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in, NetworkMemory* memory) const {
-  const ForecastModel& m = *model_;
-  const Mat<float>& gaze = in.gaze_features;
+namespace {
+
+// One forecast's networks under way: the encoder has run and the transformer has read the input.
+struct Decoding {
   NetworkOutput out;
-  CodeForecast& codes = out.codes;
-  codes.input_codes = m.vqvae->Encode(in.pose_features);
-  const Generator<float>& gen = *m.generator;
-  Mat<float> logits;
   DecodeState<float> state;
+  Mat<float> logits;  // of the next token
+  Mat<float> held;    // the gaze row every future token holds: the newest observed frame's
+};
+
+Decoding StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMemory* memory) {
+  const Mat<float>& gaze = in.gaze_features;
+  Decoding d;
+  std::vector<int>& input_codes = d.out.codes.input_codes;
+  input_codes = m.vqvae->Encode(in.pose_features);
+  const Generator<float>& gen = *m.generator;
   const int read =
-      memory ? memory->ReusePrefix(in.object_features, codes.input_codes, gaze, &state, &logits) : -1;
+      memory ? memory->ReusePrefix(in.object_features, input_codes, gaze, &d.state, &d.logits) : -1;
   if (read < 0) {
-    state = gen.Begin(in.object_features, &logits);
-    logits = gen.Extend(codes.input_codes, gaze, &state);
+    d.state = gen.Begin(in.object_features, &d.logits);
+    d.logits = gen.Extend(input_codes, gaze, &d.state);
   } else if (read < in.codes_in) {
-    logits = gen.Extend(std::vector<int>(codes.input_codes.begin() + read, codes.input_codes.end()),
-                        gaze.bottomRows(in.codes_in - read), &state);
+    d.logits = gen.Extend(std::vector<int>(input_codes.begin() + read, input_codes.end()),
+                          gaze.bottomRows(in.codes_in - read), &d.state);
   }
-  if (memory) memory->KeepPrefix(in.object_features, codes.input_codes, gaze, state, logits);
-  Mat<float> held(1, kGazeFeatureDims);
+  if (memory) memory->KeepPrefix(in.object_features, input_codes, gaze, d.state, d.logits);
+  d.held.resize(1, kGazeFeatureDims);
   for (int f = 0; f < kFramesPerCode; ++f)
-    held.block<1, kGazeFrameDims>(0, kGazeFrameDims * f) =
+    d.held.block<1, kGazeFrameDims>(0, kGazeFrameDims * f) =
         gaze.block<1, kGazeFrameDims>(in.codes_in - 1, kGazeFeatureDims - kGazeFrameDims);
-  const int horizon_codes = (m.max_horizon_frames + kFramesPerCode - 1) / kFramesPerCode;
-  for (int k = 0; k < horizon_codes; ++k) {
-    Eigen::Index best;
-    logits.row(0).maxCoeff(&best);
-    if (best == gen.end_token()) {
-      codes.ended = true;
-      codes.end_probability = Probability(logits, static_cast<int>(best));
-      break;
-    }
-    codes.predicted_codes.push_back(static_cast<int>(best));
-    if (k + 1 < horizon_codes) logits = gen.Step(static_cast<int>(best), held, &state);
+  return d;
+}
+
+// Takes the argmax of the logits as the next code, or End; true if a step must give the one after.
+bool ChooseNext(const ForecastModel& m, Decoding* d) {
+  CodeForecast& codes = d->out.codes;
+  Eigen::Index best;
+  d->logits.row(0).maxCoeff(&best);
+  if (best == m.generator->end_token()) {
+    codes.ended = true;
+    codes.end_probability = Probability(d->logits, static_cast<int>(best));
+    return false;
   }
-  std::vector<int> all = codes.input_codes;
-  all.insert(all.end(), codes.predicted_codes.begin(), codes.predicted_codes.end());
-  out.decoded = m.normalizer.Denormalise(m.vqvae->Decode(all));
-  return out;
+  codes.predicted_codes.push_back(static_cast<int>(best));
+  const int horizon_codes = (m.max_horizon_frames + kFramesPerCode - 1) / kFramesPerCode;
+  return static_cast<int>(codes.predicted_codes.size()) < horizon_codes;
+}
+
+NetworkOutput FinishDecoding(const ForecastModel& m, Decoding* d) {
+  std::vector<int> all = d->out.codes.input_codes;
+  all.insert(all.end(), d->out.codes.predicted_codes.begin(), d->out.codes.predicted_codes.end());
+  d->out.decoded = m.normalizer.Denormalise(m.vqvae->Decode(all));
+  return std::move(d->out);
+}
+
+}  // namespace
+
+NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in, NetworkMemory* memory) const {
+  Decoding d = StartDecoding(*model_, in, memory);
+  while (ChooseNext(*model_, &d))
+    d.logits = model_->generator->Step(d.out.codes.predicted_codes.back(), d.held, &d.state);
+  return FinishDecoding(*model_, &d);
+}
+
+std::vector<NetworkOutput> LearnedPredictor::RunNetworksEach(
+    const std::vector<const NetworkInput*>& ins, const std::vector<NetworkMemory*>& memories) const {
+  std::vector<Decoding> decodings;
+  decodings.reserve(ins.size());
+  for (size_t i = 0; i < ins.size(); ++i) decodings.push_back(StartDecoding(*model_, *ins[i], memories[i]));
+  std::vector<Decoding*> open;
+  for (Decoding& d : decodings)
+    if (ChooseNext(*model_, &d)) open.push_back(&d);
+  while (!open.empty()) {
+    std::vector<int> codes;
+    std::vector<DecodeState<float>*> states;
+    Mat<float> held(static_cast<Eigen::Index>(open.size()), kGazeFeatureDims);
+    for (size_t i = 0; i < open.size(); ++i) {
+      codes.push_back(open[i]->out.codes.predicted_codes.back());
+      states.push_back(&open[i]->state);
+      held.row(static_cast<Eigen::Index>(i)) = open[i]->held;
+    }
+    const Mat<float> logits = model_->generator->StepEach(codes, held, states);
+    std::vector<Decoding*> still_open;
+    for (size_t i = 0; i < open.size(); ++i) {
+      open[i]->logits = logits.row(static_cast<Eigen::Index>(i));
+      if (ChooseNext(*model_, open[i])) still_open.push_back(open[i]);
+    }
+    open.swap(still_open);
+  }
+  std::vector<NetworkOutput> outs;
+  for (Decoding& d : decodings) outs.push_back(FinishDecoding(*model_, &d));
+  return outs;
 }
 
 LearnedForecast LearnedPredictor::Run(const PredictorInput& input, ForecastMemory* memory) const {
-  const ForecastModel& m = *model_;
   NetworkInput in = Tokenise(input);
+  auto* kept = dynamic_cast<NetworkMemory*>(memory);
+  if (const NetworkOutput* same = kept ? kept->Reuse(in) : nullptr)
+    return Assemble(input, std::move(in), *same);
+  NetworkOutput networks = RunNetworks(in, kept);
+  if (kept) kept->Keep(in, networks);
+  return Assemble(input, std::move(in), std::move(networks));
+}
+
+std::vector<LearnedResult> LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests) const {
+  const size_t n = requests.size();
+  std::vector<LearnedResult> results(n);
+  std::vector<NetworkInput> ins(n);
+  std::vector<NetworkMemory*> kept(n);
+  std::vector<std::optional<NetworkOutput>> outs(n);
+  std::vector<size_t> to_run;
+  for (size_t i = 0; i < n; ++i) {
+    try {
+      ins[i] = Tokenise(*requests[i].input);
+      kept[i] = dynamic_cast<NetworkMemory*>(requests[i].memory);
+      if (const NetworkOutput* same = kept[i] ? kept[i]->Reuse(ins[i]) : nullptr)
+        outs[i] = *same;
+      else
+        to_run.push_back(i);
+    } catch (const std::exception& e) {
+      results[i].error = e.what();
+    }
+  }
+  std::vector<const NetworkInput*> run_ins;
+  std::vector<NetworkMemory*> run_memories;
+  for (size_t i : to_run) run_ins.push_back(&ins[i]), run_memories.push_back(kept[i]);
+  std::vector<std::optional<NetworkOutput>> computed(to_run.size());
+  try {
+    std::vector<NetworkOutput> together = RunNetworksEach(run_ins, run_memories);
+    for (size_t j = 0; j < to_run.size(); ++j) computed[j] = std::move(together[j]);
+  } catch (const std::exception&) {  // one input's failure must not cost the others theirs
+    for (size_t j = 0; j < to_run.size(); ++j) {
+      try {
+        computed[j] = RunNetworks(*run_ins[j], run_memories[j]);
+      } catch (const std::exception& e) {
+        results[to_run[j]].error = e.what();
+      }
+    }
+  }
+  for (size_t j = 0; j < to_run.size(); ++j) {
+    if (!computed[j]) continue;
+    const size_t i = to_run[j];
+    if (kept[i]) kept[i]->Keep(ins[i], *computed[j]);
+    outs[i] = std::move(computed[j]);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (!outs[i]) continue;
+    try {
+      results[i].learned = Assemble(*requests[i].input, std::move(ins[i]), std::move(*outs[i]));
+    } catch (const std::exception& e) {
+      results[i].error = e.what();
+    }
+  }
+  return results;
+}
+
+std::vector<ForecastResult> LearnedPredictor::PredictEach(
+    const std::vector<ForecastRequest>& requests) const {
+  std::vector<ForecastResult> results;
+  for (LearnedResult& r : RunEach(requests))
+    results.push_back({std::move(r.learned.forecast), std::move(r.error)});
+  return results;
+}
+
+LearnedForecast LearnedPredictor::Assemble(const PredictorInput& input, NetworkInput in,
+                                           NetworkOutput networks) const {
+  const ForecastModel& m = *model_;
   const int n = static_cast<int>(input.frames.size()), begin = in.begin, codes_in = in.codes_in;
   LearnedForecast out;
-  auto* kept = dynamic_cast<NetworkMemory*>(memory);
-  if (const NetworkOutput* same = kept ? kept->Reuse(in) : nullptr) {
-    out.codes = same->codes;
-    out.decoded = same->decoded;
-  } else {
-    NetworkOutput networks = RunNetworks(in, kept);
-    if (kept) kept->Keep(in, networks);
-    out.codes = std::move(networks.codes);
-    out.decoded = std::move(networks.decoded);
-  }
+  out.codes = std::move(networks.codes);
+  out.decoded = std::move(networks.decoded);
   const Eigen::MatrixXd& decoded = out.decoded;
   out.window = std::move(in.window);
   const CanonicalWindow& w = out.window;

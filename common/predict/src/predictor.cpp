@@ -1,8 +1,21 @@
 #include "gazecast/predict/predictor.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace gazecast {
+
+std::vector<ForecastResult> Predictor::PredictEach(const std::vector<ForecastRequest>& requests) const {
+  std::vector<ForecastResult> results(requests.size());
+  for (size_t i = 0; i < requests.size(); ++i) {
+    try {
+      results[i].forecast = PredictReusing(*requests[i].input, requests[i].memory);
+    } catch (const std::exception& e) {
+      results[i].error = e.what();
+    }
+  }
+  return results;
+}
 
 void ChooseTarget(const std::vector<SceneObject>& objects, Forecast* forecast, double scale) {
   forecast->target_object_id = -1;

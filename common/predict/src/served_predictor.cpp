@@ -1,6 +1,7 @@
 #include "gazecast/predict/served_predictor.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/kinematics.hpp"
@@ -102,9 +103,12 @@ ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> mod
       gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed) {}
 
 ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* memory) const {
+  return PartsFrom(input, learned_.Run(input, memory));
+}
+
+ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, const LearnedForecast& learned) const {
   ServedParts parts;
   parts.input_frames = static_cast<int>(input.frames.size());
-  const LearnedForecast learned = learned_.Run(input, memory);
   parts.input_reconstruction_error = learned.input_reconstruction_error;
   const model::ServingParams& serving = learned_.Model().serving;
   parts.out_of_distribution = serving.fitted && learned.input_reconstruction_error > serving.ood_threshold_m;
@@ -125,7 +129,25 @@ ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* 
 }
 
 Forecast ServedPredictor::PredictReusing(const PredictorInput& input, ForecastMemory* memory) const {
-  const ServedParts parts = Parts(input, memory);
+  return Serve(input, Parts(input, memory));
+}
+
+std::vector<ForecastResult> ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests) const {
+  std::vector<LearnedResult> learned = learned_.RunEach(requests);
+  std::vector<ForecastResult> results(requests.size());
+  for (size_t i = 0; i < requests.size(); ++i) {
+    results[i].error = std::move(learned[i].error);
+    if (!results[i].error.empty()) continue;
+    try {
+      results[i].forecast = Serve(*requests[i].input, PartsFrom(*requests[i].input, learned[i].learned));
+    } catch (const std::exception& e) {
+      results[i].error = e.what();
+    }
+  }
+  return results;
+}
+
+Forecast ServedPredictor::Serve(const PredictorInput& input, const ServedParts& parts) const {
   const model::ServingParams& serving = learned_.Model().serving;
   BlendWeights weights = RuleWeights(parts.agreement);
   if (serving.fitted) {

@@ -83,6 +83,12 @@ struct LearnedForecast {
   Eigen::MatrixXd decoded;  // every decoded frame from the window's row `begin`, canonical coordinates
 };
 
+// One of RunEach's results: the learned forecast, or why there is none (`error` empty: there is one).
+struct LearnedResult {
+  LearnedForecast learned;
+  std::string error;
+};
+
 class LearnedPredictor : public Predictor {
  public:
   explicit LearnedPredictor(std::shared_ptr<const model::ForecastModel> model);
@@ -92,6 +98,7 @@ class LearnedPredictor : public Predictor {
     return Run(input, memory).forecast;
   }
   std::unique_ptr<ForecastMemory> NewMemory() const override { return std::make_unique<NetworkMemory>(); }
+  std::vector<ForecastResult> PredictEach(const std::vector<ForecastRequest>& requests) const override;
   std::string ModelId() const override { return model_->id; }
   std::string Variant() const override;
   int MinInputFrames() const override { return model::kFramesPerCode; }
@@ -103,11 +110,20 @@ class LearnedPredictor : public Predictor {
   NetworkInput Tokenise(const PredictorInput& input) const;
   NetworkOutput RunNetworks(const NetworkInput& in, NetworkMemory* memory = nullptr) const;
   LearnedForecast Run(const PredictorInput& input, ForecastMemory* memory = nullptr) const;
+  // RunNetworks for several inputs, their transformer decoding steps taken together (Generator::StepEach);
+  // each output is the one RunNetworks gives, to the bit. The memories (or nulls) must be distinct.
+  std::vector<NetworkOutput> RunNetworksEach(const std::vector<const NetworkInput*>& ins,
+                                             const std::vector<NetworkMemory*>& memories) const;
+  // Run for each request through RunNetworksEach; an input Run throws for gets the error instead.
+  std::vector<LearnedResult> RunEach(const std::vector<ForecastRequest>& requests) const;
   // FLOPs of one forecast with `input_codes` observed and `predicted_codes` generated.
   double Flops(int input_codes, int predicted_codes) const;
   const model::ForecastModel& Model() const { return *model_; }
 
  private:
+  // The forecast in world coordinates from what the networks made of the input.
+  LearnedForecast Assemble(const PredictorInput& input, NetworkInput in, NetworkOutput networks) const;
+
   std::shared_ptr<const model::ForecastModel> model_;
 };
 

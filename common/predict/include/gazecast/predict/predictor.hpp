@@ -17,6 +17,18 @@ class ForecastMemory {
   virtual ~ForecastMemory() = default;
 };
 
+// One of several forecasts asked for at once: an input and its device's memory (or null).
+struct ForecastRequest {
+  const PredictorInput* input = nullptr;
+  ForecastMemory* memory = nullptr;
+};
+
+// Its forecast, or why there is none (`error` empty: there is one).
+struct ForecastResult {
+  Forecast forecast;
+  std::string error;
+};
+
 class Predictor {
  public:
   virtual ~Predictor() = default;
@@ -28,6 +40,9 @@ class Predictor {
     return Predict(input);
   }
   virtual std::unique_ptr<ForecastMemory> NewMemory() const { return nullptr; }
+  // PredictReusing for each request, each result what it alone would give (an input it throws for gets
+  // the error); a predictor may share work between them. The memories must be distinct.
+  virtual std::vector<ForecastResult> PredictEach(const std::vector<ForecastRequest>& requests) const;
   virtual std::string ModelId() const = 0;  // names the model, e.g. "constant-velocity" or a file's id
   virtual std::string Variant() const = 0;  // fusion variant ("linear", "conv", "sum", "none") or "baseline"
   virtual int MinInputFrames() const { return 2; }

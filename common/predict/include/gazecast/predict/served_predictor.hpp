@@ -39,6 +39,8 @@ class ServedPredictor : public Predictor {
   Forecast Predict(const PredictorInput& input) const override { return PredictReusing(input, nullptr); }
   Forecast PredictReusing(const PredictorInput& input, ForecastMemory* memory) const override;
   std::unique_ptr<ForecastMemory> NewMemory() const override { return learned_.NewMemory(); }
+  // The learned forecasts' decoding steps taken together (LearnedPredictor::RunEach).
+  std::vector<ForecastResult> PredictEach(const std::vector<ForecastRequest>& requests) const override;
   std::string ModelId() const override { return learned_.ModelId(); }
   std::string Variant() const override { return "served-" + learned_.Variant(); }
   int MinInputFrames() const override { return learned_.MinInputFrames(); }
@@ -49,6 +51,9 @@ class ServedPredictor : public Predictor {
   const model::ForecastModel& Model() const { return learned_.Model(); }
 
  private:
+  ServedParts PartsFrom(const PredictorInput& input, const LearnedForecast& learned) const;
+  Forecast Serve(const PredictorInput& input, const ServedParts& parts) const;  // the blend, calibrated
+
   LearnedPredictor learned_;
   ConstantVelocityPredictor constant_velocity_;
   MinJerkReachPredictor gaze_reach_;
