@@ -242,8 +242,11 @@ TEST(InputPipeline, SeveralDevicesForecastTogetherExactlyAsEachAlone) {
       if (requests.empty()) break;
       const size_t n = requests.size();
       requests.insert(requests.begin() + static_cast<long>(n / 2), {&too_short, nullptr});
-      const std::vector<ForecastResult> results = served.PredictEach(requests);
-      ASSERT_EQ(results.size(), requests.size());
+      std::vector<ForecastResult> results(requests.size());
+      std::vector<int> given(requests.size(), 0);
+      served.PredictEach(requests,
+                         [&](size_t i, ForecastResult r) { results.at(i) = std::move(r), ++given.at(i); });
+      ASSERT_EQ(given, std::vector<int>(requests.size(), 1)) << "each result once";
       for (size_t r = 0, i = 0; r < results.size(); ++r) {
         if (requests[r].input == &too_short) {
           EXPECT_NE(results[r].error.find("input frames"), std::string::npos) << results[r].error;

@@ -211,16 +211,12 @@ void PredictionServer::ComputeForecasts(std::vector<ForecastJob>& batch) {
     computed.push_back(&job);
     requests.push_back({&job.input, job.memory.get()});
   }
-  const std::vector<ForecastResult> results = predictor_->PredictEach(requests);
-  for (size_t i = 0; i < computed.size(); ++i) {
+  predictor_->PredictEach(requests, [&](size_t i, ForecastResult result) {
     const ForecastJob& job = *computed[i];
-    if (results[i].error.empty()) {
-      PublishForecast(job, results[i].forecast);
-    } else {
-      ++job.counters->failed;
-      log_.Report("predict", "forecast for '" + Printable(job.device) + "' failed: " + results[i].error);
-    }
-  }
+    if (result.error.empty()) return PublishForecast(job, result.forecast);
+    ++job.counters->failed;
+    log_.Report("predict", "forecast for '" + Printable(job.device) + "' failed: " + result.error);
+  });
 }
 
 void PredictionServer::PublishForecast(const ForecastJob& job, const Forecast& forecast) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 
@@ -157,34 +158,41 @@ NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in, NetworkMemor
   return FinishDecoding(*model_, &d);
 }
 
-std::vector<NetworkOutput> LearnedPredictor::RunNetworksEach(
-    const std::vector<const NetworkInput*>& ins, const std::vector<NetworkMemory*>& memories) const {
+void LearnedPredictor::RunNetworksEach(const std::vector<const NetworkInput*>& ins,
+                                       const std::vector<NetworkMemory*>& memories,
+                                       const std::function<void(size_t, NetworkOutput)>& done) const {
   std::vector<Decoding> decodings;
   decodings.reserve(ins.size());
   for (size_t i = 0; i < ins.size(); ++i) decodings.push_back(StartDecoding(*model_, *ins[i], memories[i]));
-  std::vector<Decoding*> open;
-  for (Decoding& d : decodings)
-    if (ChooseNext(*model_, &d)) open.push_back(&d);
+  std::vector<size_t> open;  // the decodings a step must continue; the others are finished at once
+  for (size_t i = 0; i < decodings.size(); ++i) {
+    if (ChooseNext(*model_, &decodings[i]))
+      open.push_back(i);
+    else
+      done(i, FinishDecoding(*model_, &decodings[i]));
+  }
   while (!open.empty()) {
     std::vector<int> codes;
     std::vector<DecodeState<float>*> states;
     Mat<float> held(static_cast<Eigen::Index>(open.size()), kGazeFeatureDims);
-    for (size_t i = 0; i < open.size(); ++i) {
-      codes.push_back(open[i]->out.codes.predicted_codes.back());
-      states.push_back(&open[i]->state);
-      held.row(static_cast<Eigen::Index>(i)) = open[i]->held;
+    for (size_t row = 0; row < open.size(); ++row) {
+      Decoding& d = decodings[open[row]];
+      codes.push_back(d.out.codes.predicted_codes.back());
+      states.push_back(&d.state);
+      held.row(static_cast<Eigen::Index>(row)) = d.held;
     }
     const Mat<float> logits = model_->generator->StepEach(codes, held, states);
-    std::vector<Decoding*> still_open;
-    for (size_t i = 0; i < open.size(); ++i) {
-      open[i]->logits = logits.row(static_cast<Eigen::Index>(i));
-      if (ChooseNext(*model_, open[i])) still_open.push_back(open[i]);
+    std::vector<size_t> still_open;
+    for (size_t row = 0; row < open.size(); ++row) {
+      Decoding& d = decodings[open[row]];
+      d.logits = logits.row(static_cast<Eigen::Index>(row));
+      if (ChooseNext(*model_, &d))
+        still_open.push_back(open[row]);
+      else
+        done(open[row], FinishDecoding(*model_, &d));
     }
     open.swap(still_open);
   }
-  std::vector<NetworkOutput> outs;
-  for (Decoding& d : decodings) outs.push_back(FinishDecoding(*model_, &d));
-  return outs;
 }
 
 LearnedForecast LearnedPredictor::Run(const PredictorInput& input, ForecastMemory* memory) const {
@@ -197,64 +205,64 @@ LearnedForecast LearnedPredictor::Run(const PredictorInput& input, ForecastMemor
   return Assemble(input, std::move(in), std::move(networks));
 }
 
-std::vector<LearnedResult> LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests) const {
+void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, const LearnedSink& sink) const {
   const size_t n = requests.size();
-  std::vector<LearnedResult> results(n);
   std::vector<NetworkInput> ins(n);
   std::vector<NetworkMemory*> kept(n);
-  std::vector<std::optional<NetworkOutput>> outs(n);
+  const auto deliver = [&](size_t i, NetworkOutput networks) {
+    LearnedResult result;
+    try {
+      result.learned = Assemble(*requests[i].input, std::move(ins[i]), std::move(networks));
+    } catch (const std::exception& e) {
+      result.error = e.what();
+    }
+    sink(i, std::move(result));
+  };
   std::vector<size_t> to_run;
   for (size_t i = 0; i < n; ++i) {
     try {
       ins[i] = Tokenise(*requests[i].input);
-      kept[i] = dynamic_cast<NetworkMemory*>(requests[i].memory);
-      if (const NetworkOutput* same = kept[i] ? kept[i]->Reuse(ins[i]) : nullptr)
-        outs[i] = *same;
-      else
-        to_run.push_back(i);
     } catch (const std::exception& e) {
-      results[i].error = e.what();
+      sink(i, LearnedResult{{}, e.what()});
+      continue;
     }
+    kept[i] = dynamic_cast<NetworkMemory*>(requests[i].memory);
+    if (const NetworkOutput* same = kept[i] ? kept[i]->Reuse(ins[i]) : nullptr)
+      deliver(i, *same);
+    else
+      to_run.push_back(i);
   }
   std::vector<const NetworkInput*> run_ins;
   std::vector<NetworkMemory*> run_memories;
   for (size_t i : to_run) run_ins.push_back(&ins[i]), run_memories.push_back(kept[i]);
-  std::vector<std::optional<NetworkOutput>> computed(to_run.size());
+  std::vector<bool> delivered(to_run.size(), false);
+  const auto computed = [&](size_t j, NetworkOutput networks) {
+    delivered[j] = true;
+    if (kept[to_run[j]]) kept[to_run[j]]->Keep(ins[to_run[j]], networks);
+    deliver(to_run[j], std::move(networks));
+  };
   try {
-    std::vector<NetworkOutput> together = RunNetworksEach(run_ins, run_memories);
-    for (size_t j = 0; j < to_run.size(); ++j) computed[j] = std::move(together[j]);
+    RunNetworksEach(run_ins, run_memories, computed);
   } catch (const std::exception&) {  // one input's failure must not cost the others theirs
     for (size_t j = 0; j < to_run.size(); ++j) {
+      if (delivered[j]) continue;
+      std::optional<NetworkOutput> alone;
       try {
-        computed[j] = RunNetworks(*run_ins[j], run_memories[j]);
+        alone = RunNetworks(*run_ins[j], run_memories[j]);
       } catch (const std::exception& e) {
-        results[to_run[j]].error = e.what();
+        sink(to_run[j], LearnedResult{{}, e.what()});
+        continue;
       }
+      computed(j, std::move(*alone));
     }
   }
-  for (size_t j = 0; j < to_run.size(); ++j) {
-    if (!computed[j]) continue;
-    const size_t i = to_run[j];
-    if (kept[i]) kept[i]->Keep(ins[i], *computed[j]);
-    outs[i] = std::move(computed[j]);
-  }
-  for (size_t i = 0; i < n; ++i) {
-    if (!outs[i]) continue;
-    try {
-      results[i].learned = Assemble(*requests[i].input, std::move(ins[i]), std::move(*outs[i]));
-    } catch (const std::exception& e) {
-      results[i].error = e.what();
-    }
-  }
-  return results;
 }
 
-std::vector<ForecastResult> LearnedPredictor::PredictEach(
-    const std::vector<ForecastRequest>& requests) const {
-  std::vector<ForecastResult> results;
-  for (LearnedResult& r : RunEach(requests))
-    results.push_back({std::move(r.learned.forecast), std::move(r.error)});
-  return results;
+void LearnedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
+                                   const ResultSink& sink) const {
+  RunEach(requests, [&](size_t i, LearnedResult r) {
+    sink(i, {std::move(r.learned.forecast), std::move(r.error)});
+  });
 }
 
 LearnedForecast LearnedPredictor::Assemble(const PredictorInput& input, NetworkInput in,

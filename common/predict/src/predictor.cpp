@@ -5,16 +5,16 @@
 
 namespace gazecast {
 
-std::vector<ForecastResult> Predictor::PredictEach(const std::vector<ForecastRequest>& requests) const {
-  std::vector<ForecastResult> results(requests.size());
+void Predictor::PredictEach(const std::vector<ForecastRequest>& requests, const ResultSink& sink) const {
   for (size_t i = 0; i < requests.size(); ++i) {
+    ForecastResult result;
     try {
-      results[i].forecast = PredictReusing(*requests[i].input, requests[i].memory);
+      result.forecast = PredictReusing(*requests[i].input, requests[i].memory);
     } catch (const std::exception& e) {
-      results[i].error = e.what();
+      result.error = e.what();
     }
+    sink(i, std::move(result));
   }
-  return results;
 }
 
 void ChooseTarget(const std::vector<SceneObject>& objects, Forecast* forecast, double scale) {

@@ -132,19 +132,20 @@ Forecast ServedPredictor::PredictReusing(const PredictorInput& input, ForecastMe
   return Serve(input, Parts(input, memory));
 }
 
-std::vector<ForecastResult> ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests) const {
-  std::vector<LearnedResult> learned = learned_.RunEach(requests);
-  std::vector<ForecastResult> results(requests.size());
-  for (size_t i = 0; i < requests.size(); ++i) {
-    results[i].error = std::move(learned[i].error);
-    if (!results[i].error.empty()) continue;
-    try {
-      results[i].forecast = Serve(*requests[i].input, PartsFrom(*requests[i].input, learned[i].learned));
-    } catch (const std::exception& e) {
-      results[i].error = e.what();
+void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
+                                  const ResultSink& sink) const {
+  learned_.RunEach(requests, [&](size_t i, LearnedResult learned) {
+    ForecastResult result;
+    result.error = std::move(learned.error);
+    if (result.error.empty()) {
+      try {
+        result.forecast = Serve(*requests[i].input, PartsFrom(*requests[i].input, learned.learned));
+      } catch (const std::exception& e) {
+        result.error = e.what();
+      }
     }
-  }
-  return results;
+    sink(i, std::move(result));
+  });
 }
 
 Forecast ServedPredictor::Serve(const PredictorInput& input, const ServedParts& parts) const {

@@ -5,6 +5,7 @@
 // all codes back into frames, mapped back to the world; the forecast is the frames after the input.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -98,7 +99,7 @@ class LearnedPredictor : public Predictor {
     return Run(input, memory).forecast;
   }
   std::unique_ptr<ForecastMemory> NewMemory() const override { return std::make_unique<NetworkMemory>(); }
-  std::vector<ForecastResult> PredictEach(const std::vector<ForecastRequest>& requests) const override;
+  void PredictEach(const std::vector<ForecastRequest>& requests, const ResultSink& sink) const override;
   std::string ModelId() const override { return model_->id; }
   std::string Variant() const override;
   int MinInputFrames() const override { return model::kFramesPerCode; }
@@ -111,11 +112,15 @@ class LearnedPredictor : public Predictor {
   NetworkOutput RunNetworks(const NetworkInput& in, NetworkMemory* memory = nullptr) const;
   LearnedForecast Run(const PredictorInput& input, ForecastMemory* memory = nullptr) const;
   // RunNetworks for several inputs, their transformer decoding steps taken together (Generator::StepEach);
-  // each output is the one RunNetworks gives, to the bit. The memories (or nulls) must be distinct.
-  std::vector<NetworkOutput> RunNetworksEach(const std::vector<const NetworkInput*>& ins,
-                                             const std::vector<NetworkMemory*>& memories) const;
-  // Run for each request through RunNetworksEach; an input Run throws for gets the error instead.
-  std::vector<LearnedResult> RunEach(const std::vector<ForecastRequest>& requests) const;
+  // `done(index, output)` as each decoding ends, the output RunNetworks gives, to the bit. The memories (or
+  // nulls) must be distinct.
+  void RunNetworksEach(const std::vector<const NetworkInput*>& ins,
+                       const std::vector<NetworkMemory*>& memories,
+                       const std::function<void(size_t, NetworkOutput)>& done) const;
+  // Run for each request through RunNetworksEach, each result to `sink` as soon as it is ready; an input Run
+  // throws for gets the error instead.
+  using LearnedSink = std::function<void(size_t index, LearnedResult result)>;
+  void RunEach(const std::vector<ForecastRequest>& requests, const LearnedSink& sink) const;
   // FLOPs of one forecast with `input_codes` observed and `predicted_codes` generated.
   double Flops(int input_codes, int predicted_codes) const;
   const model::ForecastModel& Model() const { return *model_; }

@@ -40,7 +40,7 @@ class ServedPredictor : public Predictor {
   Forecast PredictReusing(const PredictorInput& input, ForecastMemory* memory) const override;
   std::unique_ptr<ForecastMemory> NewMemory() const override { return learned_.NewMemory(); }
   // The learned forecasts' decoding steps taken together (LearnedPredictor::RunEach).
-  std::vector<ForecastResult> PredictEach(const std::vector<ForecastRequest>& requests) const override;
+  void PredictEach(const std::vector<ForecastRequest>& requests, const ResultSink& sink) const override;
   std::string ModelId() const override { return learned_.ModelId(); }
   std::string Variant() const override { return "served-" + learned_.Variant(); }
   int MinInputFrames() const override { return learned_.MinInputFrames(); }
