@@ -263,7 +263,7 @@ class Gate {
 
 // A compute that runs `each` on every job of a batch, in order.
 ForecastWorkers::Compute EachJob(std::function<void(const ForecastJob&)> each) {
-  return [each = std::move(each)](std::vector<ForecastJob>& batch) {
+  return [each = std::move(each)](const std::vector<ForecastJob>& batch) {
     for (const ForecastJob& job : batch) each(job);
   };
 }
@@ -291,7 +291,7 @@ TEST(ForecastWorkers, ANewerInputSupersedesTheWaitingForecastOfItsDevice) {
 TEST(ForecastWorkers, ABacklogIsComputedInBatchesOfAtMostTheLimitOldestFirst) {
   Gate gate;
   std::vector<std::vector<std::string>> batches;
-  ForecastWorkers workers(1, 16, 3, [&](std::vector<ForecastJob>& batch) {
+  ForecastWorkers workers(1, 16, 3, [&](const std::vector<ForecastJob>& batch) {
     std::vector<std::string> devices;
     for (const ForecastJob& j : batch) devices.push_back(j.device);
     batches.push_back(devices);

@@ -41,7 +41,7 @@ struct ForecastJob {
 
 class ForecastWorkers {
  public:
-  using Compute = std::function<void(std::vector<ForecastJob>& batch)>;  // one job per device
+  using Compute = std::function<void(const std::vector<ForecastJob>& batch)>;  // one job per device
   enum class Outcome { kQueued, kSupersededOne, kDroppedOldest };
 
   // `threads` workers (at least one), at most `capacity` waiting jobs in all, batches of 1 to `max_batch`

@@ -21,10 +21,10 @@ PredictionServer::PredictionServer(const ServerConfig& config, std::unique_ptr<P
       log_(config.log_interval_s) {
   const int threads = config.forecast_threads > 0 ? config.forecast_threads
                                                   : std::max(1u, std::thread::hardware_concurrency());
-  workers_ =
-      std::make_unique<ForecastWorkers>(threads, static_cast<size_t>(config.max_waiting_forecasts),
-                                        static_cast<size_t>(config.max_forecast_batch),
-                                        [this](std::vector<ForecastJob>& batch) { ComputeForecasts(batch); });
+  workers_ = std::make_unique<ForecastWorkers>(
+      threads, static_cast<size_t>(config.max_waiting_forecasts),
+      static_cast<size_t>(config.max_forecast_batch),
+      [this](const std::vector<ForecastJob>& batch) { ComputeForecasts(batch); });
   status_reader_ = std::make_unique<dds::TopicReader<gazecast_msgs::msg::StatusPubSubType>>(
       participant_, topic::kStatus, "status_reader",
       [this](const auto& m, const auto&) { peers_.Heard(m.server_id(), dds::WallClockSeconds()); });
@@ -203,10 +203,10 @@ void PredictionServer::SubmitForecast(DeviceSession& session) {
   }
 }
 
-void PredictionServer::ComputeForecasts(std::vector<ForecastJob>& batch) {
-  std::vector<ForecastJob*> computed;
+void PredictionServer::ComputeForecasts(const std::vector<ForecastJob>& batch) {
+  std::vector<const ForecastJob*> computed;
   std::vector<ForecastRequest> requests;
-  for (ForecastJob& job : batch) {
+  for (const ForecastJob& job : batch) {
     if (static_cast<int>(job.input.frames.size()) < predictor_->MinInputFrames()) continue;
     computed.push_back(&job);
     requests.push_back({&job.input, job.memory.get()});

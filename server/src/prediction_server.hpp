@@ -61,7 +61,7 @@ class PredictionServer {
   void ProcessGaze(const gazecast_msgs::msg::Gaze& m);
   void ProcessObjects(const gazecast_msgs::msg::Objects& m);
   void SubmitForecast(DeviceSession& session);
-  void ComputeForecasts(std::vector<ForecastJob>& batch);
+  void ComputeForecasts(const std::vector<ForecastJob>& batch);
   void PublishForecast(const ForecastJob& job, const Forecast& forecast);
   void PublishStatus(double now);
   DeviceSession* SessionFor(const std::string& device, const char* topic_name);
