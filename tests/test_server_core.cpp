@@ -328,18 +328,18 @@ TEST(ForecastWorkers, EveryCoreWorksAndEachDeviceStaysInOrder) {
   std::set<std::thread::id> threads;
   bool gave_up = false;
   {
-    ForecastWorkers workers(4, 1000, 16, EachJob([&](const ForecastJob& j) {
-                              std::unique_lock<std::mutex> lock(mutex);
-                              seen[j.device].push_back(j.newest_stamp);
-                              threads.insert(std::this_thread::get_id());
-                              second_thread.notify_all();
-                              // The jobs are too short for a second worker to wake before one worker drains
-                              // them all; so each job waits until another worker has started one too (once; a
-                              // pool that never does fails below).
-                              if (!gave_up && !second_thread.wait_for(lock, std::chrono::seconds(10),
-                                                                      [&] { return threads.size() > 1; }))
-                                gave_up = true;
-                            }));
+    const auto record = [&](const ForecastJob& j) {
+      std::unique_lock<std::mutex> lock(mutex);
+      seen[j.device].push_back(j.newest_stamp);
+      threads.insert(std::this_thread::get_id());
+      second_thread.notify_all();
+      // The jobs are too short for a second worker to wake before one worker drains them all; so each job
+      // waits until another worker has started one too (once; a pool that never does fails below).
+      if (!gave_up &&
+          !second_thread.wait_for(lock, std::chrono::seconds(10), [&] { return threads.size() > 1; }))
+        gave_up = true;
+    };
+    ForecastWorkers workers(4, 1000, 16, EachJob(record));
     for (int k = 0; k < 50; ++k)
       for (int d = 0; d < 40; ++d) workers.Submit(Job("d" + std::to_string(d), k));
     workers.WaitIdle();
