@@ -5,10 +5,11 @@
 namespace gazecast::server {
 
 ForecastWorkers::ForecastWorkers(int threads, size_t capacity, size_t max_batch, Compute compute)
-    : capacity_(std::max<size_t>(1, capacity)),
+    : workers_(static_cast<size_t>(std::max(1, threads))),
+      capacity_(std::max<size_t>(1, capacity)),
       max_batch_(std::max<size_t>(1, max_batch)),
       compute_(std::move(compute)) {
-  for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { Work(); });
+  for (size_t i = 0; i < workers_; ++i) threads_.emplace_back([this] { Work(); });
 }
 
 ForecastWorkers::~ForecastWorkers() {
@@ -45,7 +46,7 @@ ForecastWorkers::Outcome ForecastWorkers::Submit(ForecastJob job, std::string* d
 
 std::vector<ForecastJob> ForecastWorkers::TakeBatch() {
   const auto runnable = [this](const std::string& device) { return computing_.count(device) == 0; };
-  const size_t idle_workers = threads_.size() - busy_workers_;
+  const size_t idle_workers = std::max<size_t>(1, workers_ - busy_workers_);  // this one at least
   const auto share =
       (static_cast<size_t>(std::count_if(order_.begin(), order_.end(), runnable)) + idle_workers - 1) /
       idle_workers;

@@ -61,6 +61,7 @@ class ForecastWorkers {
   // The oldest waiting jobs whose devices no worker is computing, this worker's share of them; taken.
   std::vector<ForecastJob> TakeBatch();
 
+  const size_t workers_;  // threads_ grows while the first workers run: they read this instead
   size_t capacity_, max_batch_;
   Compute compute_;
   mutable std::mutex mutex_;
