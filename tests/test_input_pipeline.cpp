@@ -310,6 +310,46 @@ TEST(InputPipeline, ARigidMotionOfTheWorldChangesNoForecast) {
   EXPECT_GE(compared, 60);
 }
 
+TEST(ServedBlend, MovesFromTheNearWeightsToTheFarOnesOverTheRamp) {
+  constexpr int kCv = static_cast<int>(model::Component::kConstantVelocity),
+                kReach = static_cast<int>(model::Component::kGazeReach);
+  model::BlendSchedule schedule;
+  schedule.near[kCv] = 1.0;
+  schedule.far[kReach] = 1.0;
+  schedule.ramp_frames = 4;
+  ServedParts parts;
+  parts.forecasts[kCv].frames.assign(3, Pose::Constant(0.1));  // held at its end after frame 2
+  parts.forecasts[kReach].frames.assign(10, Pose::Constant(0.5));
+  const Forecast f = Blend(parts, schedule, {}, 30.0);
+  ASSERT_EQ(f.frames.size(), 10u);  // as long as the forecasts with a far weight
+  const double expected[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
+  for (size_t k = 0; k < f.frames.size(); ++k)
+    EXPECT_NEAR(f.frames[k](0), expected[k], 1e-12) << "frame " << k;
+  EXPECT_NEAR(f.time_to_contact, 10 / 30.0, 1e-12);
+
+  schedule.ramp_frames = 0;  // the far weights throughout
+  EXPECT_NEAR(Blend(parts, schedule, {}, 30.0).frames[0](0), 0.5, 1e-12);
+}
+
+TEST(ServedBlend, AModelFileFromBeforeSchedulesKeepsOneSetOfWeightsForEveryFrame) {
+  model::ServingParams written;
+  written.fitted = true;
+  written.schedules.assign(written.length_edges.size(), {});
+  written.schedules[2][1][0] = {{0.5, 0.5, 0, 0, 0}, {0.2, 0.8, 0, 0, 0}, 8};
+  nlohmann::json j = model::ToJson(written);
+  for (auto& cell : j.at("cells")) cell.erase("near_weights"), cell.erase("ramp_frames");
+  const model::ServingParams p = model::ServingParamsFromJson(j);
+  for (const auto& bucket : p.schedules)
+    for (const auto& agreement : bucket)
+      for (const model::BlendSchedule& s : agreement) {
+        EXPECT_EQ(s.ramp_frames, 0);
+        EXPECT_EQ(s.near, s.far);
+      }
+  EXPECT_EQ(p.schedules[2][1][0].far, (model::BlendWeights{0.2, 0.8, 0, 0, 0}));
+  j.at("cells").at(0)["ramp_frames"] = -1;
+  EXPECT_THROW(model::ServingParamsFromJson(j), std::invalid_argument);
+}
+
 TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidationTrials) {
   const auto m = TrainedModel();
   eval::ServingFitOptions options;
@@ -317,20 +357,23 @@ TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidation
   options.min_cell_windows = 10;
   const model::ServingParams p = eval::FitServing(*m, Subject(5), options);
   ASSERT_TRUE(p.fitted);
-  ASSERT_EQ(p.weights.size(), p.length_edges.size());
-  for (const auto& bucket : p.weights)
+  ASSERT_EQ(p.schedules.size(), p.length_edges.size());
+  for (const auto& bucket : p.schedules)
     for (const auto& agreement : bucket)
       for (int ood = 0; ood < 2; ++ood) {
-        double sum = 0;
-        for (int c = 0; c < model::kComponents; ++c) {
-          EXPECT_GE(agreement[ood][c], 0.0);
-          sum += agreement[ood][c];
-        }
-        EXPECT_NEAR(sum, 1.0, 1e-9);
-        if (ood == 1) {  // out of distribution: the rules alone
-          EXPECT_EQ(agreement[ood][static_cast<int>(model::Component::kLearned)], 0.0);
-          EXPECT_EQ(agreement[ood][static_cast<int>(model::Component::kLearnedReach)], 0.0);
-          EXPECT_EQ(agreement[ood][static_cast<int>(model::Component::kGoalReach)], 0.0);
+        EXPECT_GE(agreement[ood].ramp_frames, 0);
+        for (const model::BlendWeights& w : {agreement[ood].near, agreement[ood].far}) {
+          double sum = 0;
+          for (int c = 0; c < model::kComponents; ++c) {
+            EXPECT_GE(w[c], 0.0);
+            sum += w[c];
+          }
+          EXPECT_NEAR(sum, 1.0, 1e-9);
+          if (ood == 1) {  // out of distribution: the rules alone
+            EXPECT_EQ(w[static_cast<int>(model::Component::kLearned)], 0.0);
+            EXPECT_EQ(w[static_cast<int>(model::Component::kLearnedReach)], 0.0);
+            EXPECT_EQ(w[static_cast<int>(model::Component::kGoalReach)], 0.0);
+          }
         }
       }
   EXPECT_GT(p.ood_threshold_m, 0.0);

@@ -26,8 +26,9 @@ std::unique_ptr<ForecastModel> TinyModel() {
   m->metrics = {{"loss", 0.5}};
   m->onset.onset_speed = 0.15;
   m->serving.fitted = true;
-  m->serving.weights.assign(m->serving.length_edges.size(), {});
-  m->serving.weights[1][static_cast<int>(GazeAgreement::kAgrees)][0] = {0.1, 0.2, 0.3, 0.4};
+  m->serving.schedules.assign(m->serving.length_edges.size(), {});
+  m->serving.schedules[1][static_cast<int>(GazeAgreement::kAgrees)][0] = {
+      {0.4, 0.3, 0.2, 0.1}, {0.1, 0.2, 0.3, 0.4}, 6};
   m->serving.ood_threshold_m = 0.07;
   m->serving.calibration = {0.5, 1.0, 2.0, -1.0, 0.25, -3.0};
   return m;
@@ -85,7 +86,8 @@ TEST(ModelFile, RoundTripKeepsWeightsAndMetadata) {
   EXPECT_EQ(back->metrics["loss"], 0.5);
   EXPECT_EQ(back->onset, m->onset);
   EXPECT_TRUE(back->serving.fitted);
-  EXPECT_EQ(back->serving.Weights(12, GazeAgreement::kAgrees, false), (BlendWeights{0.1, 0.2, 0.3, 0.4}));
+  EXPECT_EQ(back->serving.Schedule(12, GazeAgreement::kAgrees, false),
+            (BlendSchedule{{0.4, 0.3, 0.2, 0.1}, {0.1, 0.2, 0.3, 0.4}, 6}));
   EXPECT_EQ(back->serving.ood_threshold_m, 0.07);
   EXPECT_EQ(back->serving.calibration, m->serving.calibration);
   const auto meta = ReadModelMetadata(path);

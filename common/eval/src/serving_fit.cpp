@@ -11,6 +11,7 @@
 
 namespace gazecast::eval {
 
+using model::BlendSchedule;
 using model::BlendWeights;
 using model::Component;
 using model::kComponents;
@@ -29,28 +30,43 @@ double Error(const Palms& a, const Palms& b) {
   return 0.5 * ((a.head<3>() - b.head<3>()).norm() + (a.tail<3>() - b.tail<3>()).norm());
 }
 
+using ComponentPalms = Eigen::Matrix<double, 6, kComponents>;  // each forecast's palms at one frame
+
 // One validation window: each forecast's palms and the truth's over the ground-truth horizon.
 struct Window {
   ServedParts parts;
   const TestTrial* trial = nullptr;
-  std::vector<std::array<Palms, kComponents>> palms;
+  std::vector<ComponentPalms> palms;
   std::vector<Palms> truth;
   int bucket = 0, agreement = 0;
   bool ood = false;
 };
 
-double BlendedError(const Window& w, const BlendWeights& weights) {
+// A schedule's weights at each frame 0 .. frames-1, normalised as Blend normalises them.
+std::vector<Eigen::Matrix<double, kComponents, 1>> PerFrame(const BlendSchedule& s, size_t frames) {
+  std::vector<Eigen::Matrix<double, kComponents, 1>> out(frames);
+  for (size_t k = 0; k < frames; ++k) {
+    const BlendWeights w = s.At(k);
+    out[k] = Eigen::Map<const Eigen::Matrix<double, kComponents, 1>>(w.data());
+    out[k] /= out[k].sum();
+  }
+  return out;
+}
+
+// The mean of the end-pose and average errors.
+double BlendedError(const Window& w, const std::vector<Eigen::Matrix<double, kComponents, 1>>& weights) {
   const size_t horizon = w.truth.size();
   double sum = 0, end = 0;
   for (size_t k = 0; k < horizon; ++k) {
-    Palms p = Palms::Zero();
-    for (int c = 0; c < kComponents; ++c)
-      if (weights[c] > 0) p += weights[c] * w.palms[k][c];
-    const double e = Error(p, w.truth[k]);
+    const double e = Error(w.palms[k] * weights[k], w.truth[k]);
     sum += e;
     if (k + 1 == horizon) end = e;
   }
   return 0.5 * (end + sum / horizon);
+}
+
+double BlendedError(const Window& w, const BlendSchedule& s) {
+  return BlendedError(w, PerFrame(s, w.truth.size()));
 }
 
 bool IsRule(int component) {
@@ -80,45 +96,88 @@ std::vector<BlendWeights> Simplex(double step, bool rules_only) {
 }
 
 struct CellFit {
-  BlendWeights weights{};
+  BlendSchedule schedule;
   double error = INFINITY;
   int windows = 0;
 };
 
-double MeanError(const std::vector<const Window*>& windows, const BlendWeights& w) {
-  double sum = 0;
-  for (const Window* win : windows) sum += BlendedError(*win, w);
-  return sum / windows.size();
+class CellObjective {
+ public:
+  explicit CellObjective(std::vector<const Window*> windows) : windows_(std::move(windows)) {
+    for (const Window* w : windows_) longest_ = std::max(longest_, w->truth.size());
+  }
+  double MeanError(const BlendSchedule& s) const {
+    const auto weights = PerFrame(s, longest_);
+    double sum = 0;
+    for (const Window* w : windows_) sum += BlendedError(*w, weights);
+    return sum / windows_.size();
+  }
+  int Windows() const { return static_cast<int>(windows_.size()); }
+
+ private:
+  std::vector<const Window*> windows_;
+  size_t longest_ = 1;
+};
+
+// Which weights of a schedule a search moves.
+enum class Part { kBoth, kNear, kFar };
+
+void Set(Part part, const BlendWeights& w, BlendSchedule* s) {
+  if (part != Part::kFar) s->near = w;
+  if (part != Part::kNear) s->far = w;
 }
 
-// The best grid point, then refined by moving weight between two components in ever smaller steps.
-CellFit Best(const std::vector<const Window*>& windows, const std::vector<BlendWeights>& grid, double step,
-             bool rules_only) {
-  CellFit best;
-  best.windows = static_cast<int>(windows.size());
-  for (const BlendWeights& w : grid)
-    if (const double e = MeanError(windows, w); e < best.error) best.error = e, best.weights = w;
-  for (double delta = step / 2; delta >= step / 8; delta /= 2)
+// From `fit`, moves weight between two components of `part` in steps of `delta`, halved down to `smallest`,
+// while that lowers the error.
+void Refine(const CellObjective& objective, Part part, double delta, double smallest, bool rules_only,
+            CellFit* fit) {
+  for (; delta >= smallest; delta /= 2)
     for (bool improved = true; improved;) {
       improved = false;
       for (int from = 0; from < kComponents; ++from)
         for (int to = 0; to < kComponents; ++to) {
-          if (from == to || best.weights[from] < delta - 1e-12 || (rules_only && !IsRule(to))) continue;
-          BlendWeights w = best.weights;
+          BlendWeights w = part == Part::kNear ? fit->schedule.near : fit->schedule.far;
+          if (from == to || w[from] < delta - 1e-12 || (rules_only && !IsRule(to))) continue;
           w[from] -= delta, w[to] += delta;
-          if (const double e = MeanError(windows, w); e < best.error - 1e-12)
-            best.error = e, best.weights = w, improved = true;
+          if (w[from] < 1e-12) w[from] = 0;  // not a rounding error's -1e-17
+          BlendSchedule s = fit->schedule;
+          Set(part, w, &s);
+          if (const double e = objective.MeanError(s); e < fit->error - 1e-12)
+            fit->error = e, fit->schedule = s, improved = true;
         }
     }
+}
+
+// The best grid point of one set of weights for every frame, refined; then, for each ramp length, near and
+// far weights moved apart from it in turn. The ramp is kept only where it lowers the error.
+CellFit Best(const CellObjective& objective, const std::vector<BlendWeights>& grid,
+             const ServingFitOptions& o, bool rules_only) {
+  CellFit flat;
+  flat.windows = objective.Windows();
+  for (const BlendWeights& w : grid) {
+    const BlendSchedule s{w, w, 0};
+    if (const double e = objective.MeanError(s); e < flat.error) flat.error = e, flat.schedule = s;
+  }
+  Refine(objective, Part::kBoth, o.weight_step / 2, o.weight_step / 8, rules_only, &flat);
+  CellFit best = flat;
+  for (int ramp : o.ramp_frames) {
+    CellFit fit = flat;
+    fit.schedule.ramp_frames = ramp;
+    for (int sweep = 0; sweep < 2; ++sweep)
+      for (Part part : {Part::kNear, Part::kFar})
+        Refine(objective, part, o.weight_step, o.weight_step / 8, rules_only, &fit);
+    if (fit.error < best.error - 1e-9) best = fit;
+  }
   return best;
 }
 
-BlendWeights Rule(int agreement) {
-  BlendWeights w{};
-  w[static_cast<int>(agreement == static_cast<int>(model::GazeAgreement::kNoGaze)
-                         ? Component::kConstantVelocity
-                         : Component::kGazeReach)] = 1.0;
-  return w;
+BlendSchedule Rule(int agreement) {
+  BlendSchedule s;
+  s.far[static_cast<int>(agreement == static_cast<int>(model::GazeAgreement::kNoGaze)
+                             ? Component::kConstantVelocity
+                             : Component::kGazeReach)] = 1.0;
+  s.near = s.far;
+  return s;
 }
 
 // Logistic regression by Newton's method with a little L2 on the non-bias coefficients.
@@ -169,10 +228,10 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
         const int rows = static_cast<int>(t.truth.size());
         for (int k = 0; first + k <= contact; ++k) {
           w.truth.push_back(PalmsOf(t.truth[std::clamp(first + k, 0, rows - 1)].joints));
-          std::array<Palms, kComponents> palms;
+          ComponentPalms palms;
           for (int c = 0; c < kComponents; ++c) {
             const auto& frames = w.parts.forecasts[c].frames;
-            palms[c] = PalmsOf(frames[std::min<size_t>(k, frames.size() - 1)]);
+            palms.col(c) = PalmsOf(frames[std::min<size_t>(k, frames.size() - 1)]);
           }
           w.palms.push_back(palms);
         }
@@ -193,7 +252,7 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
 
   const std::vector<BlendWeights> all = Simplex(o.weight_step, false), rules = Simplex(o.weight_step, true);
   const int buckets = static_cast<int>(params.length_edges.size());
-  params.weights.assign(buckets, {});
+  params.schedules.assign(buckets, {});
   nlohmann::json cells = nlohmann::json::array();
   for (int b = 0; b < buckets; ++b) {
     std::vector<const Window*> bucket_windows;
@@ -214,17 +273,17 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
         CellFit fit;
         const char* source = "cell";
         if (static_cast<int>(cell.size()) >= o.min_cell_windows) {
-          fit = Best(cell, grid, o.weight_step, ood == 1);
+          fit = Best(CellObjective(cell), grid, o, ood == 1);
         } else if (static_cast<int>(same_gaze_state.size()) >= o.min_cell_windows) {
-          fit = Best(same_gaze_state, grid, o.weight_step, ood == 1);
+          fit = Best(CellObjective(same_gaze_state), grid, o, ood == 1);
           source = "length bucket";
         } else {
-          fit.weights = Rule(a);
+          fit.schedule = Rule(a);
           fit.error = 0;
-          for (const Window* w : cell) fit.error += BlendedError(*w, fit.weights) / cell.size();
+          for (const Window* w : cell) fit.error += BlendedError(*w, fit.schedule) / cell.size();
           source = "rule";
         }
-        params.weights[b][a][ood] = fit.weights;
+        params.schedules[b][a][ood] = fit.schedule;
         double reach = 0;
         for (const Window* w : cell) reach += BlendedError(*w, Rule(a));
         cells.push_back({{"length_bucket", b},
@@ -232,6 +291,7 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
                          {"out_of_distribution", ood == 1},
                          {"windows", cell.size()},
                          {"fitted_on", source},
+                         {"ramp_frames", fit.schedule.ramp_frames},
                          {"error_m", fit.error},
                          {"rule_error_m", cell.empty() ? 0.0 : reach / cell.size()}});
       }
@@ -241,7 +301,7 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
   std::vector<std::vector<double>> features;
   std::vector<double> labels;
   for (const Window& w : windows) {
-    const Forecast f = Blend(w.parts, params.Weights(w.parts.input_frames, w.parts.agreement, w.ood),
+    const Forecast f = Blend(w.parts, params.Schedule(w.parts.input_frames, w.parts.agreement, w.ood),
                              w.trial->trial->objects, w.trial->trial->frame_rate);
     if (f.target_object_id < 0) continue;
     features.push_back(model::CalibrationFeatures(

@@ -38,6 +38,14 @@ const char* Name(GazeAgreement a) {
   return "?";
 }
 
+BlendWeights BlendSchedule::At(size_t frame) const {
+  if (ramp_frames <= 0 || frame >= static_cast<size_t>(ramp_frames)) return far;
+  const double t = static_cast<double>(frame) / ramp_frames;
+  BlendWeights w;
+  for (int c = 0; c < kComponents; ++c) w[c] = (1 - t) * near[c] + t * far[c];
+  return w;
+}
+
 int ServingParams::LengthBucket(int input_frames) const {
   int bucket = 0;
   while (bucket + 1 < static_cast<int>(length_edges.size()) && input_frames >= length_edges[bucket + 1])
@@ -45,8 +53,8 @@ int ServingParams::LengthBucket(int input_frames) const {
   return bucket;
 }
 
-const BlendWeights& ServingParams::Weights(int input_frames, GazeAgreement agreement, bool ood) const {
-  return weights.at(LengthBucket(input_frames)).at(static_cast<int>(agreement)).at(ood ? 1 : 0);
+const BlendSchedule& ServingParams::Schedule(int input_frames, GazeAgreement agreement, bool ood) const {
+  return schedules.at(LengthBucket(input_frames)).at(static_cast<int>(agreement)).at(ood ? 1 : 0);
 }
 
 std::vector<double> CalibrationFeatures(double raw, bool target_is_gazed, bool gaze_valid, int input_frames,
@@ -66,17 +74,34 @@ double Calibrated(const std::vector<double>& c, const std::vector<double>& x) {
   return 1.0 / (1.0 + std::exp(-z));
 }
 
+namespace {
+
+nlohmann::json WeightsJson(const BlendWeights& w) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int c = 0; c < kComponents; ++c) out[Name(static_cast<Component>(c))] = w[c];
+  return out;
+}
+
+BlendWeights WeightsFromJson(const nlohmann::json& j) {
+  BlendWeights w;
+  for (int c = 0; c < kComponents; ++c) w[c] = j.value(Name(static_cast<Component>(c)), 0.0);
+  return w;
+}
+
+}  // namespace
+
 nlohmann::json ToJson(const ServingParams& p) {
   nlohmann::json cells = nlohmann::json::array();
-  for (size_t b = 0; b < p.weights.size(); ++b)
+  for (size_t b = 0; b < p.schedules.size(); ++b)
     for (int a = 0; a < kAgreements; ++a)
       for (int ood = 0; ood < 2; ++ood) {
-        nlohmann::json w = nlohmann::json::object();
-        for (int c = 0; c < kComponents; ++c) w[Name(static_cast<Component>(c))] = p.weights[b][a][ood][c];
+        const BlendSchedule& s = p.schedules[b][a][ood];
         cells.push_back({{"length_bucket", b},
                          {"gaze", Name(static_cast<GazeAgreement>(a))},
                          {"out_of_distribution", ood == 1},
-                         {"weights", w}});
+                         {"weights", WeightsJson(s.far)},
+                         {"near_weights", WeightsJson(s.near)},
+                         {"ramp_frames", s.ramp_frames}});
       }
   return {{"fitted", p.fitted},
           {"length_edges", p.length_edges},
@@ -92,16 +117,19 @@ ServingParams ServingParamsFromJson(const nlohmann::json& j) {
   p.fitted = j.at("fitted");
   p.length_edges = j.at("length_edges").get<std::vector<int>>();
   if (p.length_edges.empty()) throw std::invalid_argument("serving: no length buckets");
-  p.weights.resize(p.length_edges.size());
+  p.schedules.resize(p.length_edges.size());
   for (const auto& cell : j.at("cells")) {
     const size_t b = cell.at("length_bucket");
     int a = 0;
     while (a < kAgreements && cell.at("gaze").get<std::string>() != Name(static_cast<GazeAgreement>(a))) ++a;
-    if (b >= p.weights.size() || a == kAgreements)
+    const int ramp = cell.value("ramp_frames", 0);
+    if (b >= p.schedules.size() || a == kAgreements || ramp < 0)
       throw std::invalid_argument("serving: bad cell " + cell.dump());
-    BlendWeights& w = p.weights[b][a][cell.at("out_of_distribution").get<bool>() ? 1 : 0];
-    for (int c = 0; c < kComponents; ++c)
-      w[c] = cell.at("weights").value(Name(static_cast<Component>(c)), 0.0);
+    BlendSchedule& s = p.schedules[b][a][cell.at("out_of_distribution").get<bool>() ? 1 : 0];
+    s.far = WeightsFromJson(cell.at("weights"));
+    // files from before schedules hold one set of weights for every frame
+    s.near = cell.contains("near_weights") ? WeightsFromJson(cell.at("near_weights")) : s.far;
+    s.ramp_frames = ramp;
   }
   p.ood_threshold_m = j.at("ood_threshold_m");
   p.calibration = j.at("calibration").get<std::vector<double>>();

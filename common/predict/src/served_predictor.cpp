@@ -8,6 +8,7 @@
 
 namespace gazecast {
 
+using model::BlendSchedule;
 using model::BlendWeights;
 using model::Component;
 using model::GazeAgreement;
@@ -61,33 +62,45 @@ Forecast GoalReach(const PredictorInput& input, const model::ForecastModel& m,
   return f;
 }
 
-BlendWeights RuleWeights(GazeAgreement agreement) {
-  BlendWeights w{};
-  w[Index(agreement == GazeAgreement::kNoGaze ? Component::kConstantVelocity : Component::kGazeReach)] = 1.0;
-  return w;
+BlendSchedule RuleSchedule(GazeAgreement agreement) {
+  BlendSchedule s;
+  s.far[Index(agreement == GazeAgreement::kNoGaze ? Component::kConstantVelocity : Component::kGazeReach)] =
+      1.0;
+  s.near = s.far;
+  return s;
+}
+
+bool Usable(const BlendWeights& w) {
+  double sum = 0;
+  for (double x : w) sum += x;
+  return sum > 0 && *std::min_element(w.begin(), w.end()) >= 0;
 }
 
 }  // namespace
 
-Forecast Blend(const ServedParts& parts, const BlendWeights& weights, const std::vector<SceneObject>& objects,
-               double frame_rate) {
+Forecast Blend(const ServedParts& parts, const BlendSchedule& schedule,
+               const std::vector<SceneObject>& objects, double frame_rate) {
   double total = 0, mean_length = 0;
   size_t length = 1;
   int heaviest = 0;
   for (int c = 0; c < model::kComponents; ++c) {
-    if (weights[c] <= 0) continue;
-    total += weights[c];
+    if (schedule.far[c] <= 0) continue;
+    total += schedule.far[c];
     length = std::max(length, parts.forecasts[c].frames.size());
-    mean_length += weights[c] * parts.forecasts[c].frames.size();
-    if (weights[c] > weights[heaviest]) heaviest = c;
+    mean_length += schedule.far[c] * parts.forecasts[c].frames.size();
+    if (schedule.far[c] > schedule.far[heaviest]) heaviest = c;
   }
   Forecast out;
   out.frames.assign(length, Pose::Zero());
-  for (int c = 0; c < model::kComponents; ++c) {
-    if (weights[c] <= 0) continue;
-    const auto& frames = parts.forecasts[c].frames;
-    for (size_t k = 0; k < length; ++k)
-      out.frames[k] += weights[c] / total * frames[std::min(k, frames.size() - 1)];
+  for (size_t k = 0; k < length; ++k) {
+    const BlendWeights weights = schedule.At(k);
+    double sum = 0;
+    for (double w : weights) sum += std::max(w, 0.0);
+    for (int c = 0; c < model::kComponents; ++c) {
+      if (weights[c] <= 0) continue;
+      const auto& frames = parts.forecasts[c].frames;
+      out.frames[k] += weights[c] / sum * frames[std::min(k, frames.size() - 1)];
+    }
   }
   out.end_pose = out.frames.back();
   out.time_to_contact = mean_length / total / frame_rate;
@@ -150,15 +163,13 @@ void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
 
 Forecast ServedPredictor::Serve(const PredictorInput& input, const ServedParts& parts) const {
   const model::ServingParams& serving = learned_.Model().serving;
-  BlendWeights weights = RuleWeights(parts.agreement);
+  BlendSchedule schedule = RuleSchedule(parts.agreement);
   if (serving.fitted) {
-    const BlendWeights& fitted =
-        serving.Weights(parts.input_frames, parts.agreement, parts.out_of_distribution);
-    double sum = 0;
-    for (double w : fitted) sum += w;
-    if (sum > 0) weights = fitted;
+    const BlendSchedule& fitted =
+        serving.Schedule(parts.input_frames, parts.agreement, parts.out_of_distribution);
+    if (Usable(fitted.near) && Usable(fitted.far)) schedule = fitted;
   }
-  Forecast f = Blend(parts, weights, input.objects, input.frame_rate);
+  Forecast f = Blend(parts, schedule, input.objects, input.frame_rate);
   if (!serving.calibration.empty() && f.target_object_id >= 0)
     f.target_probability = model::Calibrated(
         serving.calibration,

@@ -1,8 +1,9 @@
 // Fits what the served forecast needs beyond the networks (model/serving.hpp) on validation trials, never on
 // test trials: every window that starts at the detected onset, of 8, 10, … 44 frames, ending before contact.
 // - The out-of-distribution threshold: a quantile of the windows' input reconstruction errors.
-// - Per cell (input length bucket × gaze agreement × out of distribution), the convex weights of the four
-//   forecasts, on a grid over the simplex, that give the lowest mean of end-pose and average error; the
+// - Per cell (input length bucket × gaze agreement × out of distribution), the convex weights of the
+//   forecasts, on a grid over the simplex, that give the lowest mean of end-pose and average error; then
+//   near-frame and far-frame weights apart from them where a ramp between the two lowers it further; the
 //   out-of-distribution cells may weigh only the rules (the model is not trusted there). Every window is
 //   also fitted once with its gaze removed, for the cells without gaze. A cell with too few windows takes
 //   the weights of its length bucket's windows of the same gaze state, or else the rule for its gaze state.
@@ -20,7 +21,8 @@ namespace gazecast::eval {
 
 struct ServingFitOptions {
   std::vector<int> input_frames = {8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32, 34, 36, 38, 40, 42, 44};
-  double weight_step = 0.1;  // the grid, then refined down to an eighth of it
+  double weight_step = 0.1;                   // the grid, then refined down to an eighth of it
+  std::vector<int> ramp_frames = {4, 8, 16};  // the near-to-far ramps tried (model::BlendSchedule)
   int min_cell_windows = 30;
   double ood_quantile = 0.99;
 };

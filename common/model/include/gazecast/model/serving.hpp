@@ -1,8 +1,8 @@
 // How the served forecast combines the learned model with the simple rules (predict/served_predictor.hpp),
 // fitted on validation trials (eval/serving_fit.hpp) and stored in the model file. A forecast falls in one
 // cell by its input length, by whether the learned forecast names the object nearest the gaze, and by
-// whether its input is out of distribution; each cell holds the convex weights of the four forecasts it
-// blends. The named target's probability is a logistic calibration of the raw one.
+// whether its input is out of distribution; each cell holds the convex weights of the forecasts it blends
+// along the forecast's frames. The named target's probability is a logistic calibration of the raw one.
 #pragma once
 
 #include <array>
@@ -17,6 +17,19 @@ constexpr int kComponents = static_cast<int>(Component::kCount);
 const char* Name(Component c);
 using BlendWeights = std::array<double, kComponents>;
 
+// A cell's weights over the forecast's frames: `near` at its first frame, moving linearly to `far` at frame
+// `ramp_frames` and `far` from there on (ramp 0: `far` throughout). The near frames can trust what the
+// observed motion says, the far ones where the reach is going.
+struct BlendSchedule {
+  BlendWeights near{}, far{};
+  int ramp_frames = 0;
+
+  BlendWeights At(size_t frame) const;
+  bool operator==(const BlendSchedule& o) const {
+    return near == o.near && far == o.far && ramp_frames == o.ramp_frames;
+  }
+};
+
 enum class GazeAgreement { kNoGaze, kAgrees, kDisagrees, kCount };
 constexpr int kAgreements = static_cast<int>(GazeAgreement::kCount);
 const char* Name(GazeAgreement a);
@@ -24,8 +37,8 @@ const char* Name(GazeAgreement a);
 struct ServingParams {
   bool fitted = false;
   std::vector<int> length_edges = {8, 12, 16, 24, 32};  // bucket i: [edges[i], edges[i + 1]), the last open
-  // weights[length bucket][agreement][out of distribution]
-  std::vector<std::array<std::array<BlendWeights, 2>, kAgreements>> weights;
+  // schedules[length bucket][agreement][out of distribution]
+  std::vector<std::array<std::array<BlendSchedule, 2>, kAgreements>> schedules;
   double ood_threshold_m =
       0.0;  // input reconstruction palm error beyond which a forecast is out of distribution
   std::vector<double>
@@ -34,7 +47,7 @@ struct ServingParams {
   nlohmann::json fit = nlohmann::json::object();  // what the fit measured on the validation trials
 
   int LengthBucket(int input_frames) const;
-  const BlendWeights& Weights(int input_frames, GazeAgreement agreement, bool out_of_distribution) const;
+  const BlendSchedule& Schedule(int input_frames, GazeAgreement agreement, bool out_of_distribution) const;
 };
 
 // The features of the target calibration: bias, logit of the raw probability, whether the blended target is

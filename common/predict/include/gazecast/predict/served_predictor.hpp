@@ -1,10 +1,11 @@
 // The forecast the server publishes: the learned model where it has earned trust, the simple rules where it
-// has not. Four forecasts are made for every input (model/serving.hpp names them): constant velocity; the
-// minimum-jerk reach to the gazed object; a minimum-jerk reach of each hand from where it is, at its
-// velocity, to where the learned forecast ends it, timed by the learned forecast; and the learned forecast
-// itself. They are blended frame by frame (each held at its end) with convex weights fitted on validation
-// trials for the forecast's cell: its input length, whether the learned forecast ends at the gazed object,
-// and whether its input is out of distribution (the VQ-VAE reconstructs it worse than the fitted threshold).
+// has not. Five forecasts are made for every input (model/serving.hpp names them): constant velocity; the
+// minimum-jerk reach to the gazed object; that reach to where the goal network puts the palm; a minimum-jerk
+// reach of each hand from where it is, at its velocity, to where the learned forecast ends it, timed by the
+// learned forecast; and the learned forecast itself. They are blended frame by frame (each held at its end)
+// with convex weights that move from near to far frames, fitted on validation trials for the forecast's
+// cell: its input length, whether the learned forecast ends at the gazed object, and whether its input is
+// out of distribution (the VQ-VAE reconstructs it worse than the fitted threshold).
 // The named target is the object nearest the blended end palm; its probability is calibrated.
 #pragma once
 
@@ -17,7 +18,7 @@
 
 namespace gazecast {
 
-// The four forecasts of one input and what decides their blend.
+// The forecasts of one input and what decides their blend.
 struct ServedParts {
   std::array<Forecast, model::kComponents> forecasts;
   model::GazeAgreement agreement = model::GazeAgreement::kNoGaze;
@@ -27,9 +28,10 @@ struct ServedParts {
   int input_frames = 0;
 };
 
-// Frame k of the blend is the weighted sum of each forecast's frame k (a forecast past its end holds its
-// last frame); it runs as long as the longest forecast with weight, its time to contact the weighted mean.
-Forecast Blend(const ServedParts& parts, const model::BlendWeights& weights,
+// Frame k of the blend is the sum of each forecast's frame k (a forecast past its end holds its last frame)
+// weighted by the schedule's weights of frame k; it runs as long as the longest forecast with a far weight,
+// its time to contact the mean of their lengths by those weights.
+Forecast Blend(const ServedParts& parts, const model::BlendSchedule& schedule,
                const std::vector<SceneObject>& objects, double frame_rate);
 
 class ServedPredictor : public Predictor {
