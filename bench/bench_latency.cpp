@@ -29,6 +29,9 @@
 namespace gazecast::bench {
 namespace {
 
+// What "served in real time" asks of a row (the "100 devices in real time" plus its 50 ms line).
+constexpr const char* kRealTime = "p99 <= 50 ms, nothing skipped, superseded <= 1 % of due";
+
 int64_t StampKey(const builtin_interfaces::msg::Time& t) {
   return int64_t{t.sec()} * 1000000000 + t.nanosec();
 }
@@ -243,12 +246,12 @@ int RunBench(const BenchArgs& a) {
                     {"server_p50_ms", server_p50},
                     {"server_p99_ms", server_p99},
                     {"seconds", r.seconds}});
-    if (speed == 1.0 && p99 <= 50.0 && r.skipped == 0 && !r.end_to_end.empty())
-      most_in_real_time = std::max(most_in_real_time, devices);
+    const bool in_real_time =
+        p99 <= 50.0 && r.skipped == 0 && 100 * r.superseded <= r.due && !r.end_to_end.empty();
+    if (speed == 1.0 && in_real_time) most_in_real_time = std::max(most_in_real_time, devices);
   }
   if (speed == 1.0)
-    std::printf("most devices served in real time at p99 <= 50 ms, nothing skipped: %d (of those tried)\n",
-                most_in_real_time);
+    std::printf("most devices served in real time (%s): %d (of those tried)\n", kRealTime, most_in_real_time);
   if (!a.json_file.empty()) {
     std::ofstream(a.json_file) << nlohmann::json{{"model", a.model},
                                                  {"every", every},
@@ -256,7 +259,8 @@ int RunBench(const BenchArgs& a) {
                                                  {"clocks", a.clocks},
                                                  {"max_forecast_batch", a.batch},
                                                  {"rows", rows},
-                                                 {"most_devices_in_real_time_p99_50ms", most_in_real_time}}
+                                                 {"real_time", kRealTime},
+                                                 {"most_devices_in_real_time", most_in_real_time}}
                                       .dump(2)
                                << "\n";
   }
