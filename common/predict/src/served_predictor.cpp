@@ -73,7 +73,7 @@ BlendSchedule RuleSchedule(GazeAgreement agreement) {
 bool Usable(const BlendWeights& w) {
   double sum = 0;
   for (double x : w) sum += x;
-  return sum > 0 && *std::min_element(w.begin(), w.end()) >= 0;
+  return sum > 0 && *std::min_element(w.begin(), w.end()) >= -1e-9;  // a fit's rounding may leave -1e-17
 }
 
 }  // namespace
