@@ -171,15 +171,6 @@ CellFit Best(const CellObjective& objective, const std::vector<BlendWeights>& gr
   return best;
 }
 
-BlendSchedule Rule(int agreement) {
-  BlendSchedule s;
-  s.far[static_cast<int>(agreement == static_cast<int>(model::GazeAgreement::kNoGaze)
-                             ? Component::kConstantVelocity
-                             : Component::kGazeReach)] = 1.0;
-  s.near = s.far;
-  return s;
-}
-
 // Logistic regression by Newton's method with a little L2 on the non-bias coefficients.
 std::vector<double> FitLogistic(const std::vector<std::vector<double>>& x, const std::vector<double>& y) {
   const int d = static_cast<int>(x.front().size());
@@ -278,14 +269,15 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
           fit = Best(CellObjective(same_gaze_state), grid, o, ood == 1);
           source = "length bucket";
         } else {
-          fit.schedule = Rule(a);
+          fit.schedule = model::RuleSchedule(static_cast<model::GazeAgreement>(a));
           fit.error = 0;
           for (const Window* w : cell) fit.error += BlendedError(*w, fit.schedule) / cell.size();
           source = "rule";
         }
         params.schedules[b][a][ood] = fit.schedule;
         double reach = 0;
-        for (const Window* w : cell) reach += BlendedError(*w, Rule(a));
+        for (const Window* w : cell)
+          reach += BlendedError(*w, model::RuleSchedule(static_cast<model::GazeAgreement>(a)));
         cells.push_back({{"length_bucket", b},
                          {"gaze", model::Name(static_cast<model::GazeAgreement>(a))},
                          {"out_of_distribution", ood == 1},

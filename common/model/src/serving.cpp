@@ -46,6 +46,14 @@ BlendWeights BlendSchedule::At(size_t frame) const {
   return w;
 }
 
+BlendSchedule RuleSchedule(GazeAgreement agreement) {
+  BlendSchedule s;
+  s.far[static_cast<int>(agreement == GazeAgreement::kNoGaze ? Component::kConstantVelocity
+                                                             : Component::kGazeReach)] = 1.0;
+  s.near = s.far;
+  return s;
+}
+
 int ServingParams::LengthBucket(int input_frames) const {
   int bucket = 0;
   while (bucket + 1 < static_cast<int>(length_edges.size()) && input_frames >= length_edges[bucket + 1])

@@ -62,14 +62,6 @@ Forecast GoalReach(const PredictorInput& input, const model::ForecastModel& m,
   return f;
 }
 
-BlendSchedule RuleSchedule(GazeAgreement agreement) {
-  BlendSchedule s;
-  s.far[Index(agreement == GazeAgreement::kNoGaze ? Component::kConstantVelocity : Component::kGazeReach)] =
-      1.0;
-  s.near = s.far;
-  return s;
-}
-
 bool Usable(const BlendWeights& w) {
   double sum = 0;
   for (double x : w) sum += x;
@@ -163,7 +155,7 @@ void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
 
 Forecast ServedPredictor::Serve(const PredictorInput& input, const ServedParts& parts) const {
   const model::ServingParams& serving = learned_.Model().serving;
-  BlendSchedule schedule = RuleSchedule(parts.agreement);
+  BlendSchedule schedule = model::RuleSchedule(parts.agreement);
   if (serving.fitted) {
     const BlendSchedule& fitted =
         serving.Schedule(parts.input_frames, parts.agreement, parts.out_of_distribution);

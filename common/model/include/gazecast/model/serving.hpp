@@ -34,6 +34,9 @@ enum class GazeAgreement { kNoGaze, kAgrees, kDisagrees, kCount };
 constexpr int kAgreements = static_cast<int>(GazeAgreement::kCount);
 const char* Name(GazeAgreement a);
 
+// The simple rule alone for every frame: constant velocity without gaze, else the gaze reach.
+BlendSchedule RuleSchedule(GazeAgreement agreement);
+
 struct ServingParams {
   bool fitted = false;
   std::vector<int> length_edges = {8, 12, 16, 24, 32};  // bucket i: [edges[i], edges[i + 1]), the last open
