@@ -150,16 +150,18 @@ TEST_P(SecurityTest, AParticipantWithoutCredentialsGetsNoForecastAndIsNotHeard) 
   ChildProcess logger(Bin("gazecast-logger"), Args({"--out", Path("log.jsonl")}), Path("logger.txt"));
   ChildProcess outsider_logger(Bin("gazecast-logger"), {"--domain", domain_, "--out", Path("outsider.jsonl")},
                                Path("outsider_logger.txt"));
-  // The outsider's player waits for the server and the secured logger; secured, it finds only its own logger.
+  // Open, every player waits for all three readers: any two of them could be the loggers, matched before the
+  // server. Secured, the outsider finds only its own logger, and the authorised player all but that one.
+  const std::string readers = Secured() ? "2" : "3";
   ChildProcess outsider(Bin("gazecast-player"),
                         {"--domain", domain_, "--synth-subjects", "1", "--trials", "1", "--devices", "1",
-                         "--speed", "3", "--readers", "2", "--wait-for-server", "5"},
+                         "--speed", "3", "--readers", readers, "--wait-for-server", Secured() ? "5" : "60"},
                         Path("outsider.txt"));
   ASSERT_EQ(outsider.Wait(60), 0) << outsider.Output();
   // Then an authorised sensor, so that the server has forecasts to keep from the outsider.
   ChildProcess player(Bin("gazecast-player"),
                       Args({"--synth-subjects", "1", "--trials", "1", "--devices", "1", "--speed", "3",
-                            "--seed", "4", "--readers", "2", "--wait-for-server", "60"}),
+                            "--seed", "4", "--readers", readers, "--wait-for-server", "60"}),
                       Path("player.txt"));
   ASSERT_EQ(player.Wait(90), 0) << player.Output();
   EXPECT_TRUE(testing::WaitForEveryForecast(Path("log.jsonl"), 30)) << server.Output();
@@ -183,6 +185,7 @@ TEST_P(SecurityTest, AParticipantWithoutCredentialsGetsNoForecastAndIsNotHeard) 
         << "the secured logger heard only the authorised sensor";
   } else {  // what security guards against
     EXPECT_GT(outsider_forecasts, 0u);
+    EXPECT_EQ(outsider.Output().find("playing anyway"), std::string::npos) << outsider.Output();
     EXPECT_EQ(accepted, sent(player.Output()) + sent(outsider.Output())) << server.Output();
   }
 }
