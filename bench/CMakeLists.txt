@@ -8,7 +8,7 @@ add_dependencies(bench_latency gazecast-server)
 # The model's speed (docs/model.md): Google Benchmark, built when it is installed.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
-  add_executable(bench_model bench_model.cpp)
+  add_executable(bench_model bench_model.cpp allocation_count.cpp)
   target_link_libraries(bench_model PRIVATE gazecast_eval gazecast_data benchmark::benchmark)
   target_compile_definitions(bench_model PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -5,12 +5,13 @@
 //   bench_model [MODEL]   (default: models/gazecast-default.safetensors of the source tree)
 // Peak = cpu MHz (/proc/cpuinfo) × FLOPs per cycle: 64 for AVX-512 (two 512-bit FMA pipes, single
 // precision), 32 for AVX2 + FMA (two 256-bit FMA pipes), 8 for the SSE2 code a build without -march flags
-// emits (4-wide add and multiply pipes).
+// emits (4-wide add and multiply pipes). Heap allocations per forecast are counted (allocation_count.hpp).
 #include <benchmark/benchmark.h>
 
 #include <fstream>
 #include <string>
 
+#include "allocation_count.hpp"
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/data/synth/generator.hpp"
@@ -60,12 +61,22 @@ LearnedPredictor& UnfrozenPredictor() {
   return predictor;
 }
 
+// Heap allocations and bytes per iteration of the timed loop since `before`.
+void CountAllocations(benchmark::State& state, const bench::AllocationCount& before) {
+  const bench::AllocationCount after = bench::AllocationsSoFar();
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["allocations"] = static_cast<double>(after.allocations - before.allocations) / iterations;
+  state.counters["kB_allocated"] = static_cast<double>(after.bytes - before.bytes) / 1e3 / iterations;
+}
+
 void RunForecasts(benchmark::State& state, LearnedPredictor& predictor) {
   const int frames = static_cast<int>(state.range(0));
   const Trial& trial = Trials()[0];
   const PredictorInput input = TrialWindow(trial, DetectedOnset(trial, predictor.Model().onset), frames);
   const CodeForecast codes = predictor.Run(input).codes;
+  const bench::AllocationCount before = bench::AllocationsSoFar();
   for (auto _ : state) benchmark::DoNotOptimize(predictor.Predict(input));
+  CountAllocations(state, before);
   const double flops = predictor.Flops(static_cast<int>(codes.input_codes.size()),
                                        static_cast<int>(codes.predicted_codes.size()));
   const CpuPeak cpu = ReadCpu();
@@ -107,11 +118,13 @@ void BM_ServedReach(benchmark::State& state) {
   std::vector<PredictorInput> inputs;
   for (int n = 8; n <= 44; n += 2) inputs.push_back(TrialWindow(trial, onset, n));
   std::unique_ptr<ForecastMemory> memory;
+  const bench::AllocationCount before = bench::AllocationsSoFar();
   for (auto _ : state) {
     memory = remember ? served.NewMemory() : nullptr;  // a new reach of a new device
     for (const PredictorInput& input : inputs)
       benchmark::DoNotOptimize(served.PredictReusing(input, memory.get()));
   }
+  CountAllocations(state, before);  // per reach
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(inputs.size()));
   if (const auto* kept = dynamic_cast<const NetworkMemory*>(memory.get())) {
     state.counters["networks_reused"] =

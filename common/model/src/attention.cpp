@@ -67,16 +67,17 @@ Mat<S> CausalSelfAttention<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 void CausalSelfAttention<S>::Attend(const Mat<S>& qkv, int row, const KvCache<S>& cache, int seen,
-                                    Mat<S>* y) const {
+                                    RowVec<S>* weights, Mat<S>* y) const {
   const int hd = dim_ / heads_;
   const S scale = S(1) / std::sqrt(static_cast<S>(hd));
+  auto w = weights->head(seen);
   for (int h = 0; h < heads_; ++h) {
     const auto k = cache.k.block(0, h * hd, seen, hd);
     const auto v = cache.v.block(0, h * hd, seen, hd);
-    Mat<S> a = (qkv.block(row, h * hd, 1, hd) * k.transpose()) * scale;
-    a = (a.array() - a.maxCoeff()).exp();
-    a /= a.sum();
-    y->block(row, h * hd, 1, hd) = a * v;
+    w.noalias() = qkv.block(row, h * hd, 1, hd).lazyProduct(k.transpose()) * scale;
+    w = (w.array() - w.maxCoeff()).exp();
+    w /= w.sum();
+    y->block(row, h * hd, 1, hd).noalias() = w.lazyProduct(v);
   }
 }
 
@@ -88,9 +89,10 @@ Mat<S> CausalSelfAttention<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
   cache->v.middleRows(start, rows) = qkv.middleCols(2 * dim_, dim_);
   cache->length = n;
   Mat<S> y(rows, dim_);
+  RowVec<S> weights(n);
   // Row i sees the cache and itself, not the rows after it, and is computed with the same products as a
   // Step of that row alone: extending by several rows gives what stepping through them does, to the bit.
-  for (int i = 0; i < rows; ++i) Attend(qkv, i, *cache, start + i + 1, &y);
+  for (int i = 0; i < rows; ++i) Attend(qkv, i, *cache, start + i + 1, &weights, &y);
   return proj_.Apply(y);
 }
 
@@ -102,13 +104,15 @@ Mat<S> CausalSelfAttention<S>::StepEach(const Mat<S>& x, const std::vector<KvCac
                                 std::to_string(caches.size()) + " caches");
   const Mat<S> qkv = qkv_.Apply(x);
   Mat<S> y(rows, dim_);
+  RowVec<S> weights(caches.empty() ? 0 : caches.front()->k.rows());
   for (int i = 0; i < rows; ++i) {
     KvCache<S>& cache = *caches[static_cast<size_t>(i)];
     if (cache.length >= cache.k.rows()) throw std::out_of_range("attention: a key/value cache is full");
     cache.k.row(cache.length) = qkv.block(i, dim_, 1, dim_);
     cache.v.row(cache.length) = qkv.block(i, 2 * dim_, 1, dim_);
     ++cache.length;
-    Attend(qkv, i, cache, cache.length, &y);
+    if (weights.size() < cache.length) weights.resize(cache.length);
+    Attend(qkv, i, cache, cache.length, &weights, &y);
   }
   return proj_.Apply(y);
 }

@@ -51,7 +51,8 @@ Mat<S> Generator<S>::Head(const Mat<S>& tokens, DecodeState<S>* state) const {
     throw std::out_of_range("decoding past the position table");
   std::vector<int> positions(rows);
   std::iota(positions.begin(), positions.end(), state->position);
-  Mat<S> x = tokens + position_.Apply(positions);
+  Mat<S> x = position_.Apply(positions);
+  x += tokens;
   for (size_t l = 0; l < blocks_.size(); ++l) x = blocks_[l].Step(x, &state->caches[l]);
   state->position += rows;
   return head_.Apply(final_norm_.Apply(x.bottomRows(1)));

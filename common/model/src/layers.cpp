@@ -1,12 +1,19 @@
 #include "gazecast/model/layers.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace gazecast::model {
 
 template <class S>
 Mat<S> Relu<S>::Apply(const Mat<S>& x) const {
-  return x.cwiseMax(S(0));
+  return Apply(Mat<S>(x));
+}
+
+template <class S>
+Mat<S> Relu<S>::Apply(Mat<S>&& x) const {
+  x = x.cwiseMax(S(0));
+  return std::move(x);
 }
 
 template <class S>
@@ -32,8 +39,14 @@ Mat<S> Gelu<S>::Forward(const Mat<S>& x) {
 
 template <class S>
 Mat<S> Gelu<S>::Apply(const Mat<S>& x) const {
+  return Apply(Mat<S>(x));
+}
+
+template <class S>
+Mat<S> Gelu<S>::Apply(Mat<S>&& x) const {
   const auto v = x.array();
-  return (S(0.5) * v * (S(1) + (S(kGeluC) * (v + S(0.044715) * v.cube())).tanh())).matrix();
+  x = (S(0.5) * v * (S(1) + (S(kGeluC) * (v + S(0.044715) * v.cube())).tanh())).matrix();
+  return std::move(x);
 }
 
 template <class S>

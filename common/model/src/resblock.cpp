@@ -23,7 +23,9 @@ Mat<S> ResBlock<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> ResBlock<S>::Apply(const Mat<S>& x) const {
-  return x + pointwise_.Apply(relu2_.Apply(dilated_.Apply(relu1_.Apply(x))));
+  Mat<S> y = pointwise_.Apply(relu2_.Apply(dilated_.Apply(relu1_.Apply(x))));
+  y += x;  // the residual added into the branch's output: no new matrix, and b + a is a + b to the bit
+  return y;
 }
 
 template <class S>

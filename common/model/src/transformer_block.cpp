@@ -29,19 +29,26 @@ Mat<S> TransformerBlock<S>::Backward(const Mat<S>& dy) {
   return dh + ln1_.Backward(attn_.Backward(dh));
 }
 
+// The residual sums are added into the branch's output, which needs no new matrix (a + b is b + a, to the bit).
 template <class S>
 Mat<S> TransformerBlock<S>::WithMlp(const Mat<S>& h) const {
-  return h + proj_.Apply(gelu_.Apply(fc_.Apply(ln2_.Apply(h))));
+  Mat<S> y = proj_.Apply(gelu_.Apply(fc_.Apply(ln2_.Apply(h))));
+  y += h;
+  return y;
 }
 
 template <class S>
 Mat<S> TransformerBlock<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
-  return WithMlp(x + attn_.Step(ln1_.Apply(x), cache));
+  Mat<S> h = attn_.Step(ln1_.Apply(x), cache);
+  h += x;
+  return WithMlp(h);
 }
 
 template <class S>
 Mat<S> TransformerBlock<S>::StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const {
-  return WithMlp(x + attn_.StepEach(ln1_.Apply(x), caches));
+  Mat<S> h = attn_.StepEach(ln1_.Apply(x), caches);
+  h += x;
+  return WithMlp(h);
 }
 
 template class TransformerBlock<float>;

@@ -42,7 +42,9 @@ class CausalSelfAttention {
 
  private:
   // Row `row` of the heads' outputs y: row `row` of qkv's queries against the first `seen` keys and values.
-  void Attend(const Mat<S>& qkv, int row, const KvCache<S>& cache, int seen, Mat<S>* y) const;
+  // `weights` (at least `seen` long) holds one head's softmax weights at a time.
+  void Attend(const Mat<S>& qkv, int row, const KvCache<S>& cache, int seen, RowVec<S>* weights,
+              Mat<S>* y) const;
 
   int dim_ = 0, heads_ = 0;
   Linear<S> qkv_, proj_;

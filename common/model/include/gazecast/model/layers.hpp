@@ -1,5 +1,5 @@
 // The elementwise and shape layers: ReLU, GELU (tanh form, as GPT-2), nearest-neighbour ×2 upsampling.
-// Each keeps what its backward needs from the last forward.
+// Each keeps what its backward needs from the last forward. Apply of a temporary works in place (no allocation).
 #pragma once
 
 #include "gazecast/model/arena.hpp"
@@ -12,6 +12,7 @@ class Relu {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy) const;
   Mat<S> Apply(const Mat<S>& x) const;
+  Mat<S> Apply(Mat<S>&& x) const;
 
  private:
   Mat<S> x_;
@@ -23,6 +24,7 @@ class Gelu {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy) const;
   Mat<S> Apply(const Mat<S>& x) const;
+  Mat<S> Apply(Mat<S>&& x) const;
 
  private:
   Mat<S> x_;

@@ -1,0 +1,16 @@
+// Heap allocations made by the process so far: a program that links allocation_count.cpp has every malloc
+// counted (Eigen's matrices and the standard library's operator new both end there). glibc only.
+#pragma once
+
+#include <cstdint>
+
+namespace gazecast::bench {
+
+struct AllocationCount {
+  uint64_t allocations = 0;
+  uint64_t bytes = 0;
+};
+
+AllocationCount AllocationsSoFar();
+
+}  // namespace gazecast::bench
