@@ -4,6 +4,23 @@
 // Relaxed atomics: the counts are read between forecasts of one thread, not to order anything.
 #include "allocation_count.hpp"
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GAZECAST_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define GAZECAST_SANITIZED 1
+#endif
+
+#ifdef GAZECAST_SANITIZED
+
+std::optional<gazecast::bench::AllocationCount> gazecast::bench::AllocationsSoFar() {
+  return std::nullopt;
+}
+
+#else
+
 #include <atomic>
 #include <cerrno>
 #include <cstddef>
@@ -30,8 +47,9 @@ void Count(size_t size) {
 
 namespace gazecast::bench {
 
-AllocationCount AllocationsSoFar() {
-  return {g_allocations.load(std::memory_order_relaxed), g_bytes.load(std::memory_order_relaxed)};
+std::optional<AllocationCount> AllocationsSoFar() {
+  return AllocationCount{g_allocations.load(std::memory_order_relaxed),
+                         g_bytes.load(std::memory_order_relaxed)};
 }
 
 }  // namespace gazecast::bench
@@ -73,3 +91,5 @@ void free(void* p) {
   __libc_free(p);
 }
 }
+
+#endif  // GAZECAST_SANITIZED

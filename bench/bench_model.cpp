@@ -61,12 +61,13 @@ LearnedPredictor& UnfrozenPredictor() {
   return predictor;
 }
 
-// Heap allocations and bytes per iteration of the timed loop since `before`.
-void CountAllocations(benchmark::State& state, const bench::AllocationCount& before) {
-  const bench::AllocationCount after = bench::AllocationsSoFar();
+// Heap allocations and bytes per iteration of the timed loop since `before`, where they are counted.
+void CountAllocations(benchmark::State& state, const std::optional<bench::AllocationCount>& before) {
+  const std::optional<bench::AllocationCount> after = bench::AllocationsSoFar();
+  if (!before || !after) return;
   const double iterations = static_cast<double>(state.iterations());
-  state.counters["allocations"] = static_cast<double>(after.allocations - before.allocations) / iterations;
-  state.counters["kB_allocated"] = static_cast<double>(after.bytes - before.bytes) / 1e3 / iterations;
+  state.counters["allocations"] = static_cast<double>(after->allocations - before->allocations) / iterations;
+  state.counters["kB_allocated"] = static_cast<double>(after->bytes - before->bytes) / 1e3 / iterations;
 }
 
 void RunForecasts(benchmark::State& state, LearnedPredictor& predictor) {
@@ -74,7 +75,7 @@ void RunForecasts(benchmark::State& state, LearnedPredictor& predictor) {
   const Trial& trial = Trials()[0];
   const PredictorInput input = TrialWindow(trial, DetectedOnset(trial, predictor.Model().onset), frames);
   const CodeForecast codes = predictor.Run(input).codes;
-  const bench::AllocationCount before = bench::AllocationsSoFar();
+  const std::optional<bench::AllocationCount> before = bench::AllocationsSoFar();
   for (auto _ : state) benchmark::DoNotOptimize(predictor.Predict(input));
   CountAllocations(state, before);
   const double flops = predictor.Flops(static_cast<int>(codes.input_codes.size()),
@@ -118,7 +119,7 @@ void BM_ServedReach(benchmark::State& state) {
   std::vector<PredictorInput> inputs;
   for (int n = 8; n <= 44; n += 2) inputs.push_back(TrialWindow(trial, onset, n));
   std::unique_ptr<ForecastMemory> memory;
-  const bench::AllocationCount before = bench::AllocationsSoFar();
+  const std::optional<bench::AllocationCount> before = bench::AllocationsSoFar();
   for (auto _ : state) {
     memory = remember ? served.NewMemory() : nullptr;  // a new reach of a new device
     for (const PredictorInput& input : inputs)
