@@ -29,7 +29,8 @@ Mat<S> TransformerBlock<S>::Backward(const Mat<S>& dy) {
   return dh + ln1_.Backward(attn_.Backward(dh));
 }
 
-// The residual sums are added into the branch's output, which needs no new matrix (a + b is b + a, to the bit).
+// The residual sums are added into the branch's output, which needs no new matrix (a + b is b + a, to the
+// bit).
 template <class S>
 Mat<S> TransformerBlock<S>::WithMlp(const Mat<S>& h) const {
   Mat<S> y = proj_.Apply(gelu_.Apply(fc_.Apply(ln2_.Apply(h))));

@@ -1,5 +1,6 @@
 // The elementwise and shape layers: ReLU, GELU (tanh form, as GPT-2), nearest-neighbour ×2 upsampling.
-// Each keeps what its backward needs from the last forward. Apply of a temporary works in place (no allocation).
+// Each keeps what its backward needs from the last forward. Apply of a temporary works in place (no
+// allocation).
 #pragma once
 
 #include "gazecast/model/arena.hpp"
