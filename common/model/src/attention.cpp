@@ -1,5 +1,6 @@
 #include "gazecast/model/attention.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -83,17 +84,26 @@ void CausalSelfAttention<S>::Attend(const Mat<S>& qkv, int row, const KvCache<S>
 
 template <class S>
 Mat<S> CausalSelfAttention<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
+  AttentionBuffers<S> buffers;
+  Mat<S> out;
+  StepInto(x, cache, &buffers, &out);
+  return out;
+}
+
+template <class S>
+void CausalSelfAttention<S>::StepInto(const Mat<S>& x, KvCache<S>* cache, AttentionBuffers<S>* b,
+                                      Mat<S>* out) const {
   const int rows = static_cast<int>(x.rows()), start = cache->length, n = start + rows;
-  const Mat<S> qkv = qkv_.Apply(x);
-  cache->k.middleRows(start, rows) = qkv.middleCols(dim_, dim_);
-  cache->v.middleRows(start, rows) = qkv.middleCols(2 * dim_, dim_);
+  qkv_.ApplyInto(x, &b->qkv);
+  cache->k.middleRows(start, rows) = b->qkv.middleCols(dim_, dim_);
+  cache->v.middleRows(start, rows) = b->qkv.middleCols(2 * dim_, dim_);
   cache->length = n;
-  Mat<S> y(rows, dim_);
-  RowVec<S> weights(n);
+  b->heads.resize(rows, dim_);
+  if (b->weights.size() < n) b->weights.resize(std::max<Eigen::Index>(n, cache->k.rows()));
   // Row i sees the cache and itself, not the rows after it, and is computed with the same products as a
   // Step of that row alone: extending by several rows gives what stepping through them does, to the bit.
-  for (int i = 0; i < rows; ++i) Attend(qkv, i, *cache, start + i + 1, &weights, &y);
-  return proj_.Apply(y);
+  for (int i = 0; i < rows; ++i) Attend(b->qkv, i, *cache, start + i + 1, &b->weights, &b->heads);
+  proj_.ApplyInto(b->heads, out);
 }
 
 template <class S>

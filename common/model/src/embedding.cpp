@@ -14,14 +14,16 @@ Embedding<S>::Embedding(ParamArena<S>* arena, const std::string& name, int count
 
 template <class S>
 Mat<S> Embedding<S>::Apply(const std::vector<int>& ids) const {
-  const ParamArena<S>* a = arena_;
-  const auto table = a->ValueMat(w_, count_, dim_);
   Mat<S> y(static_cast<Eigen::Index>(ids.size()), dim_);
-  for (size_t i = 0; i < ids.size(); ++i) {
-    if (ids[i] < 0 || ids[i] >= count_) throw std::out_of_range("embedding index out of range");
-    y.row(static_cast<Eigen::Index>(i)) = table.row(ids[i]);
-  }
+  for (size_t i = 0; i < ids.size(); ++i) y.row(static_cast<Eigen::Index>(i)) = Row(ids[i]);
   return y;
+}
+
+template <class S>
+ConstRowVecMap<S> Embedding<S>::Row(int id) const {
+  if (id < 0 || id >= count_) throw std::out_of_range("embedding index out of range");
+  const ParamArena<S>* a = arena_;
+  return a->ValueRow(w_ + static_cast<size_t>(id) * static_cast<size_t>(dim_), dim_);
 }
 
 template <class S>

@@ -49,13 +49,15 @@ Mat<S> Generator<S>::Head(const Mat<S>& tokens, DecodeState<S>* state) const {
   const int rows = static_cast<int>(tokens.rows());
   if (state->position + rows > config_.max_tokens)
     throw std::out_of_range("decoding past the position table");
-  std::vector<int> positions(rows);
-  std::iota(positions.begin(), positions.end(), state->position);
-  Mat<S> x = position_.Apply(positions);
-  x += tokens;
-  for (size_t l = 0; l < blocks_.size(); ++l) x = blocks_[l].Step(x, &state->caches[l]);
+  Mat<S>& x = state->stream;
+  x = tokens;
+  for (int r = 0; r < rows; ++r) x.row(r) += position_.Row(state->position + r);
+  for (size_t l = 0; l < blocks_.size(); ++l) blocks_[l].StepInPlace(&x, &state->caches[l], &state->block);
   state->position += rows;
-  return head_.Apply(final_norm_.Apply(x.bottomRows(1)));
+  state->last = x.bottomRows(1);
+  final_norm_.ApplyInto(state->last, &state->normed);
+  head_.ApplyInto(state->normed, &state->logits);
+  return state->logits;
 }
 
 template <class S>

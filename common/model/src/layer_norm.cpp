@@ -18,16 +18,23 @@ LayerNorm<S>::LayerNorm(ParamArena<S>* arena, const std::string& name, int chann
 
 template <class S>
 Mat<S> LayerNorm<S>::Apply(const Mat<S>& x) const {
+  Mat<S> y;
+  ApplyInto(x, &y);
+  return y;
+}
+
+template <class S>
+void LayerNorm<S>::ApplyInto(const Mat<S>& x, Mat<S>* out) const {
   const ParamArena<S>* a = arena_;
-  Mat<S> y(x.rows(), x.cols());
-  for (Eigen::Index t = 0; t < x.rows(); ++t) {
+  Mat<S>& y = *out;
+  y.resize(x.rows(), x.cols());
+  for (Eigen::Index t = 0; t < x.rows(); ++t) {  // a row's statistics are taken before it is written
     const S mean = x.row(t).mean();
     const S var = (x.row(t).array() - mean).square().mean();
     y.row(t) = (x.row(t).array() - mean) / std::sqrt(var + S(kEps));
   }
   y.array().rowwise() *= a->ValueRow(g_, c_).array();
   y.rowwise() += a->ValueRow(b_, c_);
-  return y;
 }
 
 template <class S>

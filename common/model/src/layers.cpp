@@ -44,9 +44,14 @@ Mat<S> Gelu<S>::Apply(const Mat<S>& x) const {
 
 template <class S>
 Mat<S> Gelu<S>::Apply(Mat<S>&& x) const {
-  const auto v = x.array();
-  x = (S(0.5) * v * (S(1) + (S(kGeluC) * (v + S(0.044715) * v.cube())).tanh())).matrix();
+  ApplyInPlace(&x);
   return std::move(x);
+}
+
+template <class S>
+void Gelu<S>::ApplyInPlace(Mat<S>* x) const {
+  const auto v = x->array();
+  *x = (S(0.5) * v * (S(1) + (S(kGeluC) * (v + S(0.044715) * v.cube())).tanh())).matrix();
 }
 
 template <class S>

@@ -15,16 +15,21 @@ Linear<S>::Linear(ParamArena<S>* arena, const std::string& name, int in, int out
 
 template <class S>
 Mat<S> Linear<S>::Apply(const Mat<S>& x) const {
+  Mat<S> y;
+  ApplyInto(x, &y);
+  return y;
+}
+
+template <class S>
+void Linear<S>::ApplyInto(const Mat<S>& x, Mat<S>* y) const {
   const ParamArena<S>* a = arena_;
+  y->resize(x.rows(), out_);
   if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernels
-    Mat<S> y(x.rows(), out_);
     ArenaAffine(*a, w_, x.data(), static_cast<int>(x.rows()), in_, out_, bias_ ? a->Value(b_) : nullptr,
-                y.data());
-    return y;
+                y->data());
   } else {
-    Mat<S> y = x * a->ValueMat(w_, out_, in_).transpose();
-    if (bias_) y.rowwise() += a->ValueRow(b_, out_);
-    return y;
+    y->noalias() = x * a->ValueMat(w_, out_, in_).transpose();
+    if (bias_) y->rowwise() += a->ValueRow(b_, out_);
   }
 }
 

@@ -29,27 +29,38 @@ Mat<S> TransformerBlock<S>::Backward(const Mat<S>& dy) {
   return dh + ln1_.Backward(attn_.Backward(dh));
 }
 
-// The residual sums are added into the branch's output, which needs no new matrix (a + b is b + a, to the
-// bit).
 template <class S>
-Mat<S> TransformerBlock<S>::WithMlp(const Mat<S>& h) const {
-  Mat<S> y = proj_.Apply(gelu_.Apply(fc_.Apply(ln2_.Apply(h))));
-  y += h;
-  return y;
+void TransformerBlock<S>::AddMlp(Mat<S>* x, BlockBuffers<S>* b) const {
+  ln2_.ApplyInto(*x, &b->normed);
+  fc_.ApplyInto(b->normed, &b->hidden);
+  gelu_.ApplyInPlace(&b->hidden);
+  proj_.ApplyInto(b->hidden, &b->branch);
+  *x += b->branch;
+}
+
+template <class S>
+void TransformerBlock<S>::StepInPlace(Mat<S>* x, KvCache<S>* cache, BlockBuffers<S>* b) const {
+  ln1_.ApplyInto(*x, &b->normed);
+  attn_.StepInto(b->normed, cache, &b->attention, &b->branch);
+  *x += b->branch;
+  AddMlp(x, b);
 }
 
 template <class S>
 Mat<S> TransformerBlock<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
-  Mat<S> h = attn_.Step(ln1_.Apply(x), cache);
-  h += x;
-  return WithMlp(h);
+  Mat<S> y = x;
+  BlockBuffers<S> buffers;
+  StepInPlace(&y, cache, &buffers);
+  return y;
 }
 
 template <class S>
 Mat<S> TransformerBlock<S>::StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const {
-  Mat<S> h = attn_.StepEach(ln1_.Apply(x), caches);
-  h += x;
-  return WithMlp(h);
+  Mat<S> y = x;
+  y += attn_.StepEach(ln1_.Apply(x), caches);
+  BlockBuffers<S> buffers;
+  AddMlp(&y, &buffers);
+  return y;
 }
 
 template class TransformerBlock<float>;

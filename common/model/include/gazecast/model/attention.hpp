@@ -21,6 +21,13 @@ struct KvCache {
   }
 };
 
+// A step's intermediates, kept between steps so that a step of as many rows as the last allocates nothing.
+template <class S>
+struct AttentionBuffers {
+  Mat<S> qkv, heads;  // the projections of the step's rows; the heads' outputs before the output projection
+  RowVec<S> weights;  // one head's softmax weights over the cache
+};
+
 template <class S>
 class CausalSelfAttention {
  public:
@@ -33,6 +40,8 @@ class CausalSelfAttention {
   // x: the next rows' positions (one when decoding, the whole prefix when prefilling); their keys and values
   // are appended to the cache and each row attends to the cache and the rows before it.
   Mat<S> Step(const Mat<S>& x, KvCache<S>* cache) const;
+  // Step, its intermediates in `buffers` and its output in `out` (≠ x).
+  void StepInto(const Mat<S>& x, KvCache<S>* cache, AttentionBuffers<S>* buffers, Mat<S>* out) const;
   // One new position for each of several sequences: row i of x extends caches[i]. Row i comes out as Step
   // of that row alone on caches[i] computes it, to the bit, once the projections are frozen (their kernel
   // computes each row on its own); several sequences share one pass over the weights.

@@ -17,6 +17,7 @@ class Embedding {
   Mat<S> Forward(const std::vector<int>& ids);
   void Backward(const Mat<S>& dy);
   Mat<S> Apply(const std::vector<int>& ids) const;
+  ConstRowVecMap<S> Row(int id) const;  // row `id` of the table, in place
 
   int count() const { return count_; }
   int dim() const { return dim_; }

@@ -28,6 +28,10 @@ template <class S>
 struct DecodeState {
   std::vector<KvCache<S>> caches;
   int position = 0;
+  // Kept from step to step, so that a step of as many rows as the last allocates only its token and the
+  // logits it returns: the residual stream, the blocks' intermediates, the last row, its norm and logits.
+  Mat<S> stream, last, normed, logits;
+  BlockBuffers<S> block;
 };
 
 template <class S>

@@ -16,6 +16,8 @@ class LayerNorm {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
   Mat<S> Apply(const Mat<S>& x) const;
+  // Apply into y, resized to x's shape (a kept y of that shape allocates nothing); y may be x.
+  void ApplyInto(const Mat<S>& x, Mat<S>* y) const;
 
  private:
   ParamArena<S>* arena_ = nullptr;

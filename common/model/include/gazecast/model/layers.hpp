@@ -26,6 +26,7 @@ class Gelu {
   Mat<S> Backward(const Mat<S>& dy) const;
   Mat<S> Apply(const Mat<S>& x) const;
   Mat<S> Apply(Mat<S>&& x) const;
+  void ApplyInPlace(Mat<S>* x) const;
 
  private:
   Mat<S> x_;

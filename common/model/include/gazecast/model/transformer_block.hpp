@@ -11,6 +11,12 @@
 namespace gazecast::model {
 
 template <class S>
+struct BlockBuffers {
+  AttentionBuffers<S> attention;
+  Mat<S> normed, branch, hidden;  // LN(x); a branch's output before it is added to x; the MLP's hidden layer
+};
+
+template <class S>
 class TransformerBlock {
  public:
   TransformerBlock() = default;
@@ -19,12 +25,15 @@ class TransformerBlock {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
   Mat<S> Step(const Mat<S>& x, KvCache<S>* cache) const;
+  // Step on x itself, the intermediates in `buffers`: with buffers kept from a step of as many rows, no
+  // allocation. The same numbers as Step, to the bit.
+  void StepInPlace(Mat<S>* x, KvCache<S>* cache, BlockBuffers<S>* buffers) const;
   // Row i of x is the next position of the sequence of caches[i] (CausalSelfAttention::StepEach).
   Mat<S> StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const;
   double Flops(int t) const { return attn_.Flops(t) + fc_.Flops(t) + proj_.Flops(t); }
 
  private:
-  Mat<S> WithMlp(const Mat<S>& h) const;  // h + MLP(LN₂(h)), row by row
+  void AddMlp(Mat<S>* x, BlockBuffers<S>* buffers) const;  // x += MLP(LN₂(x)), row by row
 
   LayerNorm<S> ln1_, ln2_;
   CausalSelfAttention<S> attn_;
