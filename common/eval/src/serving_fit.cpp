@@ -71,7 +71,8 @@ double BlendedError(const Window& w, const BlendSchedule& s) {
 
 bool IsRule(int component) {
   return component == static_cast<int>(Component::kConstantVelocity) ||
-         component == static_cast<int>(Component::kGazeReach);
+         component == static_cast<int>(Component::kGazeReach) ||
+         component == static_cast<int>(Component::kTimedReach);
 }
 
 // Every convex combination with weights on a grid of `step` (rules only: the learned ones zero).

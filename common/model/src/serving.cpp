@@ -12,6 +12,8 @@ const char* Name(Component c) {
       return "constant_velocity";
     case Component::kGazeReach:
       return "gaze_reach";
+    case Component::kTimedReach:
+      return "timed_reach";
     case Component::kGoalReach:
       return "goal_reach";
     case Component::kLearnedReach:

@@ -31,7 +31,80 @@ struct Quintic {
   }
 };
 
+// The share of a minimum-jerk reach's distance covered at phase u (0 before it starts, 1 after it ends).
+double MinJerkShare(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10 - 15 * u + 6 * u * u);
+}
+
+// A reach from rest fitted to the palm's distance to its goal: it starts at `start` (s, the first frame at
+// 0), lasts `duration` and starts `distance` away. `cost`: the squared residuals in units of the tracking
+// noise plus the prior's penalty on the duration.
+struct FittedReach {
+  double start = 0, duration = 1, distance = 0, cost = INFINITY;
+};
+
+constexpr double kTrackingNoise = 0.003;  // m per frame, the residuals' scale
+constexpr double kPriorSpread = 0.35;     // the prior duration's standard deviation, in log units
+
+// The distance at the reach's start that fits `distances` best for a start and duration, and the cost.
+// The prior: a reach of that distance at `peak_speed`.
+FittedReach FitDistance(const std::vector<double>& distances, double frame_rate, double peak_speed,
+                        double start, double duration) {
+  double rr = 0, rg = 0, gg = 0;  // least squares of distance ≈ start distance · share of it left
+  for (size_t i = 0; i < distances.size(); ++i) {
+    const double left = 1 - MinJerkShare((i / frame_rate - start) / duration);
+    rr += distances[i] * distances[i], rg += distances[i] * left, gg += left * left;
+  }
+  FittedReach fit{start, duration, gg > 0 ? rg / gg : 0, 0};
+  fit.cost = std::max(0.0, rr - fit.distance * rg) / (kTrackingNoise * kTrackingNoise);
+  if (peak_speed > 0 && fit.distance > 0)
+    fit.cost += std::pow(std::log(duration * peak_speed / (1.875 * fit.distance)) / kPriorSpread, 2);
+  return fit;
+}
+
+constexpr int kFitFrames = 4;            // fewer observed frames say nothing of the profile
+constexpr double kShortestReach = 0.25;  // s
+constexpr double kLongestReach = 3.0;    // s
+constexpr double kEarliestStart = -0.6;  // s before the first frame: the onset's detection lags the motion
+constexpr double kApproach = 0.005;      // m the palm must have closed on the goal
+
 }  // namespace
+
+std::optional<double> ObservedTimeLeft(const std::vector<Frame>& held, double frame_rate, Side hand,
+                                       const Eigen::Vector3d& goal, double peak_speed) {
+  const int n = static_cast<int>(held.size());
+  if (n < kFitFrames) return std::nullopt;
+  std::vector<double> distances;
+  for (const Frame& f : held) distances.push_back((goal - PalmPosition(f.joints, hand)).norm());
+  if (distances.front() - distances.back() < kApproach) return std::nullopt;
+  const double last = (n - 1) / frame_rate;
+  // A coarse grid of starts and (logarithmically spaced) durations, then finer grids around the best.
+  constexpr int kStarts = 12, kDurations = 18, kLevels = 6, kReach = 3;
+  FittedReach best;
+  double start_step = (last - kEarliestStart) / kStarts,
+         log_step = std::log(kLongestReach / kShortestReach) / kDurations;
+  for (int a = 0; a <= kStarts; ++a)
+    for (int b = 0; b <= kDurations; ++b) {
+      const FittedReach f = FitDistance(distances, frame_rate, peak_speed, kEarliestStart + a * start_step,
+                                        kShortestReach * std::exp(b * log_step));
+      if (f.cost < best.cost) best = f;
+    }
+  for (int level = 0; level < kLevels; ++level) {
+    start_step /= 2, log_step /= 2;
+    const FittedReach centre = best;
+    for (int a = -kReach; a <= kReach; ++a)
+      for (int b = -kReach; b <= kReach; ++b) {
+        const double start = std::clamp(centre.start + a * start_step, kEarliestStart, last);
+        const double duration =
+            std::clamp(centre.duration * std::exp(b * log_step), kShortestReach, kLongestReach);
+        const FittedReach f = FitDistance(distances, frame_rate, peak_speed, start, duration);
+        if (f.cost < best.cost) best = f;
+      }
+  }
+  if (best.distance <= 0) return std::nullopt;
+  return std::max(0.0, best.start + best.duration - last);
+}
 
 std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate,
                                  const std::vector<ReachGoal>& goals, int horizon) {
@@ -85,7 +158,10 @@ Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
   const Side hand = ReachingHand(held, goal);
   forecast.moving_hand = hand;
   const double distance = (goal - PalmPosition(now, hand)).norm();
-  const double duration = std::max(min_duration_, 1.875 * distance / peak_speed_);
+  double duration = std::max(min_duration_, 1.875 * distance / peak_speed_);
+  if (observed_timing_)
+    if (const auto left = ObservedTimeLeft(held, input.frame_rate, hand, goal, peak_speed_))
+      duration = std::max(1.0 / input.frame_rate, *left);
   forecast.frames = MinJerkReaches(held, input.frame_rate, {{hand, goal, duration}}, horizon_);
   forecast.end_pose = forecast.frames.back();
   forecast.time_to_contact = forecast.frames.size() / input.frame_rate;

@@ -105,7 +105,9 @@ Forecast Blend(const ServedParts& parts, const BlendSchedule& schedule,
 ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> model)
     : learned_(model),
       constant_velocity_(model->max_horizon_frames),
-      gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed) {}
+      gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed),
+      timed_reach_(model->max_horizon_frames, model->serving.reach_peak_speed, kMinReachDuration,
+                   /*observed_timing=*/true) {}
 
 ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* memory) const {
   return PartsFrom(input, learned_.Run(input, memory));
@@ -122,6 +124,7 @@ ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, const Learne
       LearnedReach(input, learned.forecast, MaxHorizonFrames());
   parts.forecasts[Index(Component::kConstantVelocity)] = constant_velocity_.Predict(input);
   parts.forecasts[Index(Component::kGazeReach)] = gaze_reach_.Predict(input);
+  parts.forecasts[Index(Component::kTimedReach)] = timed_reach_.Predict(input);
   parts.forecasts[Index(Component::kGoalReach)] =
       GoalReach(input, learned_.Model(), learned.window, parts.forecasts[Index(Component::kGazeReach)],
                 MaxHorizonFrames());

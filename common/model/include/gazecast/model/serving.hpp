@@ -12,7 +12,15 @@
 namespace gazecast::model {
 
 // The forecasts the served one blends, in this order.
-enum class Component { kConstantVelocity, kGazeReach, kGoalReach, kLearnedReach, kLearned, kCount };
+enum class Component {
+  kConstantVelocity,
+  kGazeReach,
+  kTimedReach,
+  kGoalReach,
+  kLearnedReach,
+  kLearned,
+  kCount
+};
 constexpr int kComponents = static_cast<int>(Component::kCount);
 const char* Name(Component c);
 using BlendWeights = std::array<double, kComponents>;

@@ -3,9 +3,11 @@
 // that object; it is translated rigidly (its shape kept) so that its palm goes from where it is, with the
 // velocity it has, to the object's centre, and arrives at rest (a quintic with zero end velocity and
 // acceleration). The reach lasts 1.875·distance / peak_speed (the peak speed of a minimum-jerk reach from
-// rest), at least min_duration; the other hand holds. No gaze point or no objects: every joint holds.
+// rest), at least min_duration; with `observed_timing` it lasts the time ObservedTimeLeft reads from the
+// input where it can. The other hand holds. No gaze point or no objects: every joint holds.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "gazecast/predict/predictor.hpp"
@@ -26,10 +28,21 @@ struct ReachGoal {
 std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate,
                                  const std::vector<ReachGoal>& goals, int horizon);
 
+// The time (s) from the last of `held` until `hand`'s palm arrives at `goal`, read from the motion observed:
+// the minimum-jerk reach from rest (start time, duration and starting distance free) whose distance to the
+// goal fits the palm's over the frames best in least squares. Empty when no such reach fits (the palm did
+// not approach the goal, or too few frames).
+std::optional<double> ObservedTimeLeft(const std::vector<Frame>& held, double frame_rate, Side hand,
+                                       const Eigen::Vector3d& goal, double peak_speed = 0);
+
 class MinJerkReachPredictor : public Predictor {
  public:
-  explicit MinJerkReachPredictor(int horizon_frames = 60, double peak_speed = 0.85, double min_duration = 0.3)
-      : horizon_(horizon_frames), peak_speed_(peak_speed), min_duration_(min_duration) {}
+  explicit MinJerkReachPredictor(int horizon_frames = 60, double peak_speed = 0.85, double min_duration = 0.3,
+                                 bool observed_timing = false)
+      : horizon_(horizon_frames),
+        peak_speed_(peak_speed),
+        min_duration_(min_duration),
+        observed_timing_(observed_timing) {}
 
   Forecast Predict(const PredictorInput& input) const override;
   std::string ModelId() const override { return "min-jerk-reach"; }
@@ -40,6 +53,7 @@ class MinJerkReachPredictor : public Predictor {
   int horizon_;
   double peak_speed_;    // m/s
   double min_duration_;  // s
+  bool observed_timing_;
 };
 
 }  // namespace gazecast

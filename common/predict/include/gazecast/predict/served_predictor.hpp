@@ -1,6 +1,7 @@
 // The forecast the server publishes: the learned model where it has earned trust, the simple rules where it
-// has not. Five forecasts are made for every input (model/serving.hpp names them): constant velocity; the
-// minimum-jerk reach to the gazed object; that reach to where the goal network puts the palm; a minimum-jerk
+// has not. Six forecasts are made for every input (model/serving.hpp names them): constant velocity; the
+// minimum-jerk reach to the gazed object, timed by its distance and once by the motion observed (a rule
+// too: no network in it); that reach to where the goal network puts the palm; a minimum-jerk
 // reach of each hand from where it is, at its velocity, to where the learned forecast ends it, timed by the
 // learned forecast; and the learned forecast itself. They are blended frame by frame (each held at its end)
 // with convex weights that move from near to far frames, fitted on validation trials for the forecast's
@@ -59,6 +60,7 @@ class ServedPredictor : public Predictor {
   LearnedPredictor learned_;
   ConstantVelocityPredictor constant_velocity_;
   MinJerkReachPredictor gaze_reach_;
+  MinJerkReachPredictor timed_reach_;  // timed by the motion observed
 };
 
 }  // namespace gazecast
