@@ -380,6 +380,9 @@ TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidation
   EXPECT_EQ(p.calibration.size(), 6u);
   int fitted_cells = 0;
   for (const auto& cell : p.fit.at("cells")) {
+    if (cell.at("length_bucket") == p.LengthBucket(32)) {  // no window of 32 frames or more: its neighbours'
+      EXPECT_EQ(cell.at("fitted_on"), "nearest length buckets") << cell.dump();
+    }
     if (cell.at("fitted_on") != "cell") continue;
     ++fitted_cells;
     EXPECT_LE(cell.at("error_m").get<double>(), cell.at("rule_error_m").get<double>() + 1e-12) << cell.dump();

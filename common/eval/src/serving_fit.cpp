@@ -245,6 +245,22 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
   const std::vector<BlendWeights> all = Simplex(o.weight_step, false), rules = Simplex(o.weight_step, true);
   const int buckets = static_cast<int>(params.length_edges.size());
   params.schedules.assign(buckets, {});
+  // The windows of the same gaze state (seen or not) as agreement `a` in bucket `b` and, until there are
+  // enough, in the buckets next to it, nearest first.
+  const auto same_gaze_state = [&](int b, int a, bool widen) {
+    const bool no_gaze = a == static_cast<int>(model::GazeAgreement::kNoGaze);
+    std::vector<const Window*> out;
+    const auto take = [&](int bucket) {
+      for (const Window& w : windows)
+        if (w.bucket == bucket && (w.agreement == static_cast<int>(model::GazeAgreement::kNoGaze)) == no_gaze)
+          out.push_back(&w);
+    };
+    take(b);
+    for (int distance = 1; widen && distance < buckets && static_cast<int>(out.size()) < o.min_cell_windows;
+         ++distance)
+      take(b - distance), take(b + distance);  // a bucket outside the range has no windows
+    return out;
+  };
   nlohmann::json cells = nlohmann::json::array();
   for (int b = 0; b < buckets; ++b) {
     std::vector<const Window*> bucket_windows;
@@ -253,22 +269,25 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
     for (int a = 0; a < model::kAgreements; ++a)
       for (int ood = 0; ood < 2; ++ood) {
         // Out-of-distribution cells learn from every window of their bucket and gaze state, rules only.
-        // A cell with too few windows takes those of its bucket with the same gaze state (seen or not).
-        std::vector<const Window*> cell, same_gaze_state;
-        const bool no_gaze = a == static_cast<int>(model::GazeAgreement::kNoGaze);
-        for (const Window* w : bucket_windows) {
+        // A cell with too few windows takes those of its bucket with the same gaze state (seen or not),
+        // else those of the nearest buckets too.
+        std::vector<const Window*> cell;
+        for (const Window* w : bucket_windows)
           if (w->agreement == a && (ood == 1 || !w->ood)) cell.push_back(w);
-          if ((w->agreement == static_cast<int>(model::GazeAgreement::kNoGaze)) == no_gaze)
-            same_gaze_state.push_back(w);
-        }
         const auto& grid = ood == 1 ? rules : all;
         CellFit fit;
         const char* source = "cell";
-        if (static_cast<int>(cell.size()) >= o.min_cell_windows) {
+        const auto enough = [&](const std::vector<const Window*>& v) {
+          return static_cast<int>(v.size()) >= o.min_cell_windows;
+        };
+        if (enough(cell)) {
           fit = Best(CellObjective(cell), grid, o, ood == 1);
-        } else if (static_cast<int>(same_gaze_state.size()) >= o.min_cell_windows) {
-          fit = Best(CellObjective(same_gaze_state), grid, o, ood == 1);
+        } else if (const auto bucket = same_gaze_state(b, a, false); enough(bucket)) {
+          fit = Best(CellObjective(bucket), grid, o, ood == 1);
           source = "length bucket";
+        } else if (const auto near = same_gaze_state(b, a, true); enough(near)) {
+          fit = Best(CellObjective(near), grid, o, ood == 1);
+          source = "nearest length buckets";
         } else {
           fit.schedule = model::RuleSchedule(static_cast<model::GazeAgreement>(a));
           fit.error = 0;

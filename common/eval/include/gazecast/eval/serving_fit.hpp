@@ -6,7 +6,8 @@
 //   near-frame and far-frame weights apart from them where a ramp between the two lowers it further; the
 //   out-of-distribution cells may weigh only the rules (the model is not trusted there). Every window is
 //   also fitted once with its gaze removed, for the cells without gaze. A cell with too few windows takes
-//   the weights of its length bucket's windows of the same gaze state, or else the rule for its gaze state.
+//   the weights of its length bucket's windows of the same gaze state, else of those of the nearest buckets
+//   as well (taken until there are enough), or else the rule for its gaze state.
 // - The target calibration: logistic regression of "the named target is one of the trial's targets" on
 //   model::CalibrationFeatures of the blended forecasts.
 #pragma once
