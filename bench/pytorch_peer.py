@@ -8,7 +8,11 @@ equal and every decoded frame is within 1e-4 m of the C++ one. Then it times bot
 the same work on each side: the networks from the features to the decoded frames (the C++ side also reports
 its whole forecast, input pipeline and world frames included).
 
-  bench/pytorch_peer.py [--model FILE] [--frames 8,44] [--repeats N] [--cpu K] [--json FILE]
+  bench/pytorch_peer.py [--model FILE] [--frames 8,44] [--repeats N] [--rounds R] [--cpu K] [--json FILE]
+
+With --rounds R the two sides take turns R times (C++, PyTorch, C++, …), each round timing `repeats`
+forecasts per side; the ratio is then the median of the R rounds' ratios, printed with their range, as a
+host whose speed drifts between runs moves both sides of a round together.
 
 Needs Debian's python3-torch (the interpreter is /usr/bin/python3 on purpose) and a Release build
 (build/release/bin/bench_peer_case).
@@ -234,18 +238,8 @@ def time_forecasts(model, inputs, repeats):
     return statistics.median(ms), min(ms)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--model", default=os.path.join(ROOT, "models", "gazecast-default.safetensors"))
-    parser.add_argument("--frames", default="8,44", help="input lengths, comma separated")
-    parser.add_argument("--repeats", type=int, default=200, help="timed forecasts per input length and side")
-    parser.add_argument("--cpu", type=int, default=min(os.sched_getaffinity(0)), help="the one core both use")
-    parser.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "bin", "bench_peer_case"))
-    parser.add_argument("--json", help="also write the results to FILE")
-    args = parser.parse_args()
-
-    torch.set_num_threads(1)
-    os.sched_setaffinity(0, {args.cpu})
+def cpp_cases(args):
+    """The C++ side's features, codes, frames and timings for each input length (bench_peer_case)."""
     with tempfile.TemporaryDirectory() as tmp:
         case_file = os.path.join(tmp, "cases.json")
         subprocess.run(
@@ -254,47 +248,80 @@ def main():
             check=True,
         )
         with open(case_file) as f:
-            cases = json.load(f)["cases"]
+            return json.load(f)["cases"]
 
+
+def compare(model, case, inputs):
+    """Whether the PyTorch forecast of one case has the C++ codes and frames."""
+    input_codes, predicted, decoded = model.forecast(*inputs)
+    codes_equal = input_codes == case["input_codes"] and predicted == case["predicted_codes"]
+    cpp_frames = np.array(case["decoded_canonical_m"]).reshape(-1, 42, 3)
+    peer_frames = model.denormalise(decoded).reshape(-1, 42, 3)
+    if peer_frames.shape == cpp_frames.shape:
+        max_joint_m = float(np.linalg.norm(peer_frames - cpp_frames, axis=2).max())
+    else:
+        max_joint_m = float("inf")
+    return {"frames": case["frames"], "input_codes": len(input_codes), "predicted_codes": len(predicted),
+            "codes_equal": codes_equal, "max_joint_difference_m": max_joint_m, "rounds": []}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--model", default=os.path.join(ROOT, "models", "gazecast-default.safetensors"))
+    parser.add_argument("--frames", default="8,44", help="input lengths, comma separated")
+    parser.add_argument("--repeats", type=int, default=200, help="timed forecasts per input length and side")
+    parser.add_argument("--cpu", type=int, default=min(os.sched_getaffinity(0)), help="the one core both use")
+    parser.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "bin", "bench_peer_case"))
+    parser.add_argument("--rounds", type=int, default=1, help="turns of C++ then PyTorch timing")
+    parser.add_argument("--json", help="also write the results to FILE")
+    args = parser.parse_args()
+    if args.rounds < 1:
+        parser.error("--rounds must be at least 1")
+
+    torch.set_num_threads(1)
+    os.sched_setaffinity(0, {args.cpu})
     model = PeerModel(args.model)
     rows, agree = [], True
     with torch.inference_mode():
-        for case in cases:
-            inputs = tuple(
-                torch.tensor(case[key], dtype=torch.float32).reshape(-1, width)
-                for key, width in (("pose_features", 128), ("gaze_features", 16), ("object_features", 12))
-            )
-            input_codes, predicted, decoded = model.forecast(*inputs)
-            codes_equal = input_codes == case["input_codes"] and predicted == case["predicted_codes"]
-            cpp_frames = np.array(case["decoded_canonical_m"]).reshape(-1, 42, 3)
-            peer_frames = model.denormalise(decoded).reshape(-1, 42, 3)
-            if peer_frames.shape == cpp_frames.shape:
-                max_joint_m = float(np.linalg.norm(peer_frames - cpp_frames, axis=2).max())
-            else:
-                max_joint_m = float("inf")
-            peer_median, peer_min = time_forecasts(model, inputs, args.repeats)
-            ok = codes_equal and max_joint_m <= 1e-4
-            agree &= ok
-            rows.append({
-                "frames": case["frames"], "input_codes": len(input_codes), "predicted_codes": len(predicted),
-                "codes_equal": codes_equal, "max_joint_difference_m": max_joint_m,
-                "cpp_networks_median_ms": case["cpp_networks_median_ms"],
-                "cpp_forecast_median_ms": case["cpp_forecast_median_ms"],
-                "pytorch_median_ms": peer_median, "pytorch_min_ms": peer_min,
-                "speedup": peer_median / case["cpp_networks_median_ms"],
-                "speedup_whole_forecast": peer_median / case["cpp_forecast_median_ms"],
-            })
-
-    print(f"PyTorch {torch.__version__}, 1 thread, core {args.cpu} of {processor()}, {args.repeats} forecasts per side")
-    print("frames  codes in+out  codes equal  max joint diff  C++ networks (forecast) ms  PyTorch ms  C++ speed-up")
+        for round_index in range(args.rounds):
+            cases = cpp_cases(args)
+            for i, case in enumerate(cases):
+                inputs = tuple(
+                    torch.tensor(case[key], dtype=torch.float32).reshape(-1, width)
+                    for key, width in (("pose_features", 128), ("gaze_features", 16), ("object_features", 12))
+                )
+                if round_index == 0:
+                    rows.append(compare(model, case, inputs))
+                    agree &= rows[-1]["codes_equal"] and rows[-1]["max_joint_difference_m"] <= 1e-4
+                peer_median, peer_min = time_forecasts(model, inputs, args.repeats)
+                rows[i]["rounds"].append({
+                    "cpp_networks_median_ms": case["cpp_networks_median_ms"],
+                    "cpp_forecast_median_ms": case["cpp_forecast_median_ms"],
+                    "pytorch_median_ms": peer_median, "pytorch_min_ms": peer_min,
+                    "speedup": peer_median / case["cpp_networks_median_ms"],
+                    "speedup_whole_forecast": peer_median / case["cpp_forecast_median_ms"],
+                })
     for r in rows:
+        for key in ("cpp_networks_median_ms", "cpp_forecast_median_ms", "pytorch_median_ms", "speedup",
+                    "speedup_whole_forecast"):
+            r[key] = statistics.median(x[key] for x in r["rounds"])
+        r["pytorch_min_ms"] = min(x["pytorch_min_ms"] for x in r["rounds"])
+        r["speedup_range"] = [min(x["speedup"] for x in r["rounds"]), max(x["speedup"] for x in r["rounds"])]
+
+    print(f"PyTorch {torch.__version__}, 1 thread, core {args.cpu} of {processor()}, {args.repeats} forecasts per side"
+          f" and round, {args.rounds} round(s); medians over rounds")
+    print("frames  codes in+out  codes equal  max joint diff  C++ networks (forecast) ms  PyTorch ms  C++ speed-up"
+          "  (whole forecast)  rounds' range")
+    for r in rows:
+        low, high = r["speedup_range"]
         print(f"{r['frames']:6d}  {r['input_codes']:5d}+{r['predicted_codes']:<6d}  {str(r['codes_equal']):>11s}"
               f"  {r['max_joint_difference_m']:11.2e} m  {r['cpp_networks_median_ms']:12.3f} ({r['cpp_forecast_median_ms']:.3f})"
-              f"  {r['pytorch_median_ms']:10.3f}  {r['speedup']:7.1f}x ({r['speedup_whole_forecast']:.1f}x)")
+              f"  {r['pytorch_median_ms']:10.3f}  {r['speedup']:7.1f}x ({r['speedup_whole_forecast']:.1f}x)"
+              f"  {low:.1f}-{high:.1f}x")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"torch": torch.__version__, "threads": 1, "cpu": args.cpu, "processor": processor(),
-                       "repeats": args.repeats, "rows": rows}, f, indent=2)
+                       "repeats": args.repeats, "rounds": args.rounds, "rows": rows}, f, indent=2)
             f.write("\n")
     if not agree:
         print("pytorch_peer: the PyTorch forecast differs from the C++ one", file=sys.stderr)
