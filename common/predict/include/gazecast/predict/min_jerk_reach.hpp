@@ -30,8 +30,10 @@ std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_ra
 
 // The time (s) from the last of `held` until `hand`'s palm arrives at `goal`, read from the motion observed:
 // the minimum-jerk reach from rest (start time, duration and starting distance free) whose distance to the
-// goal fits the palm's over the frames best in least squares. Empty when no such reach fits (the palm did
-// not approach the goal, or too few frames).
+// goal fits the palm's over the frames best in least squares. With `peak_speed` > 0 the duration also has a
+// log-normal prior around that of a reach of the fitted distance at that peak speed, which carries the
+// estimate while little of the reach has been seen. Empty when no such reach fits (the palm did not approach
+// the goal, or too few frames).
 std::optional<double> ObservedTimeLeft(const std::vector<Frame>& held, double frame_rate, Side hand,
                                        const Eigen::Vector3d& goal, double peak_speed = 0);
 
