@@ -26,6 +26,7 @@ struct TrainArgs {
   model::VqConfig vq;
   model::GeneratorConfig generator;
   train::TrainOptions train;
+  eval::ServingFitOptions serving_fit;
 };
 
 TrainingSetup Setup(TrainArgs* a) {
@@ -98,7 +99,7 @@ int Train(TrainArgs a) {
   if (!split.validation.empty()) {
     progress.Line("fitting the served blend on " + std::to_string(split.validation.size()) +
                   " validation trials");
-    m->serving = eval::FitServing(*m, split.validation);
+    m->serving = eval::FitServing(*m, split.validation, a.serving_fit);
   }
   const eval::ModelEvaluation eval = eval::EvaluateModel(*m, split.held_out, {8, 16, 24, 32, 44});
   metrics["held_out"] = eval::ToJson(eval);
@@ -189,6 +190,9 @@ Command AddTrain(CLI::App& tool) {
               if (app->count("--subjects") == 0) a->source.subjects = 4;
               if (app->count("--held-out") == 0) a->held_out = 1;
               if (app->count("--validation") == 0) a->validation = 1;
+              a->serving_fit.weight_step =
+                  0.25;  // a coarser blend grid: a sanitizer build fits it in seconds
+              a->serving_fit.ramp_frames = {8};
               a->train.log_every = 10;
             }
             return Train(*a);
