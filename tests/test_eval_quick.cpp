@@ -10,12 +10,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "gazecast/core/rng.hpp"
 #include "gazecast/data/synth/generator.hpp"
+#include "gazecast/eval/grasp_fit.hpp"
 #include "gazecast/eval/metrics.hpp"
 #include "gazecast/eval/protocol.hpp"
 #include "gazecast/predict/min_jerk_reach.hpp"
@@ -146,6 +148,64 @@ TEST(EvalQuick, ObservedTimeLeftRecoversTheReachTiming) {
       }
   std::vector<Frame> still(10);  // a palm that does not approach has no reach to read
   EXPECT_FALSE(ObservedTimeLeft(still, rate, Side::kRight, goal).has_value());
+}
+
+// Reaches of either hand whose palms stop at a planted place relative to their objects, seen from wherever
+// the reach comes: the fit reads each label's offset back in the reach's frame, the median shrugging off a
+// few grasps that went elsewhere; a label with too few reaches is left to its shape's and every object's.
+TEST(EvalQuick, GraspOffsetsAreReadBackFromWhereThePalmsStop) {
+  using namespace gazecast;
+  const std::map<std::string, GraspOffset> planted = {{"book", {-0.09, 0.05, 0.06}},
+                                                      {"pen", {0.02, -0.03, 0.08}}};
+  Rng rng(11);
+  std::vector<Trial> trials;
+  for (int i = 0; i < 50; ++i) {
+    const std::string label = i < 22 ? "book" : i < 44 ? "pen" : "cup";
+    const bool odd = i % 11 == 5;  // a grasp that stopped 20 cm away
+    Trial t;
+    t.subject = "S01", t.motion = "pick_" + label, t.contact_frame = 40;
+    const Eigen::Vector3d centre(rng.Uniform(-0.5, 0.5), rng.Uniform(0.2, 0.6), 0.8);
+    SceneObject o{1, label, {centre}};
+    if (label == "book")
+      o.keypoints = {centre + Eigen::Vector3d(-0.1, -0.1, 0), centre + Eigen::Vector3d(0.1, -0.1, 0),
+                     centre + Eigen::Vector3d(0.1, 0.1, 0), centre + Eigen::Vector3d(-0.1, 0.1, 0)};
+    if (label == "pen")
+      o.keypoints = {centre - Eigen::Vector3d(0.05, 0, 0), centre + Eigen::Vector3d(0.05, 0, 0)};
+    t.objects = {o};
+    t.target_ids = {1};
+    const Side hand = i % 2 == 0 ? Side::kLeft : Side::kRight;
+    t.hands = hand == Side::kLeft ? HandsUsed::kLeft : HandsUsed::kRight;
+    const double heading = rng.Uniform(-M_PI, M_PI);
+    const Eigen::Vector3d from =
+        centre + 0.4 * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0) + Eigen::Vector3d(0, 0, 0.1);
+    const GraspOffset offset = planted.count(label) ? planted.at(label) : GraspOffset(0, 0, 0.03);
+    const Eigen::Vector3d rest = centre + ReachAxes(from, centre, hand) * offset +
+                                 (odd ? Eigen::Vector3d(0.2, 0, 0) : Eigen::Vector3d::Zero());
+    for (int k = 0; k < 60; ++k) {
+      const double u = std::clamp((k - 15) / 25.0, 0.0, 1.0);
+      Frame f;
+      f.t = k / 30.0;
+      f.tracked[0] = f.tracked[1] = true;
+      f.gaze_valid = true, f.gaze = centre;
+      for (int j = 0; j < kJointsPerHand; ++j) {
+        f.SetJoint(hand == Side::kLeft ? Side::kRight : Side::kLeft, j, Eigen::Vector3d(-0.6, -0.2, 0.9));
+        f.SetJoint(hand, j, from + u * u * u * (10 - 15 * u + 6 * u * u) * (rest - from));
+      }
+      t.frames.push_back(f);
+    }
+    trials.push_back(std::move(t));
+  }
+  const std::vector<eval::TestTrial> test = eval::PrepareTestTrials(trials, OnsetConfig{});
+  ASSERT_EQ(test.size(), trials.size());
+  const GraspOffsets fitted = eval::FitGraspOffsets(test, /*min_samples=*/20);
+  ASSERT_EQ(fitted.by_label.size(), 2u);  // 6 cups are too few
+  for (const auto& [label, offset] : planted)
+    EXPECT_LT((fitted.by_label.at(label) - offset).norm(), 0.002)
+        << label << ": " << fitted.by_label.at(label);
+  EXPECT_EQ(fitted.by_shape.count(1), 0u);  // the cups' shape: too few too
+  ASSERT_TRUE(fitted.overall.has_value());
+  const SceneObject cup{1, "cup", {Eigen::Vector3d::Zero()}};
+  EXPECT_EQ(fitted.For(cup), *fitted.overall);
 }
 
 TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {

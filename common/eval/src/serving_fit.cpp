@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "gazecast/core/trial_window.hpp"
+#include "gazecast/eval/grasp_fit.hpp"
 #include "gazecast/eval/metrics.hpp"
 #include "gazecast/predict/served_predictor.hpp"
 
@@ -200,11 +201,13 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
                                 const ServingFitOptions& o) {
   model::ServingParams params;
   params.reach_peak_speed = m.serving.reach_peak_speed;
-  const ServedPredictor served(
-      std::shared_ptr<const model::ForecastModel>(&m, [](const model::ForecastModel*) {}));
-
   int without_reach = 0;
   const std::vector<TestTrial> trials = PrepareTestTrials(validation, m.onset, &without_reach);
+  params.grasp_offsets = FitGraspOffsets(trials);
+  const ServedPredictor served(
+      std::shared_ptr<const model::ForecastModel>(&m, [](const model::ForecastModel*) {}),
+      params.grasp_offsets);
+
   std::vector<Window> windows;
   for (const TestTrial& t : trials)
     for (int n : o.input_frames)

@@ -119,6 +119,7 @@ nlohmann::json ToJson(const ServingParams& p) {
           {"ood_threshold_m", p.ood_threshold_m},
           {"calibration", p.calibration},
           {"reach_peak_speed", p.reach_peak_speed},
+          {"grasp_offsets", ToJson(p.grasp_offsets)},
           {"fit", p.fit}};
 }
 
@@ -144,6 +145,8 @@ ServingParams ServingParamsFromJson(const nlohmann::json& j) {
   p.ood_threshold_m = j.at("ood_threshold_m");
   p.calibration = j.at("calibration").get<std::vector<double>>();
   p.reach_peak_speed = j.at("reach_peak_speed");
+  // files from before grasp offsets reach for the centre
+  if (j.contains("grasp_offsets")) p.grasp_offsets = GraspOffsetsFromJson(j.at("grasp_offsets"));
   p.fit = j.value("fit", nlohmann::json::object());
   return p;
 }

@@ -153,10 +153,9 @@ Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
     ChooseTarget(input.objects, &forecast);
     return forecast;
   }
-  const Eigen::Vector3d goal = target->Centre();
-
-  const Side hand = ReachingHand(held, goal);
+  const Side hand = ReachingHand(held, target->Centre());
   forecast.moving_hand = hand;
+  const Eigen::Vector3d goal = grasp_.GraspPoint(*target, PalmPosition(now, hand), hand);
   const double distance = (goal - PalmPosition(now, hand)).norm();
   double duration = std::max(min_duration_, 1.875 * distance / peak_speed_);
   if (observed_timing_)

@@ -103,11 +103,14 @@ Forecast Blend(const ServedParts& parts, const BlendSchedule& schedule,
 }
 
 ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> model)
+    : ServedPredictor(model, model->serving.grasp_offsets) {}
+
+ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> model, const GraspOffsets& grasp)
     : learned_(model),
       constant_velocity_(model->max_horizon_frames),
       gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed),
       timed_reach_(model->max_horizon_frames, model->serving.reach_peak_speed, kMinReachDuration,
-                   /*observed_timing=*/true) {}
+                   /*observed_timing=*/true, grasp) {}
 
 ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* memory) const {
   return PartsFrom(input, learned_.Run(input, memory));

@@ -1,5 +1,6 @@
 // Fits what the served forecast needs beyond the networks (model/serving.hpp) on validation trials, never on
 // test trials: every window that starts at the detected onset, of 8, 10, … 44 frames, ending before contact.
+// - The grasp offsets of the timed reach (eval/grasp_fit.hpp).
 // - The out-of-distribution threshold: a quantile of the windows' input reconstruction errors.
 // - Per cell (input length bucket × gaze agreement × out of distribution), the convex weights of the
 //   forecasts, on a grid over the simplex, that give the lowest mean of end-pose and average error; then

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "gazecast/core/grasp_offsets.hpp"
+
 namespace gazecast::model {
 
 // The forecasts the served one blends, in this order.
@@ -54,7 +56,8 @@ struct ServingParams {
       0.0;  // input reconstruction palm error beyond which a forecast is out of distribution
   std::vector<double>
       calibration;  // logistic coefficients over CalibrationFeatures; empty: the raw probability
-  double reach_peak_speed = 0.85;                 // m/s, the gaze reach rule's
+  double reach_peak_speed = 0.85;  // m/s, the gaze reach rule's
+  GraspOffsets grasp_offsets;  // where the timed reach puts the palm on the gazed object; none: its centre
   nlohmann::json fit = nlohmann::json::object();  // what the fit measured on the validation trials
 
   int LengthBucket(int input_frames) const;

@@ -1,15 +1,18 @@
 // The gaze baseline: the hand reaches, by a minimum-jerk profile, for the object nearest the current gaze
 // point. The moving hand is the one that moved over the input (palm path over 2 cm), else the one nearer
 // that object; it is translated rigidly (its shape kept) so that its palm goes from where it is, with the
-// velocity it has, to the object's centre, and arrives at rest (a quintic with zero end velocity and
+// velocity it has, to the object's centre (or, given grasp offsets, to where a palm rests on it), and arrives
+// at rest (a quintic with zero end velocity and
 // acceleration). The reach lasts 1.875·distance / peak_speed (the peak speed of a minimum-jerk reach from
 // rest), at least min_duration; with `observed_timing` it lasts the time ObservedTimeLeft reads from the
 // input where it can. The other hand holds. No gaze point or no objects: every joint holds.
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <vector>
 
+#include "gazecast/core/grasp_offsets.hpp"
 #include "gazecast/predict/predictor.hpp"
 
 namespace gazecast {
@@ -40,11 +43,12 @@ std::optional<double> ObservedTimeLeft(const std::vector<Frame>& held, double fr
 class MinJerkReachPredictor : public Predictor {
  public:
   explicit MinJerkReachPredictor(int horizon_frames = 60, double peak_speed = 0.85, double min_duration = 0.3,
-                                 bool observed_timing = false)
+                                 bool observed_timing = false, GraspOffsets grasp = {})
       : horizon_(horizon_frames),
         peak_speed_(peak_speed),
         min_duration_(min_duration),
-        observed_timing_(observed_timing) {}
+        observed_timing_(observed_timing),
+        grasp_(std::move(grasp)) {}
 
   Forecast Predict(const PredictorInput& input) const override;
   std::string ModelId() const override { return "min-jerk-reach"; }
@@ -56,6 +60,7 @@ class MinJerkReachPredictor : public Predictor {
   double peak_speed_;    // m/s
   double min_duration_;  // s
   bool observed_timing_;
+  GraspOffsets grasp_;
 };
 
 }  // namespace gazecast

@@ -1,9 +1,10 @@
 // The forecast the server publishes: the learned model where it has earned trust, the simple rules where it
 // has not. Six forecasts are made for every input (model/serving.hpp names them): constant velocity; the
-// minimum-jerk reach to the gazed object, timed by its distance and once by the motion observed (a rule
-// too: no network in it); that reach to where the goal network puts the palm; a minimum-jerk
-// reach of each hand from where it is, at its velocity, to where the learned forecast ends it, timed by the
-// learned forecast; and the learned forecast itself. They are blended frame by frame (each held at its end)
+// minimum-jerk reach to the gazed object's centre, timed by its distance; the reach to where a palm rests on
+// that object (the fitted grasp offsets), timed by the motion observed (a rule too: no network in it); the
+// reach to where the goal network puts the palm; a minimum-jerk reach of each hand from where it is, at its
+// velocity, to where the learned forecast ends it, timed by the learned forecast; and the learned forecast
+// itself. They are blended frame by frame (each held at its end)
 // with convex weights that move from near to far frames, fitted on validation trials for the forecast's
 // cell: its input length, whether the learned forecast ends at the gazed object, and whether its input is
 // out of distribution (the VQ-VAE reconstructs it worse than the fitted threshold).
@@ -38,6 +39,8 @@ Forecast Blend(const ServedParts& parts, const model::BlendSchedule& schedule,
 class ServedPredictor : public Predictor {
  public:
   explicit ServedPredictor(std::shared_ptr<const model::ForecastModel> model);
+  // With the timed reach's grasp offsets given, not the model's (for the serving fit, which fits them first).
+  ServedPredictor(std::shared_ptr<const model::ForecastModel> model, const GraspOffsets& grasp);
 
   Forecast Predict(const PredictorInput& input) const override { return PredictReusing(input, nullptr); }
   Forecast PredictReusing(const PredictorInput& input, ForecastMemory* memory) const override;

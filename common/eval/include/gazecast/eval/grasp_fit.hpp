@@ -1,0 +1,16 @@
+// The grasp offsets (core/grasp_offsets.hpp) read from trials: for each reaching hand, where its palm is at
+// the contact frame relative to its target's centre, in the frame of the reach from its palm at the detected
+// onset. Each offset is the per-axis median of its objects' (robust to the odd trial), kept for labels and
+// shapes with at least `min_samples` reaches, and for all of them.
+#pragma once
+
+#include <vector>
+
+#include "gazecast/core/grasp_offsets.hpp"
+#include "gazecast/eval/metrics.hpp"
+
+namespace gazecast::eval {
+
+GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, int min_samples = 20);
+
+}  // namespace gazecast::eval
