@@ -369,15 +369,18 @@ TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidation
             sum += w[c];
           }
           EXPECT_NEAR(sum, 1.0, 1e-9);
-          if (ood == 1) {  // out of distribution: the rules alone
+          if (ood == 1) {  // out of distribution: the rules alone, no grasp offsets fitted to this data
             EXPECT_EQ(w[static_cast<int>(model::Component::kLearned)], 0.0);
             EXPECT_EQ(w[static_cast<int>(model::Component::kLearnedReach)], 0.0);
             EXPECT_EQ(w[static_cast<int>(model::Component::kGoalReach)], 0.0);
+            EXPECT_EQ(w[static_cast<int>(model::Component::kTimedReach)], 0.0);
           }
         }
       }
   EXPECT_GT(p.ood_threshold_m, 0.0);
   EXPECT_EQ(p.calibration.size(), 6u);
+  ASSERT_TRUE(p.grasp_offsets.overall.has_value());  // a subject's reaches are enough for every object's
+  EXPECT_EQ(model::ServingParamsFromJson(model::ToJson(p)).grasp_offsets.overall, p.grasp_offsets.overall);
   int fitted_cells = 0;
   for (const auto& cell : p.fit.at("cells")) {
     if (cell.at("length_bucket") == p.LengthBucket(32)) {  // no window of 32 frames or more: its neighbours'

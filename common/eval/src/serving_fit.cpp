@@ -70,10 +70,11 @@ double BlendedError(const Window& w, const BlendSchedule& s) {
   return BlendedError(w, PerFrame(s, w.truth.size()));
 }
 
+// The forecasts with nothing fitted to the training data in them. The timed reach's grasp offsets are
+// (where this data's palms rest), so an out-of-distribution input does not get them.
 bool IsRule(int component) {
   return component == static_cast<int>(Component::kConstantVelocity) ||
-         component == static_cast<int>(Component::kGazeReach) ||
-         component == static_cast<int>(Component::kTimedReach);
+         component == static_cast<int>(Component::kGazeReach);
 }
 
 // Every convex combination with weights on a grid of `step` (rules only: the learned ones zero).

@@ -5,7 +5,8 @@
 // - Per cell (input length bucket × gaze agreement × out of distribution), the convex weights of the
 //   forecasts, on a grid over the simplex, that give the lowest mean of end-pose and average error; then
 //   near-frame and far-frame weights apart from them where a ramp between the two lowers it further; the
-//   out-of-distribution cells may weigh only the rules (the model is not trusted there). Every window is
+//   out-of-distribution cells may weigh only the rules, constant velocity and the reach to the centre (the
+//   model and the grasp offsets fitted to this data are not trusted there). Every window is
 //   also fitted once with its gaze removed, for the cells without gaze. A cell with too few windows takes
 //   the weights of its length bucket's windows of the same gaze state, else of those of the nearest buckets
 //   as well (taken until there are enough), or else the rule for its gaze state.
