@@ -11,6 +11,6 @@
 
 namespace gazecast::eval {
 
-GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, int min_samples = 20);
+GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, int min_samples = 8);
 
 }  // namespace gazecast::eval
