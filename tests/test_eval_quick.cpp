@@ -197,7 +197,7 @@ TEST(EvalQuick, GraspOffsetsAreReadBackFromWhereThePalmsStop) {
   }
   const std::vector<eval::TestTrial> test = eval::PrepareTestTrials(trials, OnsetConfig{});
   ASSERT_EQ(test.size(), trials.size());
-  const GraspOffsets fitted = eval::FitGraspOffsets(test, /*min_samples=*/20);
+  const GraspOffsets fitted = eval::FitGraspOffsets(test, /*without_label=*/"", /*min_samples=*/20);
   ASSERT_EQ(fitted.by_label.size(), 2u);  // 6 cups are too few
   for (const auto& [label, offset] : planted)
     EXPECT_LT((fitted.by_label.at(label) - offset).norm(), 0.002)
@@ -206,6 +206,11 @@ TEST(EvalQuick, GraspOffsetsAreReadBackFromWhereThePalmsStop) {
   ASSERT_TRUE(fitted.overall.has_value());
   const SceneObject cup{1, "cup", {Eigen::Vector3d::Zero()}};
   EXPECT_EQ(fitted.For(cup), *fitted.overall);
+  // As if books had never been seen: neither their label nor their shape (only books have four key points).
+  const GraspOffsets without_books = eval::FitGraspOffsets(test, "book", /*min_samples=*/20);
+  EXPECT_EQ(without_books.by_label.count("book"), 0u);
+  EXPECT_EQ(without_books.by_label.count("pen"), 1u);
+  EXPECT_EQ(without_books.by_shape.count(4), 0u);
 }
 
 TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {

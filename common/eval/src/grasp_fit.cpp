@@ -30,7 +30,8 @@ GraspOffset MedianOffset(const std::vector<GraspOffset>& offsets) {
 
 }  // namespace
 
-GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, int min_samples) {
+GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, const std::string& without_label,
+                             int min_samples) {
   std::map<std::string, std::vector<GraspOffset>> by_label;
   std::map<int, std::vector<GraspOffset>> by_shape;
   std::vector<GraspOffset> all;
@@ -39,7 +40,8 @@ GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, int min_sampl
     if (trial.contact_frame < t.onset || trial.contact_frame >= static_cast<int>(t.truth.size())) continue;
     for (Side side : {Side::kLeft, Side::kRight}) {
       const SceneObject* target = Reaches(trial, side) ? trial.FindObject(trial.TargetOf(side)) : nullptr;
-      if (!target || target->keypoints.empty()) continue;
+      if (!target || target->keypoints.empty() || (!without_label.empty() && target->label == without_label))
+        continue;
       const Eigen::Vector3d centre = target->Centre();
       const Eigen::Vector3d rest = PalmPosition(t.truth[trial.contact_frame].joints, side);
       const GraspOffset offset =

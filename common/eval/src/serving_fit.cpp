@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
+#include <memory>
 
+#include "gazecast/core/kinematics.hpp"
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/eval/grasp_fit.hpp"
 #include "gazecast/eval/metrics.hpp"
@@ -205,9 +208,18 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
   int without_reach = 0;
   const std::vector<TestTrial> trials = PrepareTestTrials(validation, m.onset, &without_reach);
   params.grasp_offsets = FitGraspOffsets(trials);
-  const ServedPredictor served(
-      std::shared_ptr<const model::ForecastModel>(&m, [](const model::ForecastModel*) {}),
-      params.grasp_offsets);
+  const std::shared_ptr<const model::ForecastModel> shared(&m, [](const model::ForecastModel*) {});
+  const ServedPredictor served(shared, params.grasp_offsets);
+  // With `unseen_grasp_labels`, a window's forecasts are those of offsets fitted without its gazed object's
+  // label, so that the weights are those an object the fit has not seen deserves.
+  std::map<std::string, std::unique_ptr<const ServedPredictor>> without_label;
+  const auto predictor_for = [&](const PredictorInput& input) -> const ServedPredictor& {
+    const SceneObject* gazed = GazedObject(input.frames, input.objects);
+    if (!o.unseen_grasp_labels || !gazed) return served;
+    auto& p = without_label[gazed->label];
+    if (!p) p = std::make_unique<const ServedPredictor>(shared, FitGraspOffsets(trials, gazed->label));
+    return *p;
+  };
 
   std::vector<Window> windows;
   for (const TestTrial& t : trials)
@@ -219,7 +231,7 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
         PredictorInput input = TrialWindow(*t.trial, t.onset, n);
         if (!gaze)
           for (Frame& f : input.frames) f.gaze_valid = false, f.gaze.setZero();
-        w.parts = served.Parts(input);
+        w.parts = predictor_for(input).Parts(input);
         const int first = t.onset + n, contact = t.trial->contact_frame;
         const int rows = static_cast<int>(t.truth.size());
         for (int k = 0; first + k <= contact; ++k) {

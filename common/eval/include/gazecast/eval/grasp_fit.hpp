@@ -4,6 +4,7 @@
 // shapes with at least `min_samples` reaches, and for all of them.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "gazecast/core/grasp_offsets.hpp"
@@ -11,6 +12,8 @@
 
 namespace gazecast::eval {
 
-GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, int min_samples = 8);
+// `without_label`: leave that label's reaches out, as if its objects had not been seen.
+GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, const std::string& without_label = "",
+                             int min_samples = 8);
 
 }  // namespace gazecast::eval

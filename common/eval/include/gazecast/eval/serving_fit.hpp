@@ -1,6 +1,7 @@
 // Fits what the served forecast needs beyond the networks (model/serving.hpp) on validation trials, never on
 // test trials: every window that starts at the detected onset, of 8, 10, … 44 frames, ending before contact.
-// - The grasp offsets of the timed reach (eval/grasp_fit.hpp).
+// - The grasp offsets of the timed reach (eval/grasp_fit.hpp); the weights below are fitted as if each
+//   window's object were new (options.unseen_grasp_labels).
 // - The out-of-distribution threshold: a quantile of the windows' input reconstruction errors.
 // - Per cell (input length bucket × gaze agreement × out of distribution), the convex weights of the
 //   forecasts, on a grid over the simplex, that give the lowest mean of end-pose and average error; then
@@ -28,6 +29,10 @@ struct ServingFitOptions {
   std::vector<int> ramp_frames = {4, 8, 16};  // the near-to-far ramps tried (model::BlendSchedule)
   int min_cell_windows = 30;
   double ood_quantile = 0.99;
+  // Fit the weights as if no window's gazed object had been seen by the grasp offset fit (offsets fitted
+  // without its label), so that they hold for objects the model has not seen; the stored offsets keep every
+  // label.
+  bool unseen_grasp_labels = true;
 };
 
 // Returns the model's serving parameters fitted on `validation` (the model's own are ignored).
