@@ -8,10 +8,6 @@ namespace gazecast::eval {
 
 namespace {
 
-bool Reaches(const Trial& t, Side side) {
-  return t.hands == HandsUsed::kBoth || (t.hands == HandsUsed::kLeft) == (side == Side::kLeft);
-}
-
 double Median(std::vector<double> v) {
   const auto middle = v.begin() + v.size() / 2;
   std::nth_element(v.begin(), middle, v.end());
@@ -39,7 +35,7 @@ GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, const std::st
     const Trial& trial = *t.trial;
     if (trial.contact_frame < t.onset || trial.contact_frame >= static_cast<int>(t.truth.size())) continue;
     for (Side side : {Side::kLeft, Side::kRight}) {
-      const SceneObject* target = Reaches(trial, side) ? trial.FindObject(trial.TargetOf(side)) : nullptr;
+      const SceneObject* target = UsesHand(trial.hands, side) ? trial.FindObject(trial.TargetOf(side)) : nullptr;
       if (!target || target->keypoints.empty() || (!without_label.empty() && target->label == without_label))
         continue;
       const Eigen::Vector3d centre = target->Centre();
