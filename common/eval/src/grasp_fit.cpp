@@ -35,7 +35,8 @@ GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, const std::st
     const Trial& trial = *t.trial;
     if (trial.contact_frame < t.onset || trial.contact_frame >= static_cast<int>(t.truth.size())) continue;
     for (Side side : {Side::kLeft, Side::kRight}) {
-      const SceneObject* target = UsesHand(trial.hands, side) ? trial.FindObject(trial.TargetOf(side)) : nullptr;
+      const SceneObject* target =
+          UsesHand(trial.hands, side) ? trial.FindObject(trial.TargetOf(side)) : nullptr;
       if (!target || target->keypoints.empty() || (!without_label.empty() && target->label == without_label))
         continue;
       const Eigen::Vector3d centre = target->Centre();
