@@ -119,7 +119,9 @@ TEST_F(CliTest, EvaluateMeasuresAModelOnAFolderBesideTheRules) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(ReadFile(fs::path(out) / "results.json"));
   EXPECT_EQ(j["trials"], 31);
-  for (const char* method : {"served", "learned", "constant_velocity", "gaze_reach"})
+  for (const char* method :
+       {"served", "learned", "constant_velocity", "gaze_reach", "served_part_timed_reach",
+        "served_part_goal_reach", "served_part_learned_reach"})
     for (const char* n : {"8", "16"}) {
       const auto& row = j["methods"][method][n];
       EXPECT_GT(row["trials"].get<int>(), 0) << method << " " << n;

@@ -163,7 +163,7 @@ TEST(EvalQuick, GraspOffsetsAreReadBackFromWhereThePalmsStop) {
     const std::string label = i < 22 ? "book" : i < 44 ? "pen" : "cup";
     const bool odd = i % 11 == 5;  // a grasp that stopped 20 cm away
     Trial t;
-    t.subject = "S01", t.motion = "pick_" + label, t.contact_frame = 40;
+    t.subject = i < 25 ? "S01" : "S02", t.motion = "pick_" + label, t.contact_frame = 40;
     const Eigen::Vector3d centre(rng.Uniform(-0.5, 0.5), rng.Uniform(0.2, 0.6), 0.8);
     SceneObject o{1, label, {centre}};
     if (label == "book")
@@ -197,7 +197,7 @@ TEST(EvalQuick, GraspOffsetsAreReadBackFromWhereThePalmsStop) {
   }
   const std::vector<eval::TestTrial> test = eval::PrepareTestTrials(trials, OnsetConfig{});
   ASSERT_EQ(test.size(), trials.size());
-  const GraspOffsets fitted = eval::FitGraspOffsets(test, /*without_label=*/"", /*min_samples=*/20);
+  const GraspOffsets fitted = eval::FitGraspOffsets(test, {}, /*min_samples=*/20);
   ASSERT_EQ(fitted.by_label.size(), 2u);  // 6 cups are too few
   for (const auto& [label, offset] : planted)
     EXPECT_LT((fitted.by_label.at(label) - offset).norm(), 0.002)
@@ -207,10 +207,14 @@ TEST(EvalQuick, GraspOffsetsAreReadBackFromWhereThePalmsStop) {
   const SceneObject cup{1, "cup", {Eigen::Vector3d::Zero()}};
   EXPECT_EQ(fitted.For(cup), *fitted.overall);
   // As if books had never been seen: neither their label nor their shape (only books have four key points).
-  const GraspOffsets without_books = eval::FitGraspOffsets(test, "book", /*min_samples=*/20);
+  const GraspOffsets without_books = eval::FitGraspOffsets(test, {"book", ""}, /*min_samples=*/20);
   EXPECT_EQ(without_books.by_label.count("book"), 0u);
   EXPECT_EQ(without_books.by_label.count("pen"), 1u);
   EXPECT_EQ(without_books.by_shape.count(4), 0u);
+  // As if S01 had never been seen: every book is theirs, 19 of the pens are S02's.
+  const GraspOffsets without_s01 = eval::FitGraspOffsets(test, {"", "S01"}, /*min_samples=*/10);
+  EXPECT_EQ(without_s01.by_label.count("book"), 0u);
+  EXPECT_EQ(without_s01.by_label.count("pen"), 1u);
 }
 
 TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {

@@ -331,21 +331,60 @@ TEST(ServedBlend, MovesFromTheNearWeightsToTheFarOnesOverTheRamp) {
   EXPECT_NEAR(Blend(parts, schedule, {}, 30.0).frames[0](0), 0.5, 1e-12);
 }
 
+// The served forecast takes the known-label cell when the grasp offsets hold the gazed object's label, the
+// unknown-label one otherwise: here the gaze reach alone and constant velocity alone.
+TEST(ServedBlend, TheGazedObjectsLabelPicksTheKnownOrTheUnknownLabelCell) {
+  model::VqConfig vq;
+  vq.width = 16, vq.code_dim = 8, vq.codes = 16, vq.res_depth = 1;
+  model::GeneratorConfig gen;
+  gen.dim = 16, gen.heads = 2, gen.layers = 1;
+  std::shared_ptr<model::ForecastModel> m = model::ForecastModel::Create(vq, gen, 5);
+  model::ServingParams& serving = m->serving;
+  serving.fitted = true;
+  serving.ood_threshold_m = 1e9;
+  model::BlendSchedule velocity, reach;
+  velocity.near[static_cast<int>(model::Component::kConstantVelocity)] = 1;
+  reach.near[static_cast<int>(model::Component::kGazeReach)] = 1;
+  velocity.far = velocity.near, reach.far = reach.near;
+  serving.schedules.assign(serving.length_edges.size(), {});
+  for (auto& bucket : serving.schedules)
+    for (auto& agreement : bucket)
+      for (auto& by_known : agreement) by_known = {velocity, reach};
+  const Trial trial = Subject(4).front();
+  const PredictorInput input = TrialWindow(trial, DetectedOnset(trial, m->onset), 12);
+  const SceneObject* gazed = GazedObject(input.frames, input.objects);
+  ASSERT_NE(gazed, nullptr);
+  const ConstantVelocityPredictor cv(m->max_horizon_frames);
+  const MinJerkReachPredictor gaze_reach(m->max_horizon_frames, serving.reach_peak_speed);
+  const auto expect_frames = [&](const Forecast& got, const Forecast& want, const char* what) {
+    ASSERT_EQ(got.frames.size(), want.frames.size()) << what;
+    for (size_t k = 0; k < got.frames.size(); ++k)
+      ASSERT_LT(MaxDistance(got.frames[k], want.frames[k]), 1e-12) << what;
+  };
+  expect_frames(ServedPredictor(m).Predict(input), cv.Predict(input), "label unknown");
+  serving.grasp_offsets.by_label[gazed->label] = GraspOffset::Zero();
+  expect_frames(ServedPredictor(m).Predict(input), gaze_reach.Predict(input), "label known");
+}
+
 TEST(ServedBlend, AModelFileFromBeforeSchedulesKeepsOneSetOfWeightsForEveryFrame) {
   model::ServingParams written;
   written.fitted = true;
   written.schedules.assign(written.length_edges.size(), {});
-  written.schedules[2][1][0] = {{0.5, 0.5, 0, 0, 0}, {0.2, 0.8, 0, 0, 0}, 8};
+  written.schedules[2][1][0][1] = {{0.5, 0.5, 0, 0, 0}, {0.2, 0.8, 0, 0, 0}, 8};
   nlohmann::json j = model::ToJson(written);
-  for (auto& cell : j.at("cells")) cell.erase("near_weights"), cell.erase("ramp_frames");
+  // and from before the cells of known grasp labels: one cell for both
+  for (auto& cell : j.at("cells"))
+    cell.erase("near_weights"), cell.erase("ramp_frames"), cell.erase("grasp_label_known");
   const model::ServingParams p = model::ServingParamsFromJson(j);
   for (const auto& bucket : p.schedules)
     for (const auto& agreement : bucket)
-      for (const model::BlendSchedule& s : agreement) {
-        EXPECT_EQ(s.ramp_frames, 0);
-        EXPECT_EQ(s.near, s.far);
-      }
-  EXPECT_EQ(p.schedules[2][1][0].far, (model::BlendWeights{0.2, 0.8, 0, 0, 0}));
+      for (const auto& by_known : agreement)
+        for (const model::BlendSchedule& s : by_known) {
+          EXPECT_EQ(s.ramp_frames, 0);
+          EXPECT_EQ(s.near, s.far);
+        }
+  for (int known = 0; known < 2; ++known)
+    EXPECT_EQ(p.schedules[2][1][0][known].far, (model::BlendWeights{0.2, 0.8, 0, 0, 0}));
   j.at("cells").at(0)["ramp_frames"] = -1;
   EXPECT_THROW(model::ServingParamsFromJson(j), std::invalid_argument);
 }
@@ -355,41 +394,66 @@ TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidation
   eval::ServingFitOptions options;
   options.input_frames = {8, 12, 16, 20, 24};
   options.min_cell_windows = 10;
-  const model::ServingParams p = eval::FitServing(*m, Subject(5), options);
+  std::vector<Trial> validation;  // a label is known to a subject's windows by the other subjects' reaches
+  for (int subject = 5; subject < 10; ++subject)
+    for (Trial& t : Subject(subject)) validation.push_back(std::move(t));
+  const model::ServingParams p = eval::FitServing(*m, validation, options);
   ASSERT_TRUE(p.fitted);
   ASSERT_EQ(p.schedules.size(), p.length_edges.size());
   for (const auto& bucket : p.schedules)
     for (const auto& agreement : bucket)
-      for (int ood = 0; ood < 2; ++ood) {
-        EXPECT_GE(agreement[ood].ramp_frames, 0);
-        for (const model::BlendWeights& w : {agreement[ood].near, agreement[ood].far}) {
-          double sum = 0;
-          for (int c = 0; c < model::kComponents; ++c) {
-            EXPECT_GE(w[c], 0.0);
-            sum += w[c];
-          }
-          EXPECT_NEAR(sum, 1.0, 1e-9);
-          if (ood == 1) {  // out of distribution: the rules alone, no grasp offsets fitted to this data
-            EXPECT_EQ(w[static_cast<int>(model::Component::kLearned)], 0.0);
-            EXPECT_EQ(w[static_cast<int>(model::Component::kLearnedReach)], 0.0);
-            EXPECT_EQ(w[static_cast<int>(model::Component::kGoalReach)], 0.0);
-            EXPECT_EQ(w[static_cast<int>(model::Component::kTimedReach)], 0.0);
+      for (int ood = 0; ood < 2; ++ood)
+        for (const model::BlendSchedule& s : agreement[ood]) {
+          EXPECT_GE(s.ramp_frames, 0);
+          for (const model::BlendWeights& w : {s.near, s.far}) {
+            double sum = 0;
+            for (int c = 0; c < model::kComponents; ++c) {
+              EXPECT_GE(w[c], 0.0);
+              sum += w[c];
+            }
+            EXPECT_NEAR(sum, 1.0, 1e-9);
+            if (ood == 1) {  // out of distribution: no network's forecast
+              EXPECT_EQ(w[static_cast<int>(model::Component::kLearned)], 0.0);
+              EXPECT_EQ(w[static_cast<int>(model::Component::kLearnedReach)], 0.0);
+              EXPECT_EQ(w[static_cast<int>(model::Component::kGoalReach)], 0.0);
+            }
           }
         }
-      }
   EXPECT_GT(p.ood_threshold_m, 0.0);
   EXPECT_EQ(p.calibration.size(), 6u);
   ASSERT_TRUE(p.grasp_offsets.overall.has_value());  // a subject's reaches are enough for every object's
   EXPECT_EQ(model::ServingParamsFromJson(model::ToJson(p)).grasp_offsets.overall, p.grasp_offsets.overall);
-  int fitted_cells = 0;
+  int fitted_cells = 0, known_label_cells = 0;
   for (const auto& cell : p.fit.at("cells")) {
     if (cell.at("length_bucket") == p.LengthBucket(32)) {  // no window of 32 frames or more: its neighbours'
       EXPECT_EQ(cell.at("fitted_on"), "nearest length buckets") << cell.dump();
     }
     if (cell.at("fitted_on") != "cell") continue;
     ++fitted_cells;
+    known_label_cells += cell.at("grasp_label_known").get<bool>();
     EXPECT_LE(cell.at("error_m").get<double>(), cell.at("rule_error_m").get<double>() + 1e-12) << cell.dump();
   }
+  EXPECT_GT(fitted_cells, 0);
+  EXPECT_GT(known_label_cells, 0) << p.fit.dump();
+}
+
+// With one validation subject no label is known without that subject's own reaches, yet the served model
+// knows the labels (it keeps every reach): its known-label cells must be the unknown-label ones, not the
+// rule.
+TEST(ServingFit, KnownLabelCellsWithoutWindowsTakeTheUnknownLabelWeights) {
+  const auto m = TrainedModel();
+  eval::ServingFitOptions options;
+  options.input_frames = {8, 12, 16, 20, 24};
+  options.min_cell_windows = 10;
+  const model::ServingParams p = eval::FitServing(*m, Subject(5), options);
+  ASSERT_FALSE(p.grasp_offsets.by_label.empty());
+  int fitted_cells = 0;
+  for (const auto& bucket : p.schedules)
+    for (int a = 0; a < model::kAgreements; ++a)
+      for (const auto& by_known : bucket[a]) {
+        EXPECT_EQ(by_known[1], by_known[0]);
+        fitted_cells += !(by_known[1] == model::RuleSchedule(static_cast<model::GazeAgreement>(a)));
+      }
   EXPECT_GT(fitted_cells, 0);
 }
 

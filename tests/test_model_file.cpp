@@ -27,7 +27,7 @@ std::unique_ptr<ForecastModel> TinyModel() {
   m->onset.onset_speed = 0.15;
   m->serving.fitted = true;
   m->serving.schedules.assign(m->serving.length_edges.size(), {});
-  m->serving.schedules[1][static_cast<int>(GazeAgreement::kAgrees)][0] = {
+  m->serving.schedules[1][static_cast<int>(GazeAgreement::kAgrees)][0][1] = {
       {0.4, 0.3, 0.2, 0.1}, {0.1, 0.2, 0.3, 0.4}, 6};
   m->serving.ood_threshold_m = 0.07;
   m->serving.calibration = {0.5, 1.0, 2.0, -1.0, 0.25, -3.0};
@@ -86,8 +86,9 @@ TEST(ModelFile, RoundTripKeepsWeightsAndMetadata) {
   EXPECT_EQ(back->metrics["loss"], 0.5);
   EXPECT_EQ(back->onset, m->onset);
   EXPECT_TRUE(back->serving.fitted);
-  EXPECT_EQ(back->serving.Schedule(12, GazeAgreement::kAgrees, false),
+  EXPECT_EQ(back->serving.Schedule(12, GazeAgreement::kAgrees, false, true),
             (BlendSchedule{{0.4, 0.3, 0.2, 0.1}, {0.1, 0.2, 0.3, 0.4}, 6}));
+  EXPECT_EQ(back->serving.Schedule(12, GazeAgreement::kAgrees, false, false), BlendSchedule{});
   EXPECT_EQ(back->serving.ood_threshold_m, 0.07);
   EXPECT_EQ(back->serving.calibration, m->serving.calibration);
   const auto meta = ReadModelMetadata(path);

@@ -26,18 +26,20 @@ GraspOffset MedianOffset(const std::vector<GraspOffset>& offsets) {
 
 }  // namespace
 
-GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, const std::string& without_label,
-                             int min_samples) {
+GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, const LeftOut& left_out, int min_samples) {
   std::map<std::string, std::vector<GraspOffset>> by_label;
   std::map<int, std::vector<GraspOffset>> by_shape;
   std::vector<GraspOffset> all;
   for (const TestTrial& t : trials) {
     const Trial& trial = *t.trial;
-    if (trial.contact_frame < t.onset || trial.contact_frame >= static_cast<int>(t.truth.size())) continue;
+    if (trial.contact_frame < t.onset || trial.contact_frame >= static_cast<int>(t.truth.size()) ||
+        (!left_out.subject.empty() && trial.subject == left_out.subject))
+      continue;
     for (Side side : {Side::kLeft, Side::kRight}) {
       const SceneObject* target =
           UsesHand(trial.hands, side) ? trial.FindObject(trial.TargetOf(side)) : nullptr;
-      if (!target || target->keypoints.empty() || (!without_label.empty() && target->label == without_label))
+      if (!target || target->keypoints.empty() ||
+          (!left_out.label.empty() && target->label == left_out.label))
         continue;
       const Eigen::Vector3d centre = target->Centre();
       const Eigen::Vector3d rest = PalmPosition(t.truth[trial.contact_frame].joints, side);

@@ -60,14 +60,18 @@ LengthErrors ScoreForecast(const TestTrial& t, int first_future, const std::vect
 
 namespace {
 
-void Accumulate(LengthErrors* sum, const LengthErrors& e, bool target_correct) {
+void Accumulate(LengthErrors* sum, const LengthErrors& e, bool target_correct,
+                bool out_of_distribution = false) {
   sum->trials += e.trials, sum->end_pose += e.end_pose, sum->average += e.average;
   sum->target_correct += target_correct ? 1 : 0;
+  sum->out_of_distribution += out_of_distribution ? 1 : 0;
 }
 
 void Finish(Curve* curve) {
   for (auto& [n, e] : *curve)
-    if (e.trials > 0) e.end_pose /= e.trials, e.average /= e.trials, e.target_correct /= e.trials;
+    if (e.trials > 0)
+      e.end_pose /= e.trials, e.average /= e.trials, e.target_correct /= e.trials,
+          e.out_of_distribution /= e.trials;
 }
 
 }  // namespace
@@ -85,7 +89,7 @@ Curve EvaluateCurve(const Predictor& predictor, const std::vector<TestTrial>& tr
         f.frames.push_back(
             t.truth[std::clamp(start + n - 1, 0, static_cast<int>(t.truth.size()) - 1)].joints);
       const bool correct = NamesATarget(t, f.target_object_id);
-      Accumulate(&sum, ScoreForecast(t, start + n, f.frames), correct);
+      Accumulate(&sum, ScoreForecast(t, start + n, f.frames), correct, f.out_of_distribution);
       if (calls && f.target_object_id >= 0) calls->push_back({n, f.target_probability, correct});
     }
   }

@@ -77,6 +77,17 @@ Calibration MeasureCalibration(const std::vector<TargetCall>& calls) {
   return out;
 }
 
+std::map<std::string, Curve> EvaluateServedParts(const ServedPredictor& served,
+                                                 const std::vector<TestTrial>& trials,
+                                                 const std::vector<int>& input_frames, int lead_frames) {
+  std::map<std::string, Curve> out;
+  for (model::Component part :
+       {model::Component::kTimedReach, model::Component::kGoalReach, model::Component::kLearnedReach})
+    out[std::string("served_part_") + model::Name(part)] =
+        EvaluateCurve(ServedPart(served, part), trials, input_frames, lead_frames);
+  return out;
+}
+
 ModelEvaluation EvaluateModel(const model::ForecastModel& m, const std::vector<Trial>& trials,
                               const std::vector<int>& input_frames, int lead_frames) {
   ModelEvaluation e;
@@ -94,6 +105,7 @@ ModelEvaluation EvaluateModel(const model::ForecastModel& m, const std::vector<T
   e.methods["learned"] = EvaluateCurve(learned, test, input_frames, lead_frames);
   e.methods["constant_velocity"] = EvaluateCurve(cv, test, input_frames, lead_frames);
   e.methods["gaze_reach"] = EvaluateCurve(reach, test, input_frames, lead_frames);
+  e.methods.merge(EvaluateServedParts(served, test, input_frames, lead_frames));
   e.calibration = MeasureCalibration(calls);
   return e;
 }
@@ -107,7 +119,8 @@ nlohmann::json ToJson(const ModelEvaluation& e) {
         rows[std::to_string(n)] = {{"trials", v.trials},
                                    {"end_pose_error_m", v.end_pose},
                                    {"average_error_m", v.average},
-                                   {"target_correct", v.target_correct}};
+                                   {"target_correct", v.target_correct},
+                                   {"out_of_distribution_fraction", v.out_of_distribution}};
     methods[name] = rows;
   }
   nlohmann::json bins = nlohmann::json::array();

@@ -71,7 +71,8 @@ nlohmann::json ToJson(const FoldResult& f) {
       c[std::to_string(n)] = {{"trials", e.trials},
                               {"end_pose_error_m", e.end_pose},
                               {"average_error_m", e.average},
-                              {"target_correct_fraction", e.target_correct}};
+                              {"target_correct_fraction", e.target_correct},
+                              {"out_of_distribution_fraction", e.out_of_distribution}};
     methods[method] = c;
   }
   nlohmann::json gaze = nlohmann::json::object();

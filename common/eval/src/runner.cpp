@@ -6,6 +6,7 @@
 
 #include "gazecast/eval/gaze_diagnostics.hpp"
 #include "gazecast/eval/metrics.hpp"
+#include "gazecast/eval/model_evaluation.hpp"
 #include "gazecast/eval/serving_fit.hpp"
 #include "gazecast/predict/constant_velocity.hpp"
 #include "gazecast/predict/learned_predictor.hpp"
@@ -98,6 +99,8 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
       const ServedPredictor served(m);
       measure("served",
               [&](const auto& t) { return EvaluateCurve(served, t, c.input_frames, c.lead_frames); });
+      for (size_t i = 0; i < out.size(); ++i)
+        out[i].methods.merge(EvaluateServedParts(served, tests[i], c.input_frames, c.lead_frames));
       g["serving"] = model::ToJson(m->serving);
     }
     g["eval_seconds"] = Since(t0);

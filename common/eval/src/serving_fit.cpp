@@ -43,7 +43,7 @@ struct Window {
   std::vector<ComponentPalms> palms;
   std::vector<Palms> truth;
   int bucket = 0, agreement = 0;
-  bool ood = false;
+  bool ood = false, label_known = false;
 };
 
 // A schedule's weights at each frame 0 .. frames-1, normalised as Blend normalises them.
@@ -73,11 +73,13 @@ double BlendedError(const Window& w, const BlendSchedule& s) {
   return BlendedError(w, PerFrame(s, w.truth.size()));
 }
 
-// The forecasts with nothing fitted to the training data in them. The timed reach's grasp offsets are
-// (where this data's palms rest), so an out-of-distribution input does not get them.
+// The forecasts with no network in them: what an out-of-distribution input may weigh. The timed reach's
+// grasp offsets are medians of where this data's palms rest, but they are geometry, not a network, and
+// they hold up where the networks do not (docs/model.md, known and unknown labels).
 bool IsRule(int component) {
   return component == static_cast<int>(Component::kConstantVelocity) ||
-         component == static_cast<int>(Component::kGazeReach);
+         component == static_cast<int>(Component::kGazeReach) ||
+         component == static_cast<int>(Component::kTimedReach);
 }
 
 // Every convex combination with weights on a grid of `step` (rules only: the learned ones zero).
@@ -210,48 +212,61 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
   params.grasp_offsets = FitGraspOffsets(trials);
   const std::shared_ptr<const model::ForecastModel> shared(&m, [](const model::ForecastModel*) {});
   const ServedPredictor served(shared, params.grasp_offsets);
-  // With `unseen_grasp_labels`, a window's forecasts are those of offsets fitted without its gazed object's
-  // label, so that the weights are those an object the fit has not seen deserves.
-  std::map<std::string, std::unique_ptr<const ServedPredictor>> without_label;
-  const auto predictor_for = [&](const PredictorInput& input) -> const ServedPredictor& {
-    const SceneObject* gazed = GazedObject(input.frames, input.objects);
-    if (!o.unseen_grasp_labels || !gazed) return served;
-    auto& p = without_label[gazed->label];
-    if (!p) p = std::make_unique<const ServedPredictor>(shared, FitGraspOffsets(trials, gazed->label));
-    return *p;
+  // The timed reach of a window as a new object would get it (offsets fitted without its gazed object's
+  // label) and as a new person reaching for a known object would (without its subject's reaches).
+  std::map<LeftOut, std::unique_ptr<const ServedPredictor>> timed_reaches;
+  const auto timed_reach = [&](const PredictorInput& input, const LeftOut& left_out) {
+    auto& p = timed_reaches[left_out];
+    if (!p) p = std::make_unique<const ServedPredictor>(shared, FitGraspOffsets(trials, left_out));
+    return std::make_pair(p->TimedReach(input), p->Grasp().Knows(GazedObject(input.frames, input.objects)));
   };
 
   std::vector<Window> windows;
+  std::vector<double> errors;  // each input's once
+  const auto add_window = [&](const TestTrial& t, int n, const ServedParts& parts) {
+    Window w;
+    w.trial = &t;
+    w.parts = parts;
+    const int first = t.onset + n, contact = t.trial->contact_frame;
+    const int rows = static_cast<int>(t.truth.size());
+    for (int k = 0; first + k <= contact; ++k) {
+      w.truth.push_back(PalmsOf(t.truth[std::clamp(first + k, 0, rows - 1)].joints));
+      ComponentPalms palms;
+      for (int c = 0; c < kComponents; ++c) {
+        const auto& frames = w.parts.forecasts[c].frames;
+        palms.col(c) = PalmsOf(frames[std::min<size_t>(k, frames.size() - 1)]);
+      }
+      w.palms.push_back(palms);
+    }
+    w.bucket = params.LengthBucket(n);
+    w.agreement = static_cast<int>(w.parts.agreement);
+    w.label_known = w.parts.gazed_label_known;
+    windows.push_back(std::move(w));
+  };
   for (const TestTrial& t : trials)
     for (int n : o.input_frames)
       for (bool gaze : {true, false}) {  // each window also without its gaze, for the cells of no gaze
         if (!Counts(t, n, 0)) continue;
-        Window w;
-        w.trial = &t;
         PredictorInput input = TrialWindow(*t.trial, t.onset, n);
         if (!gaze)
           for (Frame& f : input.frames) f.gaze_valid = false, f.gaze.setZero();
-        w.parts = predictor_for(input).Parts(input);
-        const int first = t.onset + n, contact = t.trial->contact_frame;
-        const int rows = static_cast<int>(t.truth.size());
-        for (int k = 0; first + k <= contact; ++k) {
-          w.truth.push_back(PalmsOf(t.truth[std::clamp(first + k, 0, rows - 1)].joints));
-          ComponentPalms palms;
-          for (int c = 0; c < kComponents; ++c) {
-            const auto& frames = w.parts.forecasts[c].frames;
-            palms.col(c) = PalmsOf(frames[std::min<size_t>(k, frames.size() - 1)]);
-          }
-          w.palms.push_back(palms);
+        ServedParts parts = served.Parts(input);
+        errors.push_back(parts.input_reconstruction_error);
+        const SceneObject* gazed = GazedObject(input.frames, input.objects);
+        if (!gazed) {
+          add_window(t, n, parts);
+          continue;
         }
-        w.bucket = params.LengthBucket(n);
-        w.agreement = static_cast<int>(w.parts.agreement);
-        windows.push_back(std::move(w));
+        for (const LeftOut& left_out : {LeftOut{gazed->label, ""}, LeftOut{"", t.trial->subject}}) {
+          auto [forecast, known] = timed_reach(input, left_out);
+          parts.forecasts[static_cast<int>(Component::kTimedReach)] = std::move(forecast);
+          parts.gazed_label_known = known;
+          add_window(t, n, parts);
+        }
       }
   if (windows.empty())
     throw std::invalid_argument("serving fit: no validation window (no trial with a reach)");
 
-  std::vector<double> errors;
-  for (const Window& w : windows) errors.push_back(w.parts.input_reconstruction_error);
   std::sort(errors.begin(), errors.end());
   params.ood_threshold_m =
       errors[std::min(errors.size() - 1, static_cast<size_t>(o.ood_quantile * errors.size()))];
@@ -261,14 +276,14 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
   const std::vector<BlendWeights> all = Simplex(o.weight_step, false), rules = Simplex(o.weight_step, true);
   const int buckets = static_cast<int>(params.length_edges.size());
   params.schedules.assign(buckets, {});
-  // The windows of the same gaze state (seen or not) as agreement `a` in bucket `b` and, until there are
-  // enough, in the buckets next to it, nearest first.
-  const auto same_gaze_state = [&](int b, int a, bool widen) {
-    const bool no_gaze = a == static_cast<int>(model::GazeAgreement::kNoGaze);
+  constexpr int kNoGaze = static_cast<int>(model::GazeAgreement::kNoGaze);
+  // The windows of the same gaze state (seen or not) and label knowledge as agreement `a` in bucket `b`
+  // and, until there are enough, in the buckets next to it, nearest first.
+  const auto same_gaze_state = [&](int b, int a, bool known, bool widen) {
     std::vector<const Window*> out;
     const auto take = [&](int bucket) {
       for (const Window& w : windows)
-        if (w.bucket == bucket && (w.agreement == static_cast<int>(model::GazeAgreement::kNoGaze)) == no_gaze)
+        if (w.bucket == bucket && (w.agreement == kNoGaze) == (a == kNoGaze) && w.label_known == known)
           out.push_back(&w);
     };
     take(b);
@@ -278,59 +293,67 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
     return out;
   };
   nlohmann::json cells = nlohmann::json::array();
-  for (int b = 0; b < buckets; ++b) {
-    std::vector<const Window*> bucket_windows;
-    for (const Window& w : windows)
-      if (w.bucket == b) bucket_windows.push_back(&w);
+  for (int b = 0; b < buckets; ++b)
     for (int a = 0; a < model::kAgreements; ++a)
-      for (int ood = 0; ood < 2; ++ood) {
-        // Out-of-distribution cells learn from every window of their bucket and gaze state, rules only.
-        // A cell with too few windows takes those of its bucket with the same gaze state (seen or not),
-        // else those of the nearest buckets too.
-        std::vector<const Window*> cell;
-        for (const Window* w : bucket_windows)
-          if (w->agreement == a && (ood == 1 || !w->ood)) cell.push_back(w);
-        const auto& grid = ood == 1 ? rules : all;
-        CellFit fit;
-        const char* source = "cell";
-        const auto enough = [&](const std::vector<const Window*>& v) {
-          return static_cast<int>(v.size()) >= o.min_cell_windows;
-        };
-        if (enough(cell)) {
-          fit = Best(CellObjective(cell), grid, o, ood == 1);
-        } else if (const auto bucket = same_gaze_state(b, a, false); enough(bucket)) {
-          fit = Best(CellObjective(bucket), grid, o, ood == 1);
-          source = "length bucket";
-        } else if (const auto near = same_gaze_state(b, a, true); enough(near)) {
-          fit = Best(CellObjective(near), grid, o, ood == 1);
-          source = "nearest length buckets";
-        } else {
-          fit.schedule = model::RuleSchedule(static_cast<model::GazeAgreement>(a));
-          fit.error = 0;
-          for (const Window* w : cell) fit.error += BlendedError(*w, fit.schedule) / cell.size();
-          source = "rule";
+      for (int ood = 0; ood < 2; ++ood)
+        for (int known = 0; known < 2; ++known) {
+          auto& schedule = params.schedules[b][a][ood][known];
+          if (a == kNoGaze && known == 1) {  // no gazed object, no label to know
+            schedule = params.schedules[b][a][ood][0];
+            continue;
+          }
+          // Out-of-distribution cells learn from every window of their bucket and gaze state, rules only.
+          // A cell with too few windows takes those of its bucket with the same gaze state (seen or not),
+          // else those of the nearest buckets too.
+          std::vector<const Window*> cell;
+          for (const Window& w : windows)
+            if (w.bucket == b && w.agreement == a && w.label_known == known && (ood == 1 || !w.ood))
+              cell.push_back(&w);
+          const auto& grid = ood == 1 ? rules : all;
+          CellFit fit;
+          const char* source = "cell";
+          const auto enough = [&](const std::vector<const Window*>& v) {
+            return static_cast<int>(v.size()) >= o.min_cell_windows;
+          };
+          if (enough(cell)) {
+            fit = Best(CellObjective(cell), grid, o, ood == 1);
+          } else if (const auto bucket = same_gaze_state(b, a, known, false); enough(bucket)) {
+            fit = Best(CellObjective(bucket), grid, o, ood == 1);
+            source = "length bucket";
+          } else if (const auto near = same_gaze_state(b, a, known, true); enough(near)) {
+            fit = Best(CellObjective(near), grid, o, ood == 1);
+            source = "nearest length buckets";
+          } else {
+            // A known-label cell without enough windows (too few reaches of each label to know one
+            // without its subject's) takes the unknown-label cell's weights.
+            fit.schedule = known == 1 ? params.schedules[b][a][ood][0]
+                                      : model::RuleSchedule(static_cast<model::GazeAgreement>(a));
+            fit.error = 0;
+            for (const Window* w : cell) fit.error += BlendedError(*w, fit.schedule) / cell.size();
+            source = known == 1 ? "unknown-label cell" : "rule";
+          }
+          schedule = fit.schedule;
+          double reach = 0;
+          for (const Window* w : cell)
+            reach += BlendedError(*w, model::RuleSchedule(static_cast<model::GazeAgreement>(a)));
+          cells.push_back({{"length_bucket", b},
+                           {"gaze", model::Name(static_cast<model::GazeAgreement>(a))},
+                           {"out_of_distribution", ood == 1},
+                           {"grasp_label_known", known == 1},
+                           {"windows", cell.size()},
+                           {"fitted_on", source},
+                           {"ramp_frames", fit.schedule.ramp_frames},
+                           {"error_m", fit.error},
+                           {"rule_error_m", cell.empty() ? 0.0 : reach / cell.size()}});
         }
-        params.schedules[b][a][ood] = fit.schedule;
-        double reach = 0;
-        for (const Window* w : cell)
-          reach += BlendedError(*w, model::RuleSchedule(static_cast<model::GazeAgreement>(a)));
-        cells.push_back({{"length_bucket", b},
-                         {"gaze", model::Name(static_cast<model::GazeAgreement>(a))},
-                         {"out_of_distribution", ood == 1},
-                         {"windows", cell.size()},
-                         {"fitted_on", source},
-                         {"ramp_frames", fit.schedule.ramp_frames},
-                         {"error_m", fit.error},
-                         {"rule_error_m", cell.empty() ? 0.0 : reach / cell.size()}});
-      }
-  }
   params.fitted = true;
 
   std::vector<std::vector<double>> features;
   std::vector<double> labels;
   for (const Window& w : windows) {
-    const Forecast f = Blend(w.parts, params.Schedule(w.parts.input_frames, w.parts.agreement, w.ood),
-                             w.trial->trial->objects, w.trial->trial->frame_rate);
+    const Forecast f =
+        Blend(w.parts, params.Schedule(w.parts.input_frames, w.parts.agreement, w.ood, w.label_known),
+              w.trial->trial->objects, w.trial->trial->frame_rate);
     if (f.target_object_id < 0) continue;
     features.push_back(model::CalibrationFeatures(
         f.target_probability, f.target_object_id == w.parts.gazed_object_id,

@@ -63,8 +63,12 @@ int ServingParams::LengthBucket(int input_frames) const {
   return bucket;
 }
 
-const BlendSchedule& ServingParams::Schedule(int input_frames, GazeAgreement agreement, bool ood) const {
-  return schedules.at(LengthBucket(input_frames)).at(static_cast<int>(agreement)).at(ood ? 1 : 0);
+const BlendSchedule& ServingParams::Schedule(int input_frames, GazeAgreement agreement, bool ood,
+                                             bool label_known) const {
+  return schedules.at(LengthBucket(input_frames))
+      .at(static_cast<int>(agreement))
+      .at(ood ? 1 : 0)
+      .at(label_known ? 1 : 0);
 }
 
 std::vector<double> CalibrationFeatures(double raw, bool target_is_gazed, bool gaze_valid, int input_frames,
@@ -104,15 +108,17 @@ nlohmann::json ToJson(const ServingParams& p) {
   nlohmann::json cells = nlohmann::json::array();
   for (size_t b = 0; b < p.schedules.size(); ++b)
     for (int a = 0; a < kAgreements; ++a)
-      for (int ood = 0; ood < 2; ++ood) {
-        const BlendSchedule& s = p.schedules[b][a][ood];
-        cells.push_back({{"length_bucket", b},
-                         {"gaze", Name(static_cast<GazeAgreement>(a))},
-                         {"out_of_distribution", ood == 1},
-                         {"weights", WeightsJson(s.far)},
-                         {"near_weights", WeightsJson(s.near)},
-                         {"ramp_frames", s.ramp_frames}});
-      }
+      for (int ood = 0; ood < 2; ++ood)
+        for (int known = 0; known < 2; ++known) {
+          const BlendSchedule& s = p.schedules[b][a][ood][known];
+          cells.push_back({{"length_bucket", b},
+                           {"gaze", Name(static_cast<GazeAgreement>(a))},
+                           {"out_of_distribution", ood == 1},
+                           {"grasp_label_known", known == 1},
+                           {"weights", WeightsJson(s.far)},
+                           {"near_weights", WeightsJson(s.near)},
+                           {"ramp_frames", s.ramp_frames}});
+        }
   return {{"fitted", p.fitted},
           {"length_edges", p.length_edges},
           {"cells", cells},
@@ -136,11 +142,17 @@ ServingParams ServingParamsFromJson(const nlohmann::json& j) {
     const int ramp = cell.value("ramp_frames", 0);
     if (b >= p.schedules.size() || a == kAgreements || ramp < 0)
       throw std::invalid_argument("serving: bad cell " + cell.dump());
-    BlendSchedule& s = p.schedules[b][a][cell.at("out_of_distribution").get<bool>() ? 1 : 0];
+    BlendSchedule s;
     s.far = WeightsFromJson(cell.at("weights"));
     // files from before schedules hold one set of weights for every frame
     s.near = cell.contains("near_weights") ? WeightsFromJson(cell.at("near_weights")) : s.far;
     s.ramp_frames = ramp;
+    auto& by_known = p.schedules[b][a][cell.at("out_of_distribution").get<bool>() ? 1 : 0];
+    // files from before the known-label cells hold one cell for both
+    if (cell.contains("grasp_label_known"))
+      by_known[cell.at("grasp_label_known").get<bool>() ? 1 : 0] = s;
+    else
+      by_known = {s, s};
   }
   p.ood_threshold_m = j.at("ood_threshold_m");
   p.calibration = j.at("calibration").get<std::vector<double>>();

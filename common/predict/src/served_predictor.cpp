@@ -110,7 +110,8 @@ ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> mod
       constant_velocity_(model->max_horizon_frames),
       gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed),
       timed_reach_(model->max_horizon_frames, model->serving.reach_peak_speed, kMinReachDuration,
-                   /*observed_timing=*/true, grasp) {}
+                   /*observed_timing=*/true, grasp),
+      grasp_(grasp) {}
 
 ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* memory) const {
   return PartsFrom(input, learned_.Run(input, memory));
@@ -133,6 +134,7 @@ ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, const Learne
                 MaxHorizonFrames());
   const SceneObject* gazed = GazedObject(input.frames, input.objects);
   parts.gazed_object_id = gazed ? gazed->id : -1;
+  parts.gazed_label_known = grasp_.Knows(gazed);
   parts.agreement = !gazed ? GazeAgreement::kNoGaze
                            : (learned.forecast.target_object_id == gazed->id ? GazeAgreement::kAgrees
                                                                              : GazeAgreement::kDisagrees);
@@ -163,8 +165,8 @@ Forecast ServedPredictor::Serve(const PredictorInput& input, const ServedParts& 
   const model::ServingParams& serving = learned_.Model().serving;
   BlendSchedule schedule = model::RuleSchedule(parts.agreement);
   if (serving.fitted) {
-    const BlendSchedule& fitted =
-        serving.Schedule(parts.input_frames, parts.agreement, parts.out_of_distribution);
+    const BlendSchedule& fitted = serving.Schedule(parts.input_frames, parts.agreement,
+                                                   parts.out_of_distribution, parts.gazed_label_known);
     if (Usable(fitted.near) && Usable(fitted.far)) schedule = fitted;
   }
   Forecast f = Blend(parts, schedule, input.objects, input.frame_rate);
@@ -174,6 +176,13 @@ Forecast ServedPredictor::Serve(const PredictorInput& input, const ServedParts& 
         model::CalibrationFeatures(f.target_probability, f.target_object_id == parts.gazed_object_id,
                                    parts.agreement != GazeAgreement::kNoGaze, parts.input_frames,
                                    parts.out_of_distribution));
+  return f;
+}
+
+Forecast ServedPart::Predict(const PredictorInput& input) const {
+  ServedParts parts = served_.Parts(input);
+  Forecast f = std::move(parts.forecasts[static_cast<int>(part_)]);
+  f.out_of_distribution = parts.out_of_distribution;
   return f;
 }
 

@@ -30,6 +30,7 @@ struct GraspOffsets {
   std::optional<GraspOffset> overall;
 
   bool Empty() const { return by_label.empty() && by_shape.empty() && !overall; }
+  bool Knows(const SceneObject* object) const { return object && by_label.count(object->label) > 0; }
   GraspOffset For(const SceneObject& object) const;  // zero when nothing applies
   // Where `hand`'s palm, now at `palm`, comes to rest on `object`.
   Eigen::Vector3d GraspPoint(const SceneObject& object, const Eigen::Vector3d& palm, Side hand) const;

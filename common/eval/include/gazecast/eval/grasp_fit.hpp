@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "gazecast/core/grasp_offsets.hpp"
@@ -12,8 +13,14 @@
 
 namespace gazecast::eval {
 
-// `without_label`: leave that label's reaches out, as if its objects had not been seen.
-GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, const std::string& without_label = "",
+// The reaches a fit leaves out: those of a label, as if its objects had not been seen, and those of a
+// subject, as if that person had not been seen (empty: none).
+struct LeftOut {
+  std::string label, subject;
+  bool operator<(const LeftOut& o) const { return std::tie(label, subject) < std::tie(o.label, o.subject); }
+};
+
+GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, const LeftOut& left_out = {},
                              int min_samples = 8);
 
 }  // namespace gazecast::eval

@@ -2,7 +2,8 @@
 // `gazecast info --eval` report it: the served forecast, the learned one alone, constant velocity and the
 // minimum-jerk reach to the gazed object on the same windows (from `lead_frames` before the detected onset;
 // 0 counts as the server does), the VQ-VAE's reconstruction of the trials from their onset, and how well
-// the served target probability is calibrated.
+// the served target probability is calibrated; and the served forecast's parts that are fitted to data (the
+// timed, goal and learned reaches), each alone, as "served_part_<name>", to show which part carries it.
 #pragma once
 
 #include <map>
@@ -12,12 +13,18 @@
 
 #include "gazecast/eval/metrics.hpp"
 #include "gazecast/model/forecast_model.hpp"
+#include "gazecast/predict/served_predictor.hpp"
 
 namespace gazecast::eval {
 
 // Methods in report order.
 inline const std::vector<std::string> kServingMethods = {"served", "learned", "constant_velocity",
                                                          "gaze_reach"};
+
+// "served_part_<name>": each fitted part of `served` alone on the same windows.
+std::map<std::string, Curve> EvaluateServedParts(const ServedPredictor& served,
+                                                 const std::vector<TestTrial>& trials,
+                                                 const std::vector<int>& input_frames, int lead_frames);
 
 struct ReliabilityBin {
   int forecasts = 0;
@@ -47,7 +54,8 @@ ModelEvaluation EvaluateModel(const model::ForecastModel& model, const std::vect
                               const std::vector<int>& input_frames, int lead_frames = 0);
 
 // {"trials", "trials_without_reach", "lead_frames", "vqvae_reconstruction_palm_error_m",
-//  "methods": {NAME: {"<frames>": {"end_pose_error_m", "average_error_m", "target_correct", "trials"}}},
+//  "methods": {NAME: {"<frames>": {"end_pose_error_m", "average_error_m", "target_correct",
+//                                  "out_of_distribution_fraction", "trials"}}},
 //  (a length at which no trial counts is absent),
 //  "calibration": {...}}
 nlohmann::json ToJson(const ModelEvaluation& e);

@@ -17,9 +17,10 @@ std::string MethodLabel(const std::string& method);  // "Linear", "No gaze", "Co
 
 struct LengthErrors {
   int trials = 0;
-  double end_pose = 0;        // m, mean over trials
-  double average = 0;         // m
-  double target_correct = 0;  // fraction of trials whose forecast names one of the trial's targets
+  double end_pose = 0;             // m, mean over trials
+  double average = 0;              // m
+  double target_correct = 0;       // fraction of trials whose forecast names one of the trial's targets
+  double out_of_distribution = 0;  // fraction of trials whose forecast is flagged out of distribution
 };
 using Curve = std::map<int, LengthErrors>;  // by input frames
 

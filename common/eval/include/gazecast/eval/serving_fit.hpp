@@ -1,16 +1,19 @@
 // Fits what the served forecast needs beyond the networks (model/serving.hpp) on validation trials, never on
 // test trials: every window that starts at the detected onset, of 8, 10, … 44 frames, ending before contact.
-// - The grasp offsets of the timed reach (eval/grasp_fit.hpp); the weights below are fitted as if each
-//   window's object were new (options.unseen_grasp_labels).
+// - The grasp offsets of the timed reach (eval/grasp_fit.hpp).
 // - The out-of-distribution threshold: a quantile of the windows' input reconstruction errors.
-// - Per cell (input length bucket × gaze agreement × out of distribution), the convex weights of the
-//   forecasts, on a grid over the simplex, that give the lowest mean of end-pose and average error; then
-//   near-frame and far-frame weights apart from them where a ramp between the two lowers it further; the
-//   out-of-distribution cells may weigh only the rules, constant velocity and the reach to the centre (the
-//   model and the grasp offsets fitted to this data are not trusted there). Every window is
+// - Per cell (input length bucket × gaze agreement × out of distribution × gazed label known to the grasp
+//   offsets), the convex weights of the forecasts, on a grid over the simplex, that give the lowest mean of
+//   end-pose and average error; then near-frame and far-frame weights apart from them where a ramp between
+//   the two lowers it further. A window with a gazed object is fitted twice: for the unknown-label cells
+//   with its timed reach to offsets fitted without its object's label (as an object never seen), for the
+//   known-label cells with offsets fitted without its subject's reaches (as a new person reaching for a
+//   known object). The out-of-distribution cells may weigh only the forecasts without a network in them:
+//   constant velocity, the reach to the centre and the timed reach. Every window is
 //   also fitted once with its gaze removed, for the cells without gaze. A cell with too few windows takes
 //   the weights of its length bucket's windows of the same gaze state, else of those of the nearest buckets
-//   as well (taken until there are enough), or else the rule for its gaze state.
+//   as well (taken until there are enough), or else (a known-label cell) its unknown-label cell's, or else
+//   the rule for its gaze state.
 // - The target calibration: logistic regression of "the named target is one of the trial's targets" on
 //   model::CalibrationFeatures of the blended forecasts.
 #pragma once
@@ -29,10 +32,6 @@ struct ServingFitOptions {
   std::vector<int> ramp_frames = {4, 8, 16};  // the near-to-far ramps tried (model::BlendSchedule)
   int min_cell_windows = 30;
   double ood_quantile = 0.99;
-  // Fit the weights as if no window's gazed object had been seen by the grasp offset fit (offsets fitted
-  // without its label), so that they hold for objects the model has not seen; the stored offsets keep every
-  // label.
-  bool unseen_grasp_labels = true;
 };
 
 // Returns the model's serving parameters fitted on `validation` (the model's own are ignored).

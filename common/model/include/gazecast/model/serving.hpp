@@ -1,8 +1,9 @@
 // How the served forecast combines the learned model with the simple rules (predict/served_predictor.hpp),
 // fitted on validation trials (eval/serving_fit.hpp) and stored in the model file. A forecast falls in one
-// cell by its input length, by whether the learned forecast names the object nearest the gaze, and by
-// whether its input is out of distribution; each cell holds the convex weights of the forecasts it blends
-// along the forecast's frames. The named target's probability is a logistic calibration of the raw one.
+// cell by its input length, by whether the learned forecast names the object nearest the gaze, by whether
+// its input is out of distribution and by whether the grasp offsets hold the gazed object's label; each
+// cell holds the convex weights of the forecasts it blends along the forecast's frames. The named target's
+// probability is a logistic calibration of the raw one.
 #pragma once
 
 #include <array>
@@ -47,11 +48,13 @@ const char* Name(GazeAgreement a);
 // The simple rule alone for every frame: constant velocity without gaze, else the gaze reach.
 BlendSchedule RuleSchedule(GazeAgreement agreement);
 
+// A length bucket's schedules: [agreement][out of distribution][gazed label known to the grasp offsets].
+using BucketSchedules = std::array<std::array<std::array<BlendSchedule, 2>, 2>, kAgreements>;
+
 struct ServingParams {
   bool fitted = false;
   std::vector<int> length_edges = {8, 12, 16, 24, 32};  // bucket i: [edges[i], edges[i + 1]), the last open
-  // schedules[length bucket][agreement][out of distribution]
-  std::vector<std::array<std::array<BlendSchedule, 2>, kAgreements>> schedules;
+  std::vector<BucketSchedules> schedules;               // by length bucket
   double ood_threshold_m =
       0.0;  // input reconstruction palm error beyond which a forecast is out of distribution
   std::vector<double>
@@ -61,7 +64,8 @@ struct ServingParams {
   nlohmann::json fit = nlohmann::json::object();  // what the fit measured on the validation trials
 
   int LengthBucket(int input_frames) const;
-  const BlendSchedule& Schedule(int input_frames, GazeAgreement agreement, bool out_of_distribution) const;
+  const BlendSchedule& Schedule(int input_frames, GazeAgreement agreement, bool out_of_distribution,
+                                bool label_known) const;
 };
 
 // The features of the target calibration: bias, logit of the raw probability, whether the blended target is

@@ -6,8 +6,9 @@
 // velocity, to where the learned forecast ends it, timed by the learned forecast; and the learned forecast
 // itself. They are blended frame by frame (each held at its end)
 // with convex weights that move from near to far frames, fitted on validation trials for the forecast's
-// cell: its input length, whether the learned forecast ends at the gazed object, and whether its input is
-// out of distribution (the VQ-VAE reconstructs it worse than the fitted threshold).
+// cell: its input length, whether the learned forecast ends at the gazed object, whether its input is
+// out of distribution (the VQ-VAE reconstructs it worse than the fitted threshold) and whether the grasp
+// offsets know the gazed object's label.
 // The named target is the object nearest the blended end palm; its probability is calibrated.
 #pragma once
 
@@ -26,6 +27,7 @@ struct ServedParts {
   model::GazeAgreement agreement = model::GazeAgreement::kNoGaze;
   int gazed_object_id = -1;
   bool out_of_distribution = false;
+  bool gazed_label_known = false;         // the grasp offsets hold the gazed object's label
   double input_reconstruction_error = 0;  // m
   int input_frames = 0;
 };
@@ -54,6 +56,8 @@ class ServedPredictor : public Predictor {
   const OnsetConfig* TrainedOnset() const override { return learned_.TrainedOnset(); }
 
   ServedParts Parts(const PredictorInput& input, ForecastMemory* memory = nullptr) const;
+  Forecast TimedReach(const PredictorInput& input) const { return timed_reach_.Predict(input); }
+  const GraspOffsets& Grasp() const { return grasp_; }
   const model::ForecastModel& Model() const { return learned_.Model(); }
 
  private:
@@ -64,6 +68,24 @@ class ServedPredictor : public Predictor {
   ConstantVelocityPredictor constant_velocity_;
   MinJerkReachPredictor gaze_reach_;
   MinJerkReachPredictor timed_reach_;  // timed by the motion observed
+  GraspOffsets grasp_;                 // the timed reach's
+};
+
+// One of the served forecast's parts alone, so that an evaluation shows which part carries the blend.
+class ServedPart : public Predictor {
+ public:
+  ServedPart(const ServedPredictor& served, model::Component part) : served_(served), part_(part) {}
+
+  Forecast Predict(const PredictorInput& input) const override;
+  std::string ModelId() const override { return served_.ModelId(); }
+  std::string Variant() const override { return std::string("part-") + model::Name(part_); }
+  int MinInputFrames() const override { return served_.MinInputFrames(); }
+  int MaxHorizonFrames() const override { return served_.MaxHorizonFrames(); }
+  const OnsetConfig* TrainedOnset() const override { return served_.TrainedOnset(); }
+
+ private:
+  const ServedPredictor& served_;
+  model::Component part_;
 };
 
 }  // namespace gazecast
