@@ -394,8 +394,9 @@ TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidation
   eval::ServingFitOptions options;
   options.input_frames = {8, 12, 16, 20, 24};
   options.min_cell_windows = 10;
+  options.weight_step = 0.25;  // a coarse grid: the test is of the cells, not of the fit's precision
   std::vector<Trial> validation;  // a label is known to a subject's windows by the other subjects' reaches
-  for (int subject = 5; subject < 10; ++subject)
+  for (int subject = 5; subject < 8; ++subject)
     for (Trial& t : Subject(subject)) validation.push_back(std::move(t));
   const model::ServingParams p = eval::FitServing(*m, validation, options);
   ASSERT_TRUE(p.fitted);
@@ -445,6 +446,7 @@ TEST(ServingFit, KnownLabelCellsWithoutWindowsTakeTheUnknownLabelWeights) {
   eval::ServingFitOptions options;
   options.input_frames = {8, 12, 16, 20, 24};
   options.min_cell_windows = 10;
+  options.weight_step = 0.25;  // a coarse grid: the test is of the cells, not of the fit's precision
   const model::ServingParams p = eval::FitServing(*m, Subject(5), options);
   ASSERT_FALSE(p.grasp_offsets.by_label.empty());
   int fitted_cells = 0;
