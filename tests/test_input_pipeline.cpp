@@ -389,12 +389,18 @@ TEST(ServedBlend, AModelFileFromBeforeSchedulesKeepsOneSetOfWeightsForEveryFrame
   EXPECT_THROW(model::ServingParamsFromJson(j), std::invalid_argument);
 }
 
-TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidationTrials) {
-  const auto m = TrainedModel();
+// A fit with few lengths and a coarse grid: the tests are of the cells, not of the fit's precision.
+eval::ServingFitOptions SmallFit() {
   eval::ServingFitOptions options;
   options.input_frames = {8, 12, 16, 20, 24};
   options.min_cell_windows = 10;
-  options.weight_step = 0.25;  // a coarse grid: the test is of the cells, not of the fit's precision
+  options.weight_step = 0.25;
+  return options;
+}
+
+TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidationTrials) {
+  const auto m = TrainedModel();
+  const eval::ServingFitOptions options = SmallFit();
   std::vector<Trial> validation;  // a label is known to a subject's windows by the other subjects' reaches
   for (int subject = 5; subject < 8; ++subject)
     for (Trial& t : Subject(subject)) validation.push_back(std::move(t));
@@ -443,10 +449,7 @@ TEST(ServingFit, FitsEveryCellWithConvexWeightsNoWorseThanItsRuleOnTheValidation
 // rule.
 TEST(ServingFit, KnownLabelCellsWithoutWindowsTakeTheUnknownLabelWeights) {
   const auto m = TrainedModel();
-  eval::ServingFitOptions options;
-  options.input_frames = {8, 12, 16, 20, 24};
-  options.min_cell_windows = 10;
-  options.weight_step = 0.25;  // a coarse grid: the test is of the cells, not of the fit's precision
+  const eval::ServingFitOptions options = SmallFit();
   const model::ServingParams p = eval::FitServing(*m, Subject(5), options);
   ASSERT_FALSE(p.grasp_offsets.by_label.empty());
   int fitted_cells = 0;
