@@ -82,7 +82,7 @@ bool IsRule(int component) {
          component == static_cast<int>(Component::kTimedReach);
 }
 
-// Every convex combination with weights on a grid of `step` (rules only: the learned ones zero).
+// Every convex combination with weights on a grid of `step` (rules only: those with a network zero).
 std::vector<BlendWeights> Simplex(double step, bool rules_only) {
   const int steps = static_cast<int>(std::lround(1.0 / step));
   std::vector<BlendWeights> out;
@@ -259,6 +259,8 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
         }
         for (const LeftOut& left_out : {LeftOut{gazed->label, ""}, LeftOut{"", t.trial->subject}}) {
           auto [forecast, known] = timed_reach(input, left_out);
+          // Without its subject's reaches the label may be unknown too: then the first copy stands for it.
+          if (!left_out.subject.empty() && !known) continue;
           parts.forecasts[static_cast<int>(Component::kTimedReach)] = std::move(forecast);
           parts.gazed_label_known = known;
           add_window(t, n, parts);
@@ -302,9 +304,10 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
             schedule = params.schedules[b][a][ood][0];
             continue;
           }
-          // Out-of-distribution cells learn from every window of their bucket and gaze state, rules only.
-          // A cell with too few windows takes those of its bucket with the same gaze state (seen or not),
-          // else those of the nearest buckets too.
+          // Out-of-distribution cells learn from every window of their bucket, gaze state and label
+          // knowledge, with only the forecasts that have no network in them (IsRule). A cell with too few
+          // windows takes those of its bucket with the same gaze state (seen or not), else those of the
+          // nearest buckets too, else (a known-label cell) its unknown-label cell's weights.
           std::vector<const Window*> cell;
           for (const Window& w : windows)
             if (w.bucket == b && w.agreement == a && w.label_known == known && (ood == 1 || !w.ood))
