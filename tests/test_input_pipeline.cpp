@@ -462,5 +462,27 @@ TEST(ServingFit, KnownLabelCellsWithoutWindowsTakeTheUnknownLabelWeights) {
   EXPECT_GT(fitted_cells, 0);
 }
 
+// The networks' training trials feed the grasp offsets too: with them one validation subject's labels stay
+// known without its own reaches, and its known-label cells are fitted on their own windows.
+TEST(ServingFit, TrainingReachesKeepLabelsKnownWithOneValidationSubject) {
+  const auto m = TrainedModel();
+  const eval::ServingFitOptions options = SmallFit();
+  const std::vector<Trial> validation = Subject(5);
+  std::vector<Trial> training;
+  for (int subject = 6; subject < 8; ++subject)
+    for (Trial& t : Subject(subject)) training.push_back(std::move(t));
+  const model::ServingParams p = eval::FitServing(*m, validation, options, training);
+  EXPECT_GT(p.fit.at("grasp_offset_trials").get<size_t>(), validation.size());
+  EXPECT_LE(p.fit.at("grasp_offset_trials").get<size_t>(), validation.size() + training.size());
+  int known_label_cells = 0, differing = 0;
+  for (const auto& cell : p.fit.at("cells"))
+    known_label_cells += cell.at("grasp_label_known").get<bool>() && cell.at("fitted_on") == "cell";
+  for (const auto& bucket : p.schedules)
+    for (const auto& agreement : bucket)
+      for (const auto& by_known : agreement) differing += !(by_known[1] == by_known[0]);
+  EXPECT_GT(known_label_cells, 0) << p.fit.dump();
+  EXPECT_GT(differing, 0);
+}
+
 }  // namespace
 }  // namespace gazecast

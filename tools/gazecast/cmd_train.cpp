@@ -99,7 +99,7 @@ int Train(TrainArgs a) {
   if (!split.validation.empty()) {
     progress.Line("fitting the served blend on " + std::to_string(split.validation.size()) +
                   " validation trials");
-    m->serving = eval::FitServing(*m, split.validation, a.serving_fit);
+    m->serving = eval::FitServing(*m, split.validation, a.serving_fit, split.train);
   }
   const eval::ModelEvaluation eval = eval::EvaluateModel(*m, split.held_out, {8, 16, 24, 32, 44});
   metrics["held_out"] = eval::ToJson(eval);

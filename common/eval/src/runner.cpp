@@ -95,7 +95,7 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
     if (variant == c.served_variant && !validation.empty()) {
       if (progress) progress->Line(label + ": training the goal network, fitting the served blend");
       g["goal"] = train::TrainGoalNet(m.get(), train, {}, c.train);
-      m->serving = FitServing(*m, validation, c.serving_fit);
+      m->serving = FitServing(*m, validation, c.serving_fit, fit_trials);
       const ServedPredictor served(m);
       measure("served",
               [&](const auto& t) { return EvaluateCurve(served, t, c.input_frames, c.lead_frames); });

@@ -204,12 +204,14 @@ std::vector<double> FitLogistic(const std::vector<std::vector<double>>& x, const
 }  // namespace
 
 model::ServingParams FitServing(const model::ForecastModel& m, const std::vector<Trial>& validation,
-                                const ServingFitOptions& o) {
+                                const ServingFitOptions& o, const std::vector<Trial>& training) {
   model::ServingParams params;
   params.reach_peak_speed = m.serving.reach_peak_speed;
   int without_reach = 0;
   const std::vector<TestTrial> trials = PrepareTestTrials(validation, m.onset, &without_reach);
-  params.grasp_offsets = FitGraspOffsets(trials);
+  std::vector<TestTrial> reaches = PrepareTestTrials(training, m.onset);
+  reaches.insert(reaches.end(), trials.begin(), trials.end());
+  params.grasp_offsets = FitGraspOffsets(reaches);
   const std::shared_ptr<const model::ForecastModel> shared(&m, [](const model::ForecastModel*) {});
   const ServedPredictor served(shared, params.grasp_offsets);
   // The timed reach of a window as a new object would get it (offsets fitted without its gazed object's
@@ -217,7 +219,7 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
   std::map<LeftOut, std::unique_ptr<const ServedPredictor>> timed_reaches;
   const auto timed_reach = [&](const PredictorInput& input, const LeftOut& left_out) {
     auto& p = timed_reaches[left_out];
-    if (!p) p = std::make_unique<const ServedPredictor>(shared, FitGraspOffsets(trials, left_out));
+    if (!p) p = std::make_unique<const ServedPredictor>(shared, FitGraspOffsets(reaches, left_out));
     return std::make_pair(p->TimedReach(input), p->Grasp().Knows(GazedObject(input.frames, input.objects)));
   };
 
@@ -366,6 +368,7 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
   if (!features.empty()) params.calibration = FitLogistic(features, labels);
   params.fit = {{"validation_trials", validation.size()},
                 {"trials_without_reach", without_reach},
+                {"grasp_offset_trials", reaches.size()},
                 {"windows", windows.size()},
                 {"cells", cells}};
   return params;

@@ -110,8 +110,7 @@ ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> mod
       constant_velocity_(model->max_horizon_frames),
       gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed),
       timed_reach_(model->max_horizon_frames, model->serving.reach_peak_speed, kMinReachDuration,
-                   /*observed_timing=*/true, grasp),
-      grasp_(grasp) {}
+                   /*observed_timing=*/true, grasp) {}
 
 ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* memory) const {
   return PartsFrom(input, learned_.Run(input, memory));
@@ -134,7 +133,7 @@ ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, const Learne
                 MaxHorizonFrames());
   const SceneObject* gazed = GazedObject(input.frames, input.objects);
   parts.gazed_object_id = gazed ? gazed->id : -1;
-  parts.gazed_label_known = grasp_.Knows(gazed);
+  parts.gazed_label_known = Grasp().Knows(gazed);
   parts.agreement = !gazed ? GazeAgreement::kNoGaze
                            : (learned.forecast.target_object_id == gazed->id ? GazeAgreement::kAgrees
                                                                              : GazeAgreement::kDisagrees);

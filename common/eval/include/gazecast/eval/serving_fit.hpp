@@ -1,6 +1,8 @@
 // Fits what the served forecast needs beyond the networks (model/serving.hpp) on validation trials, never on
 // test trials: every window that starts at the detected onset, of 8, 10, … 44 frames, ending before contact.
-// - The grasp offsets of the timed reach (eval/grasp_fit.hpp).
+// - The grasp offsets of the timed reach (eval/grasp_fit.hpp), from the reaches of the validation trials and
+//   of `training` (the networks' own trials may feed them: they are per-label medians, which no network
+//   learns, and with more reaches a label stays known once a validation subject's own are left out).
 // - The out-of-distribution threshold: a quantile of the windows' input reconstruction errors.
 // - Per cell (input length bucket × gaze agreement × out of distribution × gazed label known to the grasp
 //   offsets), the convex weights of the forecasts, on a grid over the simplex, that give the lowest mean of
@@ -36,6 +38,7 @@ struct ServingFitOptions {
 
 // Returns the model's serving parameters fitted on `validation` (the model's own are ignored).
 model::ServingParams FitServing(const model::ForecastModel& model, const std::vector<Trial>& validation,
-                                const ServingFitOptions& options = {});
+                                const ServingFitOptions& options = {},
+                                const std::vector<Trial>& training = {});
 
 }  // namespace gazecast::eval

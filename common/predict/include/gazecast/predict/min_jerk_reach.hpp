@@ -54,6 +54,7 @@ class MinJerkReachPredictor : public Predictor {
   std::string ModelId() const override { return "min-jerk-reach"; }
   std::string Variant() const override { return "baseline"; }
   int MaxHorizonFrames() const override { return horizon_; }
+  const GraspOffsets& Grasp() const { return grasp_; }
 
  private:
   int horizon_;

@@ -57,7 +57,7 @@ class ServedPredictor : public Predictor {
 
   ServedParts Parts(const PredictorInput& input, ForecastMemory* memory = nullptr) const;
   Forecast TimedReach(const PredictorInput& input) const { return timed_reach_.Predict(input); }
-  const GraspOffsets& Grasp() const { return grasp_; }
+  const GraspOffsets& Grasp() const { return timed_reach_.Grasp(); }
   const model::ForecastModel& Model() const { return learned_.Model(); }
 
  private:
@@ -68,7 +68,6 @@ class ServedPredictor : public Predictor {
   ConstantVelocityPredictor constant_velocity_;
   MinJerkReachPredictor gaze_reach_;
   MinJerkReachPredictor timed_reach_;  // timed by the motion observed
-  GraspOffsets grasp_;                 // the timed reach's
 };
 
 // One of the served forecast's parts alone, so that an evaluation shows which part carries the blend.
