@@ -1,6 +1,7 @@
 #include "gazecast/eval/metrics.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/trial_window.hpp"
@@ -78,23 +79,35 @@ void Finish(Curve* curve) {
 
 Curve EvaluateCurve(const Predictor& predictor, const std::vector<TestTrial>& trials,
                     const std::vector<int>& input_frames, int lead_frames, std::vector<TargetCall>* calls) {
-  Curve curve;
-  for (int n : input_frames) {
-    LengthErrors& sum = curve[n];
+  const auto one = [&](const PredictorInput& input) {
+    return std::vector<Forecast>{predictor.Predict(input)};
+  };
+  return std::move(EvaluateCurves(one, 1, trials, input_frames, lead_frames, calls).front());
+}
+
+std::vector<Curve> EvaluateCurves(const ForecastsOfWindow& forecasts, size_t count,
+                                  const std::vector<TestTrial>& trials, const std::vector<int>& input_frames,
+                                  int lead_frames, std::vector<TargetCall>* calls) {
+  std::vector<Curve> curves(count);
+  for (int n : input_frames)
     for (const auto& t : trials) {
       if (!Counts(t, n, lead_frames)) continue;
       const int start = t.onset - lead_frames;
-      Forecast f = predictor.Predict(TrialWindow(*t.trial, start, n));
-      if (f.frames.empty())  // nothing predicted: the last input frame holds
-        f.frames.push_back(
-            t.truth[std::clamp(start + n - 1, 0, static_cast<int>(t.truth.size()) - 1)].joints);
-      const bool correct = NamesATarget(t, f.target_object_id);
-      Accumulate(&sum, ScoreForecast(t, start + n, f.frames), correct, f.out_of_distribution);
-      if (calls && f.target_object_id >= 0) calls->push_back({n, f.target_probability, correct});
+      std::vector<Forecast> made = forecasts(TrialWindow(*t.trial, start, n));
+      if (made.size() != count)
+        throw std::logic_error("EvaluateCurves: a window gave the wrong number of forecasts");
+      for (size_t i = 0; i < count; ++i) {
+        Forecast& f = made[i];
+        if (f.frames.empty())  // nothing predicted: the last input frame holds
+          f.frames.push_back(
+              t.truth[std::clamp(start + n - 1, 0, static_cast<int>(t.truth.size()) - 1)].joints);
+        const bool correct = NamesATarget(t, f.target_object_id);
+        Accumulate(&curves[i][n], ScoreForecast(t, start + n, f.frames), correct, f.out_of_distribution);
+        if (calls && i == 0 && f.target_object_id >= 0) calls->push_back({n, f.target_probability, correct});
+      }
     }
-  }
-  Finish(&curve);
-  return curve;
+  for (Curve& curve : curves) Finish(&curve);
+  return curves;
 }
 
 Curve ReconstructionFloor(const model::ForecastModel& m, const std::vector<TestTrial>& trials,

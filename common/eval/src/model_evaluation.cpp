@@ -80,11 +80,21 @@ Calibration MeasureCalibration(const std::vector<TargetCall>& calls) {
 std::map<std::string, Curve> EvaluateServedParts(const ServedPredictor& served,
                                                  const std::vector<TestTrial>& trials,
                                                  const std::vector<int>& input_frames, int lead_frames) {
+  const std::vector<model::Component> shown = {model::Component::kTimedReach, model::Component::kGoalReach,
+                                               model::Component::kLearnedReach};
+  const auto parts_alone = [&](const PredictorInput& input) {
+    ServedParts parts = served.Parts(input);
+    std::vector<Forecast> out;
+    for (model::Component part : shown) {
+      out.push_back(std::move(parts.forecasts[static_cast<int>(part)]));
+      out.back().out_of_distribution = parts.out_of_distribution;
+    }
+    return out;
+  };
+  std::vector<Curve> curves = EvaluateCurves(parts_alone, shown.size(), trials, input_frames, lead_frames);
   std::map<std::string, Curve> out;
-  for (model::Component part :
-       {model::Component::kTimedReach, model::Component::kGoalReach, model::Component::kLearnedReach})
-    out[std::string("served_part_") + model::Name(part)] =
-        EvaluateCurve(ServedPart(served, part), trials, input_frames, lead_frames);
+  for (size_t i = 0; i < shown.size(); ++i)
+    out[std::string("served_part_") + model::Name(shown[i])] = std::move(curves[i]);
   return out;
 }
 

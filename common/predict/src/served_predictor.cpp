@@ -178,11 +178,4 @@ Forecast ServedPredictor::Serve(const PredictorInput& input, const ServedParts& 
   return f;
 }
 
-Forecast ServedPart::Predict(const PredictorInput& input) const {
-  ServedParts parts = served_.Parts(input);
-  Forecast f = std::move(parts.forecasts[static_cast<int>(part_)]);
-  f.out_of_distribution = parts.out_of_distribution;
-  return f;
-}
-
 }  // namespace gazecast

@@ -9,6 +9,7 @@
 // values). End-pose error: at the contact frame. Average error: mean over the horizon.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "gazecast/core/reach_tracker.hpp"
@@ -49,6 +50,14 @@ struct TargetCall {
 Curve EvaluateCurve(const Predictor& predictor, const std::vector<TestTrial>& trials,
                     const std::vector<int>& input_frames, int lead_frames,
                     std::vector<TargetCall>* calls = nullptr);
+
+// The curves of several forecasts made together from each window (a blend's parts from one pass of its
+// networks): `forecasts` returns `count` of them, each scored into the curve of its place; `calls` gets the
+// first one's named targets.
+using ForecastsOfWindow = std::function<std::vector<Forecast>(const PredictorInput&)>;
+std::vector<Curve> EvaluateCurves(const ForecastsOfWindow& forecasts, size_t count,
+                                  const std::vector<TestTrial>& trials, const std::vector<int>& input_frames,
+                                  int lead_frames, std::vector<TargetCall>* calls = nullptr);
 
 // The VQ-VAE reconstruction floor: every trial encoded and decoded whole (its first 4·⌊n/4⌋ frames, the
 // rest holding the last decoded frame), scored on the same windows as the forecasts.

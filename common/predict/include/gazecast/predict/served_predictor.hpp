@@ -70,21 +70,4 @@ class ServedPredictor : public Predictor {
   MinJerkReachPredictor timed_reach_;  // timed by the motion observed
 };
 
-// One of the served forecast's parts alone, so that an evaluation shows which part carries the blend.
-class ServedPart : public Predictor {
- public:
-  ServedPart(const ServedPredictor& served, model::Component part) : served_(served), part_(part) {}
-
-  Forecast Predict(const PredictorInput& input) const override;
-  std::string ModelId() const override { return served_.ModelId(); }
-  std::string Variant() const override { return std::string("part-") + model::Name(part_); }
-  int MinInputFrames() const override { return served_.MinInputFrames(); }
-  int MaxHorizonFrames() const override { return served_.MaxHorizonFrames(); }
-  const OnsetConfig* TrainedOnset() const override { return served_.TrainedOnset(); }
-
- private:
-  const ServedPredictor& served_;
-  model::Component part_;
-};
-
 }  // namespace gazecast
