@@ -482,6 +482,14 @@ TEST(ServingFit, TrainingReachesKeepLabelsKnownWithOneValidationSubject) {
       for (const auto& by_known : agreement) differing += !(by_known[1] == by_known[0]);
   EXPECT_GT(known_label_cells, 0) << p.fit.dump();
   EXPECT_GT(differing, 0);
+
+  // The subject's own reaches among the training trials still do not make its labels known to it.
+  const model::ServingParams own = eval::FitServing(*m, validation, options, Subject(5));
+  for (const auto& cell : own.fit.at("cells"))
+    EXPECT_FALSE(cell.at("grasp_label_known").get<bool>() && cell.at("fitted_on") == "cell") << cell.dump();
+  for (const auto& bucket : own.schedules)
+    for (const auto& agreement : bucket)
+      for (const auto& by_known : agreement) EXPECT_EQ(by_known[1], by_known[0]);
 }
 
 }  // namespace

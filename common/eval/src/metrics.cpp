@@ -89,6 +89,8 @@ std::vector<Curve> EvaluateCurves(const ForecastsOfWindow& forecasts, size_t cou
                                   const std::vector<TestTrial>& trials, const std::vector<int>& input_frames,
                                   int lead_frames, std::vector<TargetCall>* calls) {
   std::vector<Curve> curves(count);
+  for (Curve& curve : curves)
+    for (int n : input_frames) curve[n];  // a length no trial counts at stays, with 0 trials
   for (int n : input_frames)
     for (const auto& t : trials) {
       if (!Counts(t, n, lead_frames)) continue;

@@ -36,7 +36,8 @@ struct ServingFitOptions {
   double ood_quantile = 0.99;
 };
 
-// Returns the model's serving parameters fitted on `validation` (the model's own are ignored).
+// Returns the model's serving parameters fitted on `validation`, the grasp offsets on `training`'s reaches
+// too (the model's own are ignored).
 model::ServingParams FitServing(const model::ForecastModel& model, const std::vector<Trial>& validation,
                                 const ServingFitOptions& options = {},
                                 const std::vector<Trial>& training = {});

@@ -1,9 +1,9 @@
 // How the served forecast combines the learned model with the simple rules (predict/served_predictor.hpp),
-// fitted on validation trials (eval/serving_fit.hpp) and stored in the model file. A forecast falls in one
-// cell by its input length, by whether the learned forecast names the object nearest the gaze, by whether
-// its input is out of distribution and by whether the grasp offsets hold the gazed object's label; each
-// cell holds the convex weights of the forecasts it blends along the forecast's frames. The named target's
-// probability is a logistic calibration of the raw one.
+// fitted on validation trials, the grasp offsets on training reaches too (eval/serving_fit.hpp), and stored
+// in the model file. A forecast falls in one cell by its input length, by whether the learned forecast names
+// the object nearest the gaze, by whether its input is out of distribution and by whether the grasp offsets
+// hold the gazed object's label; each cell holds the convex weights of the forecasts it blends along the
+// forecast's frames. The named target's probability is a logistic calibration of the raw one.
 #pragma once
 
 #include <array>
@@ -61,7 +61,7 @@ struct ServingParams {
       calibration;  // logistic coefficients over CalibrationFeatures; empty: the raw probability
   double reach_peak_speed = 0.85;  // m/s, the gaze reach rule's
   GraspOffsets grasp_offsets;  // where the timed reach puts the palm on the gazed object; none: its centre
-  nlohmann::json fit = nlohmann::json::object();  // what the fit measured on the validation trials
+  nlohmann::json fit = nlohmann::json::object();  // what the fit measured and fitted on
 
   int LengthBucket(int input_frames) const;
   const BlendSchedule& Schedule(int input_frames, GazeAgreement agreement, bool out_of_distribution,
