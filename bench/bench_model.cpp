@@ -108,6 +108,30 @@ void BM_ForecastFullHorizonFlops(benchmark::State& state) {
 }
 BENCHMARK(BM_ForecastFullHorizonFlops)->Iterations(1);
 
+// The encoder's part when a 44-frame input follows a 40-frame one, as a device's next code arrives:
+// encoding all 44 frames (0), or from the encoder's trace of the 40 (1, VqVae::EncodeFrom; the same codes,
+// tests/test_model_vqvae.cpp), the trace restored outside the timing.
+void BM_EncodeNextCode(benchmark::State& state) {
+  const model::ForecastModel& m = Predictor().Model();
+  const Trial& trial = Trials()[0];
+  const NetworkInput in = Predictor().Tokenise(TrialWindow(trial, DetectedOnset(trial, m.onset), 44));
+  const model::Mat<float>& longer = in.pose_features;
+  model::EncoderTrace<float> shorter;
+  m.vqvae->EncodeFrom(longer.topRows(40), 0, &shorter);
+  const bool from_trace = state.range(0) == 1;
+  for (auto _ : state) {
+    if (from_trace) {
+      state.PauseTiming();
+      model::EncoderTrace<float> trace = shorter;
+      state.ResumeTiming();
+      benchmark::DoNotOptimize(m.vqvae->EncodeFrom(longer, 40, &trace));
+    } else {
+      benchmark::DoNotOptimize(m.vqvae->Encode(longer));
+    }
+  }
+}
+BENCHMARK(BM_EncodeNextCode)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 // One reach as the server forecasts it: every 2 frames from 8 to 44 input frames, the served predictor,
 // without (0) and with (1) the device's memory of its previous forecast. Time per forecast.
 void BM_ServedReach(benchmark::State& state) {

@@ -194,6 +194,14 @@ void ExpectMemoryChangesNoForecast(const ServedPredictor& served) {
   EXPECT_GT(networks->Reused(), static_cast<uint64_t>(forecasts) / 3);
   EXPECT_GT(networks->Computed(), static_cast<uint64_t>(forecasts) / 3);
   EXPECT_GT(networks->PrefixTokensReused(), networks->Computed());  // more than one token per computed input
+  // A frozen encoder encodes again only the frames after those the previous input had: at least a code's
+  // four frames per computed input.
+  std::cout << networks->EncodedFramesReused() << " encoded frames reused over " << networks->Computed()
+            << " computed inputs\n";
+  if (served.Model().vqvae->arena().Frozen())
+    EXPECT_GT(networks->EncodedFramesReused(), 4 * networks->Computed());
+  else
+    EXPECT_EQ(networks->EncodedFramesReused(), 0u);
 }
 
 TEST(InputPipeline, ADevicesMemoryChangesNoForecastOfASmallModel) {

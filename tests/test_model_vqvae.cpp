@@ -83,6 +83,40 @@ TEST(ModelVqVae, CausalEncoderCodesDependOnPastFramesOnly) {
   EXPECT_GT((future.encoder().Apply(changed).topRows(3) - seen).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+// Encoding from the trace of an earlier input, as a device's memory does: a longer input, one changed in
+// the middle, a shorter one and one sharing no row all give Apply's encoding to the bit once the arena is
+// frozen, causal or not.
+TEST(ModelVqVae, EncodingFromATraceIsApplyToTheBit) {
+  for (const bool causal : {true, false}) {
+    VqConfig config = TinyConfig(true);
+    config.width = 24, config.code_dim = 8, config.causal_encoder = causal;
+    VqVae<float> vq(config, 7, 7, 12);
+    Rng rng(13);
+    for (const auto& p : vq.arena().params()) vq.arena().FillNormal(p.offset, p.size, 0.3, rng);
+    vq.arena().FreezeForInference();
+    const Mat<float> x = RandomMat(48, 7, rng).cast<float>();
+    EncoderTrace<float> trace;
+    Mat<float> last;
+    const auto expect_apply = [&](const Mat<float>& input, const std::string& what) {
+      int unchanged = 0;
+      while (unchanged < std::min(last.rows(), input.rows()) && last.row(unchanged) == input.row(unchanged))
+        ++unchanged;
+      const Mat<float> from_trace = vq.encoder().ApplyFrom(input, unchanged, &trace);
+      const Mat<float> fresh = vq.encoder().Apply(input);
+      ASSERT_EQ(from_trace.rows(), fresh.rows()) << what;
+      EXPECT_TRUE(from_trace == fresh) << what << (causal ? ", causal" : ", not causal");
+      EXPECT_EQ(vq.EncodeFrom(input, static_cast<int>(input.rows()), &trace), vq.Encode(input)) << what;
+      last = input;
+    };
+    for (int frames = 8; frames <= 44; frames += 4) expect_apply(x.topRows(frames), std::to_string(frames));
+    Mat<float> changed = x.topRows(44);
+    changed.row(17).array() += 1.0f;
+    expect_apply(changed, "row 17 changed");
+    expect_apply(x.topRows(20), "shorter");
+    expect_apply(x.bottomRows(24), "shifted");
+  }
+}
+
 TEST(ModelVqVae, QuantizesToTheNearestCode) {
   VqVae<double> vq(TinyConfig(false), 7, 7, 5);
   Rng rng(6);

@@ -1,5 +1,6 @@
 #include "gazecast/model/conv1d.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -14,16 +15,16 @@ Conv1d<S>::Conv1d(ParamArena<S>* arena, const std::string& name, const ConvShape
   b_ = arena->Add(name + ".bias", {shape.out}, false);
 }
 
-// Row t holds the k input rows that output step t sees, side by side (zeros where padding).
+// Row t − first holds the k input rows that output step t sees, side by side (zeros where padding).
 template <class S>
-Mat<S> Conv1d<S>::Columns(const Mat<S>& x) const {
+Mat<S> Conv1d<S>::Columns(const Mat<S>& x, int first) const {
   const int t_in = static_cast<int>(x.rows());
   const int t_out = shape_.OutLength(t_in);
-  Mat<S> cols = Mat<S>::Zero(t_out, shape_.kernel * shape_.in);
-  for (int t = 0; t < t_out; ++t)
+  Mat<S> cols = Mat<S>::Zero(std::max(0, t_out - first), shape_.kernel * shape_.in);
+  for (int t = first; t < t_out; ++t)
     for (int k = 0; k < shape_.kernel; ++k) {
       const int src = t * shape_.stride - shape_.pad + k * shape_.dilation;
-      if (src >= 0 && src < t_in) cols.block(t, k * shape_.in, 1, shape_.in) = x.row(src);
+      if (src >= 0 && src < t_in) cols.block(t - first, k * shape_.in, 1, shape_.in) = x.row(src);
     }
   return cols;
 }
@@ -47,6 +48,27 @@ Mat<S> Conv1d<S>::Affine(const Mat<S>& cols) const {
 template <class S>
 Mat<S> Conv1d<S>::Apply(const Mat<S>& x) const {
   return Affine(Columns(x));
+}
+
+template <class S>
+Mat<S> Conv1d<S>::ApplyRows(const Mat<S>& x, int first) const {
+  return Affine(Columns(x, first));
+}
+
+template <class S>
+int Conv1d<S>::FirstOutputSeeing(int row) const {
+  // Output t sees inputs up to t·stride − pad + (k − 1)·dilation.
+  const int reach = row + shape_.pad - (shape_.kernel - 1) * shape_.dilation;
+  return reach <= 0 ? 0 : (reach + shape_.stride - 1) / shape_.stride;
+}
+
+template <class S>
+int Conv1d<S>::ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const {
+  const int t_out = shape_.OutLength(static_cast<int>(x.rows()));
+  const int first = std::min({FirstOutputSeeing(changed), static_cast<int>(y->rows()), t_out});
+  y->conservativeResize(t_out, shape_.out);
+  if (first < t_out) y->bottomRows(t_out - first) = ApplyRows(x, first);
+  return first;
 }
 
 template <class S>

@@ -1,5 +1,7 @@
 #include "gazecast/model/resblock.hpp"
 
+#include <algorithm>
+
 namespace gazecast::model {
 
 template <class S>
@@ -26,6 +28,19 @@ Mat<S> ResBlock<S>::Apply(const Mat<S>& x) const {
   Mat<S> y = pointwise_.Apply(relu2_.Apply(dilated_.Apply(relu1_.Apply(x))));
   y += x;  // the residual added into the branch's output: no new matrix, and b + a is a + b to the bit
   return y;
+}
+
+template <class S>
+int ResBlock<S>::ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const {
+  const int t = static_cast<int>(x.rows());
+  const int first = std::min({dilated_.FirstOutputSeeing(changed), static_cast<int>(y->rows()), t});
+  y->conservativeResize(t, x.cols());
+  if (first < t) {
+    Mat<S> branch = pointwise_.Apply(relu2_.Apply(dilated_.ApplyRows(relu1_.Apply(x), first)));
+    branch += x.bottomRows(t - first);  // as Apply adds it, row for row
+    y->bottomRows(t - first) = branch;
+  }
+  return first;
 }
 
 template <class S>

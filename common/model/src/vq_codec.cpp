@@ -51,6 +51,23 @@ Mat<S> VqEncoder<S>::Apply(const Mat<S>& x) const {
 }
 
 template <class S>
+const Mat<S>& VqEncoder<S>::ApplyFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const {
+  const size_t layers = 2 + 2 + res_[0].size() + res_[1].size();
+  std::vector<Mat<S>>& out = trace->layers;
+  if (out.size() != layers) out.assign(layers, Mat<S>());
+  size_t i = 0;
+  int changed = in_.ApplyFrom(x, unchanged, &out[i]);
+  const Eigen::Index relu_rows = out[i].rows() - changed;
+  out[i].bottomRows(relu_rows) = out[i].bottomRows(relu_rows).cwiseMax(S(0));  // relu_, in place
+  for (int level = 0; level < 2; ++level) {
+    changed = down_[level].ApplyFrom(out[i], changed, &out[i + 1]), ++i;
+    for (const auto& block : res_[level]) changed = block.ApplyFrom(out[i], changed, &out[i + 1]), ++i;
+  }
+  out_.ApplyFrom(out[i], changed, &out[i + 1]);
+  return out[i + 1];
+}
+
+template <class S>
 double VqEncoder<S>::Flops(int t) const {
   double flops = in_.Flops(t);
   for (int level = 0; level < 2; ++level) {

@@ -38,6 +38,11 @@ std::vector<int> VqVae<S>::Encode(const Mat<S>& x) const {
 }
 
 template <class S>
+std::vector<int> VqVae<S>::EncodeFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const {
+  return quantizer_.Nearest(encoder_.ApplyFrom(x, unchanged, trace));
+}
+
+template <class S>
 Mat<S> VqVae<S>::Decode(const std::vector<int>& codes) const {
   return decoder_.Apply(quantizer_.Lookup(codes));
 }

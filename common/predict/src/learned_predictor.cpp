@@ -60,6 +60,18 @@ void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>
   has_prefix_ = true;
 }
 
+std::vector<int> NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<float>& pose_features) {
+  if (!vqvae.arena().Frozen()) return vqvae.Encode(pose_features);  // Eigen computes no row alone
+  int unchanged = 0;
+  if (encoded_pose_.cols() == pose_features.cols()) {
+    const Eigen::Index rows = std::min(encoded_pose_.rows(), pose_features.rows());
+    while (unchanged < rows && encoded_pose_.row(unchanged) == pose_features.row(unchanged)) ++unchanged;
+  }
+  encoded_pose_ = pose_features;
+  encoded_frames_reused_ += static_cast<uint64_t>(unchanged);
+  return vqvae.EncodeFrom(pose_features, unchanged, &encoder_trace_);
+}
+
 void NetworkMemory::Keep(const NetworkInput& in, const NetworkOutput& out) {
   pose_ = in.pose_features;
   gaze_ = in.gaze_features;
@@ -108,7 +120,7 @@ Decoding StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMe
   const Mat<float>& gaze = in.gaze_features;
   Decoding d;
   std::vector<int>& input_codes = d.out.codes.input_codes;
-  input_codes = m.vqvae->Encode(in.pose_features);
+  input_codes = memory ? memory->Encode(*m.vqvae, in.pose_features) : m.vqvae->Encode(in.pose_features);
   const Generator<float>& gen = *m.generator;
   const int read =
       memory ? memory->ReusePrefix(in.object_features, input_codes, gaze, &d.state, &d.logits) : -1;

@@ -27,6 +27,14 @@ class Conv1d {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
   Mat<S> Apply(const Mat<S>& x) const;
+  // Rows [first, T_out) of Apply(x).
+  Mat<S> ApplyRows(const Mat<S>& x, int first) const;
+  // Brings y, Apply of an input whose rows before `changed` were x's, up to Apply(x): recomputes the rows
+  // that see row `changed` or a later one (and any y lacks), keeps the others; returns the first row it
+  // recomputed. With a frozen arena every row is Apply's to the bit (the kernel computes rows alone).
+  int ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const;
+  // The first output row that sees input row `row` or a later one.
+  int FirstOutputSeeing(int row) const;
 
   const ConvShape& shape() const { return shape_; }
   double Flops(int t_in) const {
@@ -34,8 +42,8 @@ class Conv1d {
   }
 
  private:
-  Mat<S> Columns(const Mat<S>& x) const;
-  Mat<S> Affine(const Mat<S>& cols) const;  // cols · wᵀ + b
+  Mat<S> Columns(const Mat<S>& x, int first = 0) const;  // output rows [first, T_out)
+  Mat<S> Affine(const Mat<S>& cols) const;               // cols · wᵀ + b
 
   ParamArena<S>* arena_ = nullptr;
   size_t w_ = 0, b_ = 0;

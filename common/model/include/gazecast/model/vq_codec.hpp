@@ -9,6 +9,12 @@
 
 namespace gazecast::model {
 
+// Every layer's output for the input an encoder last saw, kept to encode a longer one (VqEncoder::ApplyFrom).
+template <class S>
+struct EncoderTrace {
+  std::vector<Mat<S>> layers;
+};
+
 template <class S>
 class VqEncoder {
  public:
@@ -17,6 +23,10 @@ class VqEncoder {
   Mat<S> Forward(const Mat<S>& x);  // (4n × input_dims) → (n × D_c)
   Mat<S> Backward(const Mat<S>& de);
   Mat<S> Apply(const Mat<S>& x) const;
+  // Apply(x) from the trace of an input whose first `unchanged` rows were x's (an empty trace: none),
+  // recomputing only what sees the other rows; the trace becomes x's. For a causal encoder a longer input
+  // costs its new frames alone. With a frozen arena the result is Apply's to the bit.
+  const Mat<S>& ApplyFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const;
   double Flops(int t) const;
 
  private:

@@ -33,6 +33,8 @@ class VqVae {
   Mat<S> Backward(S loss_scale);
 
   std::vector<int> Encode(const Mat<S>& x) const;  // 4n frames → n codes
+  // Encode through VqEncoder::ApplyFrom: the trace of an input whose first `unchanged` rows were x's.
+  std::vector<int> EncodeFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const;
   Mat<S> Decode(const std::vector<int>& codes) const;
 
   ParamArena<S>& arena() { return arena_; }

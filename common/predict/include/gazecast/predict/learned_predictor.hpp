@@ -43,7 +43,8 @@ struct NetworkOutput {
 // the previous one fed them (no new whole code observed since, the same canonical frame and objects) reuses
 // their whole output. Otherwise, when the objects and the first codes and gaze rows are the ones of the
 // previous input (a code was added), the transformer continues from its state after those tokens instead
-// of reading them again. Either way the output is what running the networks afresh computes, to the bit.
+// of reading them again, and the encoder reads only the frames after those the previous input shared with
+// it. Either way the output is what running the networks afresh computes, to the bit.
 class NetworkMemory : public ForecastMemory {
  public:
   // The kept output if `in` feeds the networks what the kept input did (counted as reused), else null.
@@ -58,9 +59,14 @@ class NetworkMemory : public ForecastMemory {
                   const model::Mat<float>& gaze, const model::DecodeState<float>& state,
                   const model::Mat<float>& logits);
 
+  // The codes of these encoder input rows (VqVae::Encode), with a frozen model from the encoder's trace of
+  // the last rows encoded here: only the rows after their common leading ones are encoded again.
+  std::vector<int> Encode(const model::VqVae<float>& vqvae, const model::Mat<float>& pose_features);
+
   uint64_t Reused() const { return reused_; }
   uint64_t Computed() const { return computed_; }
   uint64_t PrefixTokensReused() const { return prefix_tokens_reused_; }
+  uint64_t EncodedFramesReused() const { return encoded_frames_reused_; }  // input rows not encoded again
 
  private:
   bool has_ = false;
@@ -70,7 +76,9 @@ class NetworkMemory : public ForecastMemory {
   model::Mat<float> prefix_objects_, prefix_gaze_, prefix_logits_;
   std::vector<int> prefix_codes_;
   model::DecodeState<float> prefix_state_;
-  uint64_t reused_ = 0, computed_ = 0, prefix_tokens_reused_ = 0;
+  model::Mat<float> encoded_pose_;
+  model::EncoderTrace<float> encoder_trace_;
+  uint64_t reused_ = 0, computed_ = 0, prefix_tokens_reused_ = 0, encoded_frames_reused_ = 0;
 };
 
 // Everything one learned forecast produces.
