@@ -10,20 +10,24 @@
 
 namespace gazecast::eval {
 
+std::optional<TestTrial> PrepareTestTrial(const Trial& trial, const OnsetConfig& onset) {
+  TestTrial p;
+  p.trial = &trial;
+  p.onset = DetectedOnset(trial, onset);
+  if (p.onset < 0) return std::nullopt;
+  p.truth = HeldLastTracked(trial.frames);
+  return p;
+}
+
 std::vector<TestTrial> PrepareTestTrials(const std::vector<Trial>& trials, const OnsetConfig& onset,
                                          int* without_reach) {
   std::vector<TestTrial> out;
   int missing = 0;
   for (const auto& t : trials) {
-    TestTrial p;
-    p.trial = &t;
-    p.truth = HeldLastTracked(t.frames);
-    p.onset = DetectedOnset(t, onset);
-    if (p.onset < 0) {
+    if (std::optional<TestTrial> p = PrepareTestTrial(t, onset))
+      out.push_back(std::move(*p));
+    else
       ++missing;
-      continue;
-    }
-    out.push_back(std::move(p));
   }
   if (without_reach) *without_reach = missing;
   return out;

@@ -209,8 +209,10 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
   params.reach_peak_speed = m.serving.reach_peak_speed;
   int without_reach = 0;
   const std::vector<TestTrial> trials = PrepareTestTrials(validation, m.onset, &without_reach);
-  std::vector<TestTrial> reaches = PrepareTestTrials(training, m.onset);
-  reaches.insert(reaches.end(), trials.begin(), trials.end());
+  int training_with_reach = 0;
+  std::vector<ReachOffset> reaches = ReachOffsets(training, m.onset, &training_with_reach);
+  const std::vector<ReachOffset> validation_reaches = ReachOffsets(trials);
+  reaches.insert(reaches.end(), validation_reaches.begin(), validation_reaches.end());
   params.grasp_offsets = FitGraspOffsets(reaches);
   const std::shared_ptr<const model::ForecastModel> shared(&m, [](const model::ForecastModel*) {});
   const ServedPredictor served(shared, params.grasp_offsets);
@@ -368,7 +370,7 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
   if (!features.empty()) params.calibration = FitLogistic(features, labels);
   params.fit = {{"validation_trials", validation.size()},
                 {"trials_without_reach", without_reach},
-                {"grasp_offset_trials", reaches.size()},
+                {"grasp_offset_trials", training_with_reach + trials.size()},
                 {"windows", windows.size()},
                 {"cells", cells}};
   return params;

@@ -20,6 +20,20 @@ struct LeftOut {
   bool operator<(const LeftOut& o) const { return std::tie(label, subject) < std::tie(o.label, o.subject); }
 };
 
+// One reaching hand's grasp offset and what a fit groups and leaves it out by.
+struct ReachOffset {
+  std::string label, subject;
+  int keypoints = 0;  // its target's: the shape
+  GraspOffset offset;
+};
+std::vector<ReachOffset> ReachOffsets(const std::vector<TestTrial>& trials);
+// The same from trials not yet prepared, one trial's held frames at a time; `with_reach` (may be null)
+// counts the trials with a detected reach.
+std::vector<ReachOffset> ReachOffsets(const std::vector<Trial>& trials, const OnsetConfig& onset,
+                                      int* with_reach = nullptr);
+
+GraspOffsets FitGraspOffsets(const std::vector<ReachOffset>& reaches, const LeftOut& left_out = {},
+                             int min_samples = 8);
 GraspOffsets FitGraspOffsets(const std::vector<TestTrial>& trials, const LeftOut& left_out = {},
                              int min_samples = 8);
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "gazecast/core/reach_tracker.hpp"
@@ -25,6 +26,8 @@ struct TestTrial {
   std::vector<Frame> truth;  // the trial's frames, untracked hands holding their last tracked pose
   int onset = 0;
 };
+// The trial prepared for evaluation, if a reach is detected in it.
+std::optional<TestTrial> PrepareTestTrial(const Trial& trial, const OnsetConfig& onset);
 // The trials with a detected reach; `without_reach` (may be null) counts the others.
 std::vector<TestTrial> PrepareTestTrials(const std::vector<Trial>& trials, const OnsetConfig& onset,
                                          int* without_reach = nullptr);
