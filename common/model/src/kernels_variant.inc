@@ -38,8 +38,9 @@ inline void Store(float* p, Lanes v) {
 
 // Outputs [o, o + valid) of rows [r, r + R), valid ≤ V lanes: R × V vector accumulators, one pass over the
 // inputs, each step a broadcast input times V vectors of the transposed weights (the row padding keeps the
-// loads inside the matrix; only the valid outputs are stored). R × V ≈ 8 independent sums hide the
-// latency of the fused multiply-adds.
+// loads inside the matrix; only the valid outputs are stored). R × V ≥ 8 independent sums hide the
+// latency of the fused multiply-adds, and each weight vector loaded serves R of them. Every output is its
+// bias plus the products in input order, whatever R and V: a row's result does not depend on its block.
 template <int R, int V>
 void Chunk(const float* x, int in, const float* wt, int stride, const float* b, float* y, int out, int o,
            int valid) {
@@ -67,7 +68,10 @@ void Chunk(const float* x, int in, const float* wt, int stride, const float* b, 
 
 template <int R>
 void RowBlock(const float* x, int in, const float* wt, int stride, int out, const float* b, float* y) {
-  constexpr int kWide = R == 1 ? 8 : R == 2 ? 4 : 2;  // vectors per chunk
+  // Vectors per chunk: as many as R × kWide accumulators and kWide weight vectors leave registers for (32
+  // with AVX-512, 16 below it). 2026-12-19, one core: the 44-frame forecast 9–12 % faster than with 8, 4, 2
+  // vectors for R = 1, 2, 4 (AVX-512 and AVX2), the 8-frame one 2–6 %; outputs the same to the bit.
+  constexpr int kWide = kLanes == 16 ? (R <= 2 ? 8 : 6) : (R == 1 ? 8 : R == 2 ? 5 : 3);
   int o = 0;
   for (; o < out && o + kWide * kLanes <= stride; o += kWide * kLanes)
     Chunk<R, kWide>(x, in, wt, stride, b, y, out, o, std::min(kWide * kLanes, out - o));
