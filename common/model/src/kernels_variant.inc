@@ -69,8 +69,8 @@ void Chunk(const float* x, int in, const float* wt, int stride, const float* b, 
 template <int R>
 void RowBlock(const float* x, int in, const float* wt, int stride, int out, const float* b, float* y) {
   // Vectors per chunk: as many as R × kWide accumulators and kWide weight vectors leave registers for (32
-  // with AVX-512, 16 below it). 2026-12-19, one core: the 44-frame forecast 9–12 % faster than with 8, 4, 2
-  // vectors for R = 1, 2, 4 (AVX-512 and AVX2), the 8-frame one 2–6 %; outputs the same to the bit.
+  // with AVX-512, 16 below it). Against 8, 4, 2 vectors for R = 1, 2, 4 (2026-12-19, one core): the 44-frame
+  // forecast 16 % faster with AVX-512, 8–11 % with AVX2, the 8-frame one within the noise; same outputs.
   constexpr int kWide = kLanes == 16 ? (R <= 2 ? 8 : 6) : (R == 1 ? 8 : R == 2 ? 5 : 3);
   int o = 0;
   for (; o < out && o + kWide * kLanes <= stride; o += kWide * kLanes)
