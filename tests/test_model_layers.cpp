@@ -235,7 +235,9 @@ TEST(Kernels, EveryInstructionSetComputesTheSameAffineMap) {
                                       {11, 288, 126},
                                       {3, 7, 5},
                                       {6, 12, 257},
-                                      {2, 16, 33}}) {
+                                      {2, 16, 33},
+                                      {2, 16, 64},  // an odd chunk width's tail ends on the padded row's end
+                                      {3, 9, 64}}) {
     const Mat<float> x = RandomMat(rows, in, rng).cast<float>(), w = RandomMat(out, in, rng).cast<float>();
     const int stride =
         (out + kernels::kTransposedAlign - 1) / kernels::kTransposedAlign * kernels::kTransposedAlign;

@@ -24,7 +24,7 @@ namespace {
 using Lanes = float __attribute__((vector_size(GAZECAST_VECTOR_BYTES)));
 constexpr int kLanes = GAZECAST_VECTOR_BYTES / sizeof(float);
 constexpr int kRowBlock = 4;  // input rows per register block
-static_assert(kTransposedAlign % (2 * kLanes) == 0, "a padded row must hold whole two-vector chunks");
+static_assert(kTransposedAlign % kLanes == 0, "a padded row must hold whole vectors");
 
 inline Lanes Load(const float* p) {
   Lanes v;
@@ -75,8 +75,11 @@ void RowBlock(const float* x, int in, const float* wt, int stride, int out, cons
   int o = 0;
   for (; o < out && o + kWide * kLanes <= stride; o += kWide * kLanes)
     Chunk<R, kWide>(x, in, wt, stride, b, y, out, o, std::min(kWide * kLanes, out - o));
-  for (; o < out; o += 2 * kLanes)
+  // The rest in two-vector chunks, and one vector where two would load past the padded row (after an odd
+  // kWide).
+  for (; o < out && o + 2 * kLanes <= stride; o += 2 * kLanes)
     Chunk<R, 2>(x, in, wt, stride, b, y, out, o, std::min(2 * kLanes, out - o));
+  if (o < out) Chunk<R, 1>(x, in, wt, stride, b, y, out, o, out - o);
 }
 
 }  // namespace

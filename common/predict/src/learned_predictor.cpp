@@ -67,9 +67,11 @@ std::vector<int> NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<floa
     const Eigen::Index rows = std::min(encoded_pose_.rows(), pose_features.rows());
     while (unchanged < rows && encoded_pose_.row(unchanged) == pose_features.row(unchanged)) ++unchanged;
   }
+  encoded_pose_.resize(0, 0);  // until the trace is all of this input's (an exception may stop it half way)
+  std::vector<int> codes = vqvae.EncodeFrom(pose_features, unchanged, &encoder_trace_);
   encoded_pose_ = pose_features;
   encoded_frames_reused_ += static_cast<uint64_t>(unchanged);
-  return vqvae.EncodeFrom(pose_features, unchanged, &encoder_trace_);
+  return codes;
 }
 
 void NetworkMemory::Keep(const NetworkInput& in, const NetworkOutput& out) {
