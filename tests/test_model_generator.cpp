@@ -105,6 +105,29 @@ TEST(ModelGeneratorCache, ExtendingAKeptStateEqualsExtendingAtOnceToTheBit) {
   }
 }
 
+// A fresh forecast reads the object token and its observed codes in one pass (one stream of the weights
+// instead of two); that must be what the object token's pass and then the codes' compute.
+TEST(ModelGeneratorCache, BeginningWithThePrefixEqualsBeginThenExtendToTheBit) {
+  Rng rng(26);
+  const std::unique_ptr<Generator<float>> frozen = FrozenServedSizeGenerator(25, rng);
+  const Generator<float>& gen = *frozen;
+  for (int observed : {1, 2, 11}) {
+    const GeneratorInput<double> in = RandomInput(rng, observed, 3);
+    const Mat<float> objects = in.objects.cast<float>(), gaze = in.gaze.cast<float>();
+    Mat<float> logits;
+    DecodeState<float> apart = gen.Begin(objects, &logits);
+    const Mat<float> apart_logits = gen.Extend(in.codes, gaze, &apart);
+    Mat<float> together_logits;
+    const DecodeState<float> together = gen.Begin(objects, in.codes, gaze, &together_logits);
+    EXPECT_TRUE(together_logits == apart_logits) << observed << " codes";
+    EXPECT_EQ(together.position, apart.position);
+    for (int l = 0; l < kServedLayers; ++l)
+      EXPECT_TRUE(together.caches[l].length == apart.caches[l].length &&
+                  together.caches[l].k == apart.caches[l].k && together.caches[l].v == apart.caches[l].v)
+          << observed << " codes, layer " << l;
+  }
+}
+
 // Several devices' decoding steps in one pass over the weights must each be what the device's own Step
 // computes, as devices come and go between steps (a decoding ends when it predicts End).
 TEST(ModelGeneratorCache, StepsOfSeveralDecodingsAtOnceEqualEachAloneToTheBit) {

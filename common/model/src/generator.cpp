@@ -62,10 +62,20 @@ Mat<S> Generator<S>::Head(const Mat<S>& tokens, DecodeState<S>* state) const {
 
 template <class S>
 DecodeState<S> Generator<S>::Begin(const Mat<S>& objects, Mat<S>* logits) const {
+  return Begin(objects, {}, Mat<S>(0, kGazeFeatureDims), logits);
+}
+
+template <class S>
+DecodeState<S> Generator<S>::Begin(const Mat<S>& objects, const std::vector<int>& codes,
+                                   const Mat<S>& gaze_rows, Mat<S>* logits) const {
   DecodeState<S> state;
   state.caches.resize(blocks_.size());
   for (auto& cache : state.caches) cache.Reset(config_.max_tokens, config_.dim);
-  *logits = Head(objects_.Apply(objects), &state);
+  const Eigen::Index observed = static_cast<Eigen::Index>(codes.size());
+  Mat<S> tokens(1 + observed, config_.dim);
+  tokens.row(0) = objects_.Apply(objects);
+  if (observed > 0) tokens.bottomRows(observed) = fusion_.Apply(codes, gaze_rows);
+  *logits = Head(tokens, &state);
   return state;
 }
 

@@ -127,8 +127,7 @@ Decoding StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMe
   const int read =
       memory ? memory->ReusePrefix(in.object_features, input_codes, gaze, &d.state, &d.logits) : -1;
   if (read < 0) {
-    d.state = gen.Begin(in.object_features, &d.logits);
-    d.logits = gen.Extend(input_codes, gaze, &d.state);
+    d.state = gen.Begin(in.object_features, input_codes, gaze, &d.logits);
   } else if (read < in.codes_in) {
     d.logits = gen.Extend(std::vector<int>(input_codes.begin() + read, input_codes.end()),
                           gaze.bottomRows(in.codes_in - read), &d.state);

@@ -45,9 +45,11 @@ class Generator {
   Mat<S> Forward(const GeneratorInput<S>& in);
   GeneratorGradients<S> Backward(const Mat<S>& dlogits);
 
-  // Cached decoding: Begin feeds the object token, Step one code token, Extend several at once (the observed
-  // prefix in one pass); each returns the logits of its last position.
+  // Cached decoding: Begin feeds the object token (and the observed prefix, all in one pass over the
+  // weights), Step one code token, Extend several at once; each returns the logits of its last position.
   DecodeState<S> Begin(const Mat<S>& objects, Mat<S>* logits) const;
+  DecodeState<S> Begin(const Mat<S>& objects, const std::vector<int>& codes, const Mat<S>& gaze_rows,
+                       Mat<S>* logits) const;
   Mat<S> Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const;
   Mat<S> Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows, DecodeState<S>* state) const;
   // One Step for each of several decodings in one pass over the weights: code i and gaze row i go to
