@@ -211,8 +211,8 @@ class PeerModel:
         gen = self.generator
         input_codes = self.vqvae.encode(pose_features)
         state = gen.begin()
-        gen.head(gen.object_token(object_features), state)
-        logits = gen.head(gen.code_tokens(input_codes, gaze_features), state)
+        prefix = torch.cat([gen.object_token(object_features), gen.code_tokens(input_codes, gaze_features)])
+        logits = gen.head(prefix, state)  # the object token and the observed codes in one pass, as the C++ side
         held_gaze = gaze_features[-1:, -4:].repeat(1, FRAMES_PER_CODE)  # future tokens hold the last gaze
         predicted = []
         for k in range(self.horizon_codes):

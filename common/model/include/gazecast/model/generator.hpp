@@ -45,8 +45,10 @@ class Generator {
   Mat<S> Forward(const GeneratorInput<S>& in);
   GeneratorGradients<S> Backward(const Mat<S>& dlogits);
 
-  // Cached decoding: Begin feeds the object token (and the observed prefix, all in one pass over the
-  // weights), Step one code token, Extend several at once; each returns the logits of its last position.
+  // Cached decoding: Begin feeds the object token, Step one code token, Extend several at once; each gives
+  // the logits of its last position (Begin through `logits`). Begin with codes (gaze_rows: one row each)
+  // feeds the object token and them in one pass over the weights; once frozen for inference that is Begin
+  // then Extend to the bit.
   DecodeState<S> Begin(const Mat<S>& objects, Mat<S>* logits) const;
   DecodeState<S> Begin(const Mat<S>& objects, const std::vector<int>& codes, const Mat<S>& gaze_rows,
                        Mat<S>* logits) const;
