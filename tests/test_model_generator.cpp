@@ -77,6 +77,11 @@ TEST_P(ModelGenerator, CachedDecodingGivesTheSameLogits) {
   EXPECT_LT((logits - full.row(4)).cwiseAbs().maxCoeff(), 1e-12);
   logits = gen.Step(in.codes[4], in.gaze.row(4), &prefilled);
   EXPECT_LT((logits - full.row(5)).cwiseAbs().maxCoeff(), 1e-12);
+  // The object token and that prefix in one pass, then one more step.
+  DecodeState<double> begun = gen.Begin(in.objects, prefix, in.gaze.topRows(4), &logits);
+  EXPECT_LT((logits - full.row(4)).cwiseAbs().maxCoeff(), 1e-12);
+  logits = gen.Step(in.codes[4], in.gaze.row(4), &begun);
+  EXPECT_LT((logits - full.row(5)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 // A server continues a device's kept transformer state with the newly observed codes instead of reading the
