@@ -4,13 +4,15 @@
 // the server's status: forecasts due, superseded, and skipped (due, neither superseded nor received).
 // Each row plays for at least --min-seconds and until --forecasts are measured; the forecasts of hands
 // samples published in its first --warm-up seconds (devices joining, sessions starting) are received and
-// accounted for but not in the latency percentiles.
+// accounted for but not in the latency percentiles. The forecasts are read by a participant of their own
+// (--subscriber own), as a separate client's would be, or by the one that writes the sensor streams.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -61,20 +63,23 @@ struct ServerCounts {
   uint64_t statuses = 0, due = 0, superseded = 0;
 };
 
+// The devices' sensor streams go out through `sensors`; forecasts and statuses come in through `client`,
+// which may be the same participant.
 class LatencyProbe {
  public:
-  explicit LatencyProbe(dds::DdsParticipant& p)
-      : hands_(p, topic::kHands, "hands_writer"),
-        gaze_(p, topic::kGaze, "gaze_writer"),
-        objects_(p, topic::kObjects, "objects_writer"),
-        forecasts_(p, topic::kForecast, "forecast_reader",
+  LatencyProbe(dds::DdsParticipant& sensors, dds::DdsParticipant& client)
+      : hands_(sensors, topic::kHands, "hands_writer"),
+        gaze_(sensors, topic::kGaze, "gaze_writer"),
+        objects_(sensors, topic::kObjects, "objects_writer"),
+        forecasts_(client, topic::kForecast, "forecast_reader",
                    [this](const gazecast_msgs::msg::Forecast& f, const auto&) { OnForecast(f); }),
-        status_(p, topic::kStatus, "status_reader", [this](const gazecast_msgs::msg::Status& s, const auto&) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          ++counts_.statuses;
-          counts_.due = s.forecasts_due();
-          counts_.superseded = s.forecasts_superseded();
-        }) {}
+        status_(client, topic::kStatus, "status_reader",
+                [this](const gazecast_msgs::msg::Status& s, const auto&) {
+                  std::lock_guard<std::mutex> lock(mutex_);
+                  ++counts_.statuses;
+                  counts_.due = s.forecasts_due();
+                  counts_.superseded = s.forecasts_superseded();
+                }) {}
 
   bool WaitForServer(double seconds) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -192,6 +197,7 @@ struct BenchArgs {
   double speed = 4.0;
   std::vector<int> devices = {1, 16};
   std::string clocks = "aligned";  // or "independent": the devices' camera ticks spread over a frame period
+  std::string subscriber = "own";  // or "shared": the forecasts' reader in the sensors' participant
   std::string json_file;
 };
 
@@ -210,16 +216,18 @@ int RunBench(const BenchArgs& a) {
       (dir / "server.txt").string());
   dds::DdsOptions options;
   options.domain_id = domain;
-  dds::DdsParticipant participant(options);
-  LatencyProbe probe(participant);
+  dds::DdsParticipant sensors(options);
+  std::optional<dds::DdsParticipant> client;
+  if (a.subscriber == "own") client.emplace(options);
+  LatencyProbe probe(sensors, client ? *client : sensors);
   if (!probe.WaitForServer(20)) {
     std::fprintf(stderr, "bench_latency: the server did not come up:\n%s\n", server.Output().c_str());
     return 1;
   }
   std::printf(
       "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %d input frame(s), "
-      "playback x%g, %s camera clocks, batches of at most %d\n",
-      a.model.c_str(), every, speed, a.clocks.c_str(), a.batch);
+      "playback x%g, %s camera clocks, batches of at most %d, the subscriber's participant: %s\n",
+      a.model.c_str(), every, speed, a.clocks.c_str(), a.batch, a.subscriber.c_str());
   std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %10s %8s %14s %14s\n", "devices", "due", "received",
               "measured", "superseded", "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms", "server p50 ms",
               "server p99 ms");
@@ -258,6 +266,7 @@ int RunBench(const BenchArgs& a) {
                                                  {"speed", speed},
                                                  {"clocks", a.clocks},
                                                  {"max_forecast_batch", a.batch},
+                                                 {"subscriber", a.subscriber},
                                                  {"rows", rows},
                                                  {"real_time", kRealTime},
                                                  {"most_devices_in_real_time", most_in_real_time}}
@@ -306,6 +315,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--batch", a.batch, "the server's max_forecast_batch: forecasts a worker computes together")
       ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  app.add_option("--subscriber", a.subscriber,
+                 "own: forecasts are read by a participant of their own, as a separate client reads them; "
+                 "shared: by the participant that writes the sensor streams")
+      ->check(CLI::IsMember({"own", "shared"}))
       ->capture_default_str();
   app.add_option("--json", a.json_file, "also write the rows to FILE as JSON");
   return gazecast::cli::RunProgram(app, argc, argv, [&] { return gazecast::bench::RunBench(a); });
