@@ -5,7 +5,9 @@
 // Each row plays for at least --min-seconds and until --forecasts are measured; the forecasts of hands
 // samples published in its first --warm-up seconds (devices joining, sessions starting) are received and
 // accounted for but not in the latency percentiles. The forecasts are read by a participant of their own
-// (--subscriber own), as a separate client's would be, or by the one that writes the sensor streams.
+// (--subscriber own), as a separate client's would be, or by the one that writes the sensor streams. Each
+// row's p99 is also split into stages by the samples' DDS source and reception timestamps (one clock, as on
+// loopback): the input's way to the server ("in"), the server's own time, the forecast's way back ("out").
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -46,8 +48,10 @@ double Percentile(std::vector<double> v, double p) {
 
 struct RunResult {
   int devices = 0;
-  std::vector<double> end_to_end, server;  // after the warm-up
-  uint64_t received = 0;                   // every forecast of this row, warm-up included
+  // After the warm-up: end to end, and its stages: the input's way to the server, the server's own time
+  // (from its receipt of the input to its write of the forecast) and the forecast's way to the subscriber.
+  std::vector<double> end_to_end, input, server, output;
+  uint64_t received = 0;  // every forecast of this row, warm-up included
   double seconds = 0.0;
   uint64_t due = 0, superseded = 0, skipped = 0;
 };
@@ -72,7 +76,7 @@ class LatencyProbe {
         gaze_(sensors, topic::kGaze, "gaze_writer"),
         objects_(sensors, topic::kObjects, "objects_writer"),
         forecasts_(client, topic::kForecast, "forecast_reader",
-                   [this](const gazecast_msgs::msg::Forecast& f, const auto&) { OnForecast(f); }),
+                   [this](const gazecast_msgs::msg::Forecast& f, const auto& info) { OnForecast(f, info); }),
         status_(client, topic::kStatus, "status_reader",
                 [this](const gazecast_msgs::msg::Status& s, const auto&) {
                   std::lock_guard<std::mutex> lock(mutex_);
@@ -167,15 +171,19 @@ class LatencyProbe {
   }
 
  private:
-  void OnForecast(const gazecast_msgs::msg::Forecast& f) {
+  void OnForecast(const gazecast_msgs::msg::Forecast& f, const eprosima::fastdds::dds::SampleInfo& info) {
     const double now = dds::WallClockSeconds();
+    const double written = 1e-9 * static_cast<double>(info.source_timestamp.to_ns());
+    const double received = 1e-9 * static_cast<double>(info.reception_timestamp.to_ns());
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = published_.find({f.device_id(), StampKey(f.header().stamp())});
     if (it == published_.end()) return;  // an earlier run's, kept for late joiners
     ++result_.received;
     if (it->second < measure_from_) return;
     result_.end_to_end.push_back(now - it->second);
+    result_.input.push_back(written - f.server_latency() - it->second);
     result_.server.push_back(f.server_latency());
+    result_.output.push_back(received - written);
   }
 
   dds::TopicWriter<gazecast_msgs::msg::HandsPubSubType> hands_;
@@ -228,20 +236,22 @@ int RunBench(const BenchArgs& a) {
       "end-to-end forecast latency over DDS (loopback), model %s, a forecast every %d input frame(s), "
       "playback x%g, %s camera clocks, batches of at most %d, the subscriber's participant: %s\n",
       a.model.c_str(), every, speed, a.clocks.c_str(), a.batch, a.subscriber.c_str());
-  std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %10s %8s %14s %14s\n", "devices", "due", "received",
-              "measured", "superseded", "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms", "server p50 ms",
-              "server p99 ms");
+  std::printf("%8s %8s %10s %10s %10s %10s %10s %10s %10s %8s %14s %14s %12s %12s\n", "devices", "due",
+              "received", "measured", "superseded", "skipped", "p50 ms", "p90 ms", "p99 ms", "max ms",
+              "server p50 ms", "server p99 ms", "in p99 ms", "out p99 ms");
   nlohmann::json rows = nlohmann::json::array();
   int most_in_real_time = 0;
   for (int devices : a.devices) {
     const RunResult r = probe.Run(devices, a.length, speed, a.clocks == "independent", 1);
     const double p50 = 1e3 * Percentile(r.end_to_end, 0.5), p99 = 1e3 * Percentile(r.end_to_end, 0.99);
     const double server_p50 = 1e3 * Percentile(r.server, 0.5), server_p99 = 1e3 * Percentile(r.server, 0.99);
-    std::printf("%8d %8llu %10llu %10zu %10llu %10llu %10.2f %10.2f %10.2f %8.2f %14.3f %14.3f\n", devices,
-                static_cast<unsigned long long>(r.due), static_cast<unsigned long long>(r.received),
-                r.end_to_end.size(), static_cast<unsigned long long>(r.superseded),
-                static_cast<unsigned long long>(r.skipped), p50, 1e3 * Percentile(r.end_to_end, 0.9), p99,
-                1e3 * Percentile(r.end_to_end, 1.0), server_p50, server_p99);
+    const double input_p99 = 1e3 * Percentile(r.input, 0.99), output_p99 = 1e3 * Percentile(r.output, 0.99);
+    std::printf(
+        "%8d %8llu %10llu %10zu %10llu %10llu %10.2f %10.2f %10.2f %8.2f %14.3f %14.3f %12.3f %12.3f\n",
+        devices, static_cast<unsigned long long>(r.due), static_cast<unsigned long long>(r.received),
+        r.end_to_end.size(), static_cast<unsigned long long>(r.superseded),
+        static_cast<unsigned long long>(r.skipped), p50, 1e3 * Percentile(r.end_to_end, 0.9), p99,
+        1e3 * Percentile(r.end_to_end, 1.0), server_p50, server_p99, input_p99, output_p99);
     std::fflush(stdout);
     rows.push_back({{"devices", devices},
                     {"due", r.due},
@@ -253,6 +263,8 @@ int RunBench(const BenchArgs& a) {
                     {"skipped", r.skipped},
                     {"server_p50_ms", server_p50},
                     {"server_p99_ms", server_p99},
+                    {"input_p99_ms", input_p99},
+                    {"output_p99_ms", output_p99},
                     {"seconds", r.seconds}});
     const bool in_real_time =
         p99 <= 50.0 && r.skipped == 0 && 100 * r.superseded <= r.due && !r.end_to_end.empty();
