@@ -5,9 +5,11 @@
 // Each row plays for at least --min-seconds and until --forecasts are measured; the forecasts of hands
 // samples published in its first --warm-up seconds (devices joining, sessions starting) are received and
 // accounted for but not in the latency percentiles. The forecasts are read by a participant of their own
-// (--subscriber own), as a separate client's would be, or by the one that writes the sensor streams. Each
-// row's p99 is also split into stages by the samples' DDS source and reception timestamps (one clock, as on
-// loopback): the input's way to the server ("in"), the server's own time, the forecast's way back ("out").
+// (--subscriber own), as a client has its own, or by the one that writes the sensor streams. Each row also
+// gives the p99 of each stage, by the samples' DDS source and reception timestamps (one clock, as on
+// loopback): "in", from the hand sample's publication to the server's receipt of it plus the forecast's wait
+// in Write before Fast DDS stamps it; the server's own time (to the call of Write); "out", from that stamp to
+// the subscriber's reception. Percentiles of stages do not add up to the end-to-end one.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -186,16 +188,17 @@ class LatencyProbe {
     result_.output.push_back(received - written);
   }
 
-  dds::TopicWriter<gazecast_msgs::msg::HandsPubSubType> hands_;
-  dds::TopicWriter<gazecast_msgs::msg::GazePubSubType> gaze_;
-  dds::TopicWriter<gazecast_msgs::msg::ObjectsPubSubType> objects_;
-  dds::TopicReader<gazecast_msgs::msg::ForecastPubSubType> forecasts_;
-  dds::TopicReader<gazecast_msgs::msg::StatusPubSubType> status_;
+  // What the readers' callbacks touch comes first, so that it outlives them.
   std::mutex mutex_;
   ServerCounts counts_;
   std::map<std::pair<std::string, int64_t>, double> published_;
   double measure_from_ = 0;  // wall clock: hands published before it are the warm-up
   RunResult result_;
+  dds::TopicWriter<gazecast_msgs::msg::HandsPubSubType> hands_;
+  dds::TopicWriter<gazecast_msgs::msg::GazePubSubType> gaze_;
+  dds::TopicWriter<gazecast_msgs::msg::ObjectsPubSubType> objects_;
+  dds::TopicReader<gazecast_msgs::msg::ForecastPubSubType> forecasts_;
+  dds::TopicReader<gazecast_msgs::msg::StatusPubSubType> status_;
 };
 
 struct BenchArgs {
@@ -329,7 +332,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
   app.add_option("--subscriber", a.subscriber,
-                 "own: forecasts are read by a participant of their own, as a separate client reads them; "
+                 "own: forecasts are read by a participant of their own, as a client has its own; "
                  "shared: by the participant that writes the sensor streams")
       ->check(CLI::IsMember({"own", "shared"}))
       ->capture_default_str();

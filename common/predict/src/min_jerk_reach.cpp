@@ -48,7 +48,8 @@ struct Candidate {
 // The distances at the reaches' starts that fit `distances` best for each (start, duration) of
 // `candidates`, and their costs. The prior: a reach of that distance at `peak_speed`. A pass over the frames
 // fits kLanes candidates side by side in vector registers; each lane takes the steps of one candidate fitted
-// alone, in the same order, so a fit does not depend on its neighbours (nor on the CPU's vector width).
+// alone, in the same order, so a fit does not depend on its neighbours (nor, compiled without FMA contraction
+// as CMake compiles this file, on the CPU).
 void FitDistances(const std::vector<double>& distances, double frame_rate, double peak_speed,
                   const std::vector<Candidate>& candidates, std::vector<FittedReach>* fits) {
   using Pair = double __attribute__((vector_size(2 * sizeof(double))));  // one SSE2 register
@@ -105,6 +106,7 @@ std::optional<double> ObservedTimeLeft(const std::vector<Frame>& held, double fr
   // A coarse grid of starts and (logarithmically spaced) durations, then finer grids around the best.
   constexpr int kStarts = 12, kDurations = 18, kLevels = 6, kReach = 3;
   std::vector<Candidate> candidates;
+  candidates.reserve((kStarts + 1) * (kDurations + 1));
   std::vector<FittedReach> fits;
   FittedReach best;
   const auto keep_best = [&] {
