@@ -50,8 +50,7 @@ double Percentile(std::vector<double> v, double p) {
 
 struct RunResult {
   int devices = 0;
-  // After the warm-up: end to end, and its stages: the input's way to the server, the server's own time
-  // (from its receipt of the input to its write of the forecast) and the forecast's way to the subscriber.
+  // After the warm-up: end to end, and its stages "in", server and "out" (defined at the top of the file).
   std::vector<double> end_to_end, input, server, output;
   uint64_t received = 0;  // every forecast of this row, warm-up included
   double seconds = 0.0;
