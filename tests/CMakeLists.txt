@@ -55,6 +55,9 @@ gazecast_test(test_model_vqvae test_model_vqvae.cpp LINK gazecast_model)
 gazecast_test(test_model_generator test_model_generator.cpp LINK gazecast_model)
 gazecast_test(test_model_file test_model_file.cpp LINK gazecast_model)
 gazecast_test(test_model_training test_model_training.cpp LINK gazecast_train gazecast_predict gazecast_data)
+gazecast_test(test_reach_timing test_reach_timing.cpp LINK gazecast_predict)
+# Its scalar reference fit must round as the library's fit does: no FMA contraction in either.
+set_source_files_properties(test_reach_timing.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # Interop with a second DDS vendor (client/cyclone/): only when Cyclone DDS was found for the client.
 if(TARGET gazecast-cyclone-listener)

@@ -119,37 +119,6 @@ TEST(EvalMetrics, ScoreHoldsTheLastFrameAndTheReachEndsAtTheGazedObject) {
   EXPECT_LT((PalmPosition(f.frames.back(), f.moving_hand) - nearest->Centre()).norm(), 1e-9);
 }
 
-// A palm that reaches from rest along a minimum-jerk profile: the time left is read back from the frames
-// observed, whatever the reach's speed (the prior's 0.85 m/s gives 1.1 s here): to within a frame from 12
-// noise-free frames, and to a tenth of the reach from 8 (where the prior weighs more) or with 2 mm of noise.
-TEST(EvalQuick, ObservedTimeLeftRecoversTheReachTiming) {
-  using namespace gazecast;
-  const double rate = 30, start = -0.1;  // the reach began 3 frames before the first observed one
-  const Eigen::Vector3d from(0.1, -0.3, 0.9), goal(0.45, 0.05, 0.95);
-  Rng rng(3);
-  for (double duration : {0.6, 0.9, 1.4})
-    for (int frames : {8, 12, 16, 24})
-      for (double noise : {0.0, 0.002}) {
-        if ((frames - 1) / rate > start + 0.8 * duration) continue;  // the reach is nearly over
-        std::vector<Frame> held(frames);
-        for (int i = 0; i < frames; ++i) {
-          const double u = std::clamp((i / rate - start) / duration, 0.0, 1.0);
-          const double share = u * u * u * (10 - 15 * u + 6 * u * u);
-          const Eigen::Vector3d palm = from + share * (goal - from) +
-                                       noise * Eigen::Vector3d(rng.Normal(), rng.Normal(), rng.Normal());
-          for (int j = 0; j < kJointsPerHand; ++j) held[i].SetJoint(Side::kRight, j, palm);
-          held[i].tracked[0] = held[i].tracked[1] = true;
-        }
-        const auto left = ObservedTimeLeft(held, rate, Side::kRight, goal, /*peak_speed=*/0.85);
-        ASSERT_TRUE(left.has_value()) << duration << " s, " << frames << " frames";
-        const double truth = start + duration - (frames - 1) / rate;
-        EXPECT_NEAR(*left, truth, noise > 0 || frames < 12 ? 0.1 * duration : 0.02)
-            << duration << " s, " << frames << " frames, noise " << noise;
-      }
-  std::vector<Frame> still(10);  // a palm that does not approach has no reach to read
-  EXPECT_FALSE(ObservedTimeLeft(still, rate, Side::kRight, goal).has_value());
-}
-
 // Reaches of either hand whose palms stop at a planted place relative to their objects, seen from wherever
 // the reach comes: the fit reads each label's offset back in the reach's frame, the median shrugging off a
 // few grasps that went elsewhere; a label with too few reaches is left to its shape's and every object's.

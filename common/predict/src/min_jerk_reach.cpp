@@ -6,6 +6,7 @@
 
 #include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/kinematics.hpp"
+#include "gazecast/predict/reach_timing.hpp"
 
 namespace gazecast {
 
@@ -31,109 +32,7 @@ struct Quintic {
   }
 };
 
-// A reach from rest fitted to the palm's distance to its goal: it starts at `start` (s, the first frame at
-// 0), lasts `duration` and starts `distance` away. `cost`: the squared residuals in units of the tracking
-// noise plus the prior's penalty on the duration.
-struct FittedReach {
-  double start = 0, duration = 1, distance = 0, cost = INFINITY;
-};
-
-constexpr double kTrackingNoise = 0.003;  // m per frame, the residuals' scale
-constexpr double kPriorSpread = 0.35;     // the prior duration's standard deviation, in log units
-
-struct Candidate {
-  double start, duration;  // s
-};
-
-// The distances at the reaches' starts that fit `distances` best for each (start, duration) of
-// `candidates`, and their costs. The prior: a reach of that distance at `peak_speed`. A pass over the frames
-// fits kLanes candidates side by side in vector registers; each lane takes the steps of one candidate fitted
-// alone, in the same order, so a fit does not depend on its neighbours (nor, compiled without FMA contraction
-// as CMake compiles this file, on the CPU).
-void FitDistances(const std::vector<double>& distances, double frame_rate, double peak_speed,
-                  const std::vector<Candidate>& candidates, std::vector<FittedReach>* fits) {
-  using Pair = double __attribute__((vector_size(2 * sizeof(double))));  // one SSE2 register
-  constexpr size_t kPairs = 4, kLanes = 2 * kPairs;
-  const Pair zero = {}, one = zero + 1;
-  double rr = 0;  // least squares of distance ≈ start distance · share of it left
-  for (double d : distances) rr += d * d;
-  fits->resize(candidates.size());
-  for (size_t first = 0; first < candidates.size(); first += kLanes) {
-    const size_t lanes = std::min(kLanes, candidates.size() - first);
-    Pair start[kPairs], duration[kPairs], rg[kPairs] = {}, gg[kPairs] = {};
-    for (size_t l = 0; l < kLanes; ++l) {  // unused lanes repeat the last candidate
-      const Candidate& c = candidates[first + std::min(l, lanes - 1)];
-      start[l / 2][l % 2] = c.start, duration[l / 2][l % 2] = c.duration;
-    }
-    for (size_t i = 0; i < distances.size(); ++i) {
-      const double t = i / frame_rate;
-      for (size_t p = 0; p < kPairs; ++p) {
-        Pair u = (t - start[p]) / duration[p];  // the reach's phase, clamped to [0, 1] as std::clamp does
-        u = u < zero ? zero : u;
-        u = one < u ? one : u;
-        const Pair left =
-            1 - u * u * u * (10 - 15 * u + 6 * u * u);  // of the distance: 1 − minimum-jerk share
-        rg[p] += distances[i] * left, gg[p] += left * left;
-      }
-    }
-    for (size_t l = 0; l < lanes; ++l) {
-      const double lane_rg = rg[l / 2][l % 2], lane_gg = gg[l / 2][l % 2];
-      FittedReach& fit = (*fits)[first + l];
-      fit = {start[l / 2][l % 2], duration[l / 2][l % 2], lane_gg > 0 ? lane_rg / lane_gg : 0, 0};
-      fit.cost = std::max(0.0, rr - fit.distance * lane_rg) / (kTrackingNoise * kTrackingNoise);
-      if (peak_speed > 0 && fit.distance > 0)
-        fit.cost += std::pow(std::log(fit.duration * peak_speed / (1.875 * fit.distance)) / kPriorSpread, 2);
-    }
-  }
-}
-
-constexpr int kFitFrames = 4;            // fewer observed frames say nothing of the profile
-constexpr double kShortestReach = 0.25;  // s
-constexpr double kLongestReach = 3.0;    // s
-constexpr double kEarliestStart = -0.6;  // s before the first frame: the onset's detection lags the motion
-constexpr double kApproach = 0.005;      // m the palm must have closed on the goal
-
 }  // namespace
-
-std::optional<double> ObservedTimeLeft(const std::vector<Frame>& held, double frame_rate, Side hand,
-                                       const Eigen::Vector3d& goal, double peak_speed) {
-  const int n = static_cast<int>(held.size());
-  if (n < kFitFrames) return std::nullopt;
-  std::vector<double> distances;
-  for (const Frame& f : held) distances.push_back((goal - PalmPosition(f.joints, hand)).norm());
-  if (distances.front() - distances.back() < kApproach) return std::nullopt;
-  const double last = (n - 1) / frame_rate;
-  // A coarse grid of starts and (logarithmically spaced) durations, then finer grids around the best.
-  constexpr int kStarts = 12, kDurations = 18, kLevels = 6, kReach = 3;
-  std::vector<Candidate> candidates;
-  candidates.reserve((kStarts + 1) * (kDurations + 1));
-  std::vector<FittedReach> fits;
-  FittedReach best;
-  const auto keep_best = [&] {
-    FitDistances(distances, frame_rate, peak_speed, candidates, &fits);
-    for (const FittedReach& f : fits)
-      if (f.cost < best.cost) best = f;
-    candidates.clear();
-  };
-  double start_step = (last - kEarliestStart) / kStarts,
-         log_step = std::log(kLongestReach / kShortestReach) / kDurations;
-  for (int a = 0; a <= kStarts; ++a)
-    for (int b = 0; b <= kDurations; ++b)
-      candidates.push_back({kEarliestStart + a * start_step, kShortestReach * std::exp(b * log_step)});
-  keep_best();
-  for (int level = 0; level < kLevels; ++level) {
-    start_step /= 2, log_step /= 2;
-    const FittedReach centre = best;
-    for (int a = -kReach; a <= kReach; ++a)
-      for (int b = -kReach; b <= kReach; ++b)
-        candidates.push_back(
-            {std::clamp(centre.start + a * start_step, kEarliestStart, last),
-             std::clamp(centre.duration * std::exp(b * log_step), kShortestReach, kLongestReach)});
-    keep_best();
-  }
-  if (best.distance <= 0) return std::nullopt;
-  return std::max(0.0, best.start + best.duration - last);
-}
 
 std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate,
                                  const std::vector<ReachGoal>& goals, int horizon) {

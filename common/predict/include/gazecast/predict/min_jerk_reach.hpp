@@ -4,11 +4,10 @@
 // velocity it has, to the object's centre (or, given grasp offsets, to where a palm rests on it), and arrives
 // at rest (a quintic with zero end velocity and
 // acceleration). The reach lasts 1.875·distance / peak_speed (the peak speed of a minimum-jerk reach from
-// rest), at least min_duration; with `observed_timing` it lasts the time ObservedTimeLeft reads from the
-// input where it can. The other hand holds. No gaze point or no objects: every joint holds.
+// rest), at least min_duration; with `observed_timing` it lasts the time ObservedTimeLeft (reach_timing.hpp)
+// reads from the input where it can. The other hand holds. No gaze point or no objects: every joint holds.
 #pragma once
 
-#include <optional>
 #include <utility>
 #include <vector>
 
@@ -30,15 +29,6 @@ struct ReachGoal {
 // at most `horizon`; a hand that has arrived holds.
 std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate,
                                  const std::vector<ReachGoal>& goals, int horizon);
-
-// The time (s) from the last of `held` until `hand`'s palm arrives at `goal`, read from the motion observed:
-// the minimum-jerk reach from rest (start time, duration and starting distance free) whose distance to the
-// goal fits the palm's over the frames best in least squares. With `peak_speed` > 0 the duration also has a
-// log-normal prior around that of a reach of the fitted distance at that peak speed, which carries the
-// estimate while little of the reach has been seen. Empty when no such reach fits (the palm did not approach
-// the goal, or too few frames).
-std::optional<double> ObservedTimeLeft(const std::vector<Frame>& held, double frame_rate, Side hand,
-                                       const Eigen::Vector3d& goal, double peak_speed = 0);
 
 class MinJerkReachPredictor : public Predictor {
  public:

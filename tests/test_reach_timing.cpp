@@ -1,0 +1,91 @@
+// The timed reach's fit: it reads a reach's timing back from the frames observed, and its candidates fitted
+// side by side in vector lanes come out as the scalar fit gives them, to the bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "gazecast/core/rng.hpp"
+#include "gazecast/predict/reach_timing.hpp"
+
+namespace {
+
+using namespace gazecast;
+
+// A palm that reaches from rest along a minimum-jerk profile: the time left is read back from the frames
+// observed, whatever the reach's speed (the prior's 0.85 m/s gives 1.1 s here): to within a frame from 12
+// noise-free frames, and to a tenth of the reach from 8 (where the prior weighs more) or with 2 mm of noise.
+TEST(ReachTiming, ObservedTimeLeftRecoversTheReachTiming) {
+  const double rate = 30, start = -0.1;  // the reach began 3 frames before the first observed one
+  const Eigen::Vector3d from(0.1, -0.3, 0.9), goal(0.45, 0.05, 0.95);
+  Rng rng(3);
+  for (double duration : {0.6, 0.9, 1.4})
+    for (int frames : {8, 12, 16, 24})
+      for (double noise : {0.0, 0.002}) {
+        if ((frames - 1) / rate > start + 0.8 * duration) continue;  // the reach is nearly over
+        std::vector<Frame> held(frames);
+        for (int i = 0; i < frames; ++i) {
+          const double u = std::clamp((i / rate - start) / duration, 0.0, 1.0);
+          const double share = u * u * u * (10 - 15 * u + 6 * u * u);
+          const Eigen::Vector3d palm = from + share * (goal - from) +
+                                       noise * Eigen::Vector3d(rng.Normal(), rng.Normal(), rng.Normal());
+          for (int j = 0; j < kJointsPerHand; ++j) held[i].SetJoint(Side::kRight, j, palm);
+          held[i].tracked[0] = held[i].tracked[1] = true;
+        }
+        const auto left = ObservedTimeLeft(held, rate, Side::kRight, goal, /*peak_speed=*/0.85);
+        ASSERT_TRUE(left.has_value()) << duration << " s, " << frames << " frames";
+        const double truth = start + duration - (frames - 1) / rate;
+        EXPECT_NEAR(*left, truth, noise > 0 || frames < 12 ? 0.1 * duration : 0.02)
+            << duration << " s, " << frames << " frames, noise " << noise;
+      }
+  std::vector<Frame> still(10);  // a palm that does not approach has no reach to read
+  EXPECT_FALSE(ObservedTimeLeft(still, rate, Side::kRight, goal).has_value());
+}
+
+// The fit as it was before its lanes (commit a744836): one candidate, one pass over the frames.
+FittedReach ScalarFit(const std::vector<double>& distances, double rate, double peak_speed,
+                      const ReachCandidate& c) {
+  double rr = 0, rg = 0, gg = 0;
+  for (size_t i = 0; i < distances.size(); ++i) {
+    const double u = std::clamp((i / rate - c.start) / c.duration, 0.0, 1.0);
+    const double left = 1 - u * u * u * (10 - 15 * u + 6 * u * u);
+    rr += distances[i] * distances[i], rg += distances[i] * left, gg += left * left;
+  }
+  return FitFromSums(c, rr, rg, gg, peak_speed);
+}
+
+bool SameBits(const FittedReach& a, const FittedReach& b) {
+  const double x[] = {a.start, a.duration, a.distance, a.cost},
+               y[] = {b.start, b.duration, b.distance, b.cost};
+  return std::memcmp(x, y, sizeof x) == 0;
+}
+
+// Candidate counts that fill no, one and several passes of lanes, phases clamped at either end, palms that
+// approach, stand still or recede, with and without the prior: every fit is the scalar one's, bit for bit.
+TEST(ReachTiming, LanesFitAsTheScalarFitDoes) {
+  Rng rng(11);
+  const double rate = 30;
+  for (int frames : {4, 9, 44})
+    for (double peak_speed : {0.0, 0.85})
+      for (size_t count : {1, 7, 8, 9, 49, 247}) {
+        std::vector<double> distances;
+        const double slope = rng.Uniform(-0.01, 0.02);
+        for (int i = 0; i < frames; ++i)
+          distances.push_back(std::max(0.0, 0.4 - slope * i + rng.Normal(0, 0.003)));
+        std::vector<ReachCandidate> candidates;
+        for (size_t k = 0; k < count; ++k)
+          candidates.push_back({rng.Uniform(-1.0, 2.0), rng.Uniform(0.25, 3.0)});
+        std::vector<FittedReach> fits(count);
+        FitReachDistances(distances, rate, peak_speed, candidates.data(), count, fits.data());
+        for (size_t k = 0; k < count; ++k) {
+          const FittedReach scalar = ScalarFit(distances, rate, peak_speed, candidates[k]);
+          EXPECT_TRUE(SameBits(fits[k], scalar))
+              << frames << " frames, " << count << " candidates, #" << k << ": distance " << fits[k].distance
+              << " against " << scalar.distance << ", cost " << fits[k].cost << " against " << scalar.cost;
+        }
+      }
+}
+
+}  // namespace
