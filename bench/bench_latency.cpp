@@ -7,9 +7,10 @@
 // accounted for but not in the latency percentiles. The forecasts are read by a participant of their own
 // (--subscriber own), as a client has its own, or by the one that writes the sensor streams. Each row also
 // gives the p99 of each stage, by the samples' DDS source and reception timestamps (one clock, as on
-// loopback): "in", from the hand sample's publication to the server's receipt of it plus the forecast's wait
-// in Write before Fast DDS stamps it; the server's own time (to the call of Write); "out", from that stamp to
-// the subscriber's reception. Percentiles of stages do not add up to the end-to-end one.
+// loopback; the server stamps each forecast with the clock reading its server_latency ends at): "in", from
+// the hand sample's publication to the server's listener taking it; the server's own time (to the call of
+// Write); "out", from that call to the subscriber's reception. Percentiles of stages do not add up to the
+// end-to-end one.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

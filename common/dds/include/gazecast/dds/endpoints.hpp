@@ -34,6 +34,13 @@ class TopicWriter {
   TopicWriter& operator=(const TopicWriter&) = delete;
 
   bool Write(const Message& message) { return writer_->write(const_cast<Message*>(&message)); }
+  // As Write, with `wall_seconds` (WallClockSeconds(), the clock Fast DDS stamps with) as the sample's
+  // source timestamp instead of the moment Fast DDS takes it.
+  bool WriteStamped(const Message& message, double wall_seconds) {
+    return writer_->write_w_timestamp(const_cast<Message*>(&message), eprosima::fastdds::dds::HANDLE_NIL,
+                                      eprosima::fastrtps::Time_t(static_cast<long double>(wall_seconds))) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
   int MatchedReaders() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
