@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gazecast/core/rng.hpp"
+#include "gazecast/predict/reach_fit.hpp"
 #include "gazecast/predict/reach_timing.hpp"
 
 namespace {
@@ -63,8 +64,18 @@ bool SameBits(const FittedReach& a, const FittedReach& b) {
 }
 
 // Candidate counts that fill no, one and several passes of lanes, phases clamped at either end, palms that
-// approach, stand still or recede, with and without the prior: every fit is the scalar one's, bit for bit.
+// approach, stand still or recede, with and without the prior: every variant the CPU runs (and the one
+// FitReachDistances picks) gives the scalar fit's numbers, bit for bit.
 TEST(ReachTiming, LanesFitAsTheScalarFitDoes) {
+  using Fit = void (*)(const double*, size_t, double, double, const ReachCandidate*, size_t, FittedReach*);
+  __builtin_cpu_init();
+  const struct {
+    const char* name;
+    Fit fit;
+    bool runs;
+  } variants[] = {{"baseline", FitReachDistancesBaseline, true},
+                  {"avx2", FitReachDistancesAvx2, __builtin_cpu_supports("avx2") != 0},
+                  {"avx512f", FitReachDistancesAvx512, __builtin_cpu_supports("avx512f") != 0}};
   Rng rng(11);
   const double rate = 30;
   for (int frames : {4, 9, 44})
@@ -77,13 +88,22 @@ TEST(ReachTiming, LanesFitAsTheScalarFitDoes) {
         std::vector<ReachCandidate> candidates;
         for (size_t k = 0; k < count; ++k)
           candidates.push_back({rng.Uniform(-1.0, 2.0), rng.Uniform(0.25, 3.0)});
+        std::vector<FittedReach> scalar;
+        for (const ReachCandidate& c : candidates)
+          scalar.push_back(ScalarFit(distances, rate, peak_speed, c));
         std::vector<FittedReach> fits(count);
         FitReachDistances(distances, rate, peak_speed, candidates.data(), count, fits.data());
-        for (size_t k = 0; k < count; ++k) {
-          const FittedReach scalar = ScalarFit(distances, rate, peak_speed, candidates[k]);
-          EXPECT_TRUE(SameBits(fits[k], scalar))
-              << frames << " frames, " << count << " candidates, #" << k << ": distance " << fits[k].distance
-              << " against " << scalar.distance << ", cost " << fits[k].cost << " against " << scalar.cost;
+        for (size_t k = 0; k < count; ++k)
+          EXPECT_TRUE(SameBits(fits[k], scalar[k])) << "picked variant, " << frames << " frames, #" << k;
+        for (const auto& v : variants) {
+          if (!v.runs) continue;
+          std::fill(fits.begin(), fits.end(), FittedReach{});
+          v.fit(distances.data(), distances.size(), rate, peak_speed, candidates.data(), count, fits.data());
+          for (size_t k = 0; k < count; ++k)
+            EXPECT_TRUE(SameBits(fits[k], scalar[k]))
+                << v.name << ", " << frames << " frames, " << count << " candidates, #" << k << ": distance "
+                << fits[k].distance << " against " << scalar[k].distance << ", cost " << fits[k].cost
+                << " against " << scalar[k].cost;
         }
       }
 }
