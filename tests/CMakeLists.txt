@@ -58,6 +58,9 @@ gazecast_test(test_model_training test_model_training.cpp LINK gazecast_train ga
 gazecast_test(test_reach_timing test_reach_timing.cpp LINK gazecast_predict)
 # Its scalar reference fit must round as the library's fit does: no FMA contraction in either.
 set_source_files_properties(test_reach_timing.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+add_test(NAME ReachFitVariantsDefineOnlyThemselves
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<TARGET_OBJECTS:gazecast_predict>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/variant_symbols.cmake)
 
 # Interop with a second DDS vendor (client/cyclone/): only when Cyclone DDS was found for the client.
 if(TARGET gazecast-cyclone-listener)

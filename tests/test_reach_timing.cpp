@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gazecast/core/rng.hpp"
+#include "gazecast/model/kernels.hpp"
 #include "gazecast/predict/reach_fit.hpp"
 #include "gazecast/predict/reach_timing.hpp"
 
@@ -45,7 +46,8 @@ TEST(ReachTiming, ObservedTimeLeftRecoversTheReachTiming) {
   EXPECT_FALSE(ObservedTimeLeft(still, rate, Side::kRight, goal).has_value());
 }
 
-// The fit as it was before its lanes (commit a744836): one candidate, one pass over the frames.
+// The sums as the fit before its lanes (commit a744836) took them, one candidate in one pass over the frames;
+// the fit from the sums is the library's.
 FittedReach ScalarFit(const std::vector<double>& distances, double rate, double peak_speed,
                       const ReachCandidate& c) {
   double rr = 0, rg = 0, gg = 0;
@@ -64,23 +66,13 @@ bool SameBits(const FittedReach& a, const FittedReach& b) {
 }
 
 // Candidate counts that fill no, one and several passes of lanes, phases clamped at either end, palms that
-// approach, stand still or recede, with and without the prior: every variant the CPU runs (and the one
-// FitReachDistances picks) gives the scalar fit's numbers, bit for bit.
-TEST(ReachTiming, LanesFitAsTheScalarFitDoes) {
-  using Fit = void (*)(const double*, size_t, double, double, const ReachCandidate*, size_t, FittedReach*);
-  __builtin_cpu_init();
-  const struct {
-    const char* name;
-    Fit fit;
-    bool runs;
-  } variants[] = {{"baseline", FitReachDistancesBaseline, true},
-                  {"avx2", FitReachDistancesAvx2, __builtin_cpu_supports("avx2") != 0},
-                  {"avx512f", FitReachDistancesAvx512, __builtin_cpu_supports("avx512f") != 0}};
+// approach, stand still or recede, with and without the prior: every fit is the scalar one's, bit for bit.
+void ExpectTheScalarFits(ReachFit fit, const char* variant) {
   Rng rng(11);
   const double rate = 30;
   for (int frames : {4, 9, 44})
     for (double peak_speed : {0.0, 0.85})
-      for (size_t count : {1, 7, 8, 9, 49, 247}) {
+      for (size_t count : {0, 1, 7, 8, 9, 49, 247}) {
         std::vector<double> distances;
         const double slope = rng.Uniform(-0.01, 0.02);
         for (int i = 0; i < frames; ++i)
@@ -88,24 +80,41 @@ TEST(ReachTiming, LanesFitAsTheScalarFitDoes) {
         std::vector<ReachCandidate> candidates;
         for (size_t k = 0; k < count; ++k)
           candidates.push_back({rng.Uniform(-1.0, 2.0), rng.Uniform(0.25, 3.0)});
-        std::vector<FittedReach> scalar;
-        for (const ReachCandidate& c : candidates)
-          scalar.push_back(ScalarFit(distances, rate, peak_speed, c));
         std::vector<FittedReach> fits(count);
-        FitReachDistances(distances, rate, peak_speed, candidates.data(), count, fits.data());
-        for (size_t k = 0; k < count; ++k)
-          EXPECT_TRUE(SameBits(fits[k], scalar[k])) << "picked variant, " << frames << " frames, #" << k;
-        for (const auto& v : variants) {
-          if (!v.runs) continue;
-          std::fill(fits.begin(), fits.end(), FittedReach{});
-          v.fit(distances.data(), distances.size(), rate, peak_speed, candidates.data(), count, fits.data());
-          for (size_t k = 0; k < count; ++k)
-            EXPECT_TRUE(SameBits(fits[k], scalar[k]))
-                << v.name << ", " << frames << " frames, " << count << " candidates, #" << k << ": distance "
-                << fits[k].distance << " against " << scalar[k].distance << ", cost " << fits[k].cost
-                << " against " << scalar[k].cost;
+        fit(distances.data(), distances.size(), rate, peak_speed, candidates.data(), count, fits.data());
+        for (size_t k = 0; k < count; ++k) {
+          const FittedReach scalar = ScalarFit(distances, rate, peak_speed, candidates[k]);
+          EXPECT_TRUE(SameBits(fits[k], scalar))
+              << variant << ", " << frames << " frames, " << count << " candidates, #" << k << ": distance "
+              << fits[k].distance << " against " << scalar.distance << ", cost " << fits[k].cost
+              << " against " << scalar.cost;
         }
       }
+}
+
+TEST(ReachTiming, BaselineLanesFitAsTheScalarFitDoes) {
+  ExpectTheScalarFits(FitReachDistancesBaseline, "baseline");
+}
+
+TEST(ReachTiming, Avx2LanesFitAsTheScalarFitDoes) {
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
+  ExpectTheScalarFits(FitReachDistancesAvx2, "avx2");
+}
+
+TEST(ReachTiming, Avx512LanesFitAsTheScalarFitDoes) {
+  if (!__builtin_cpu_supports("avx512f")) GTEST_SKIP() << "this CPU has no AVX-512";
+  ExpectTheScalarFits(FitReachDistancesAvx512, "avx512f");
+}
+
+// The fit runs the widest variant the networks' kernels run.
+TEST(ReachTiming, TheFitFollowsTheKernelsInstructionSet) {
+  using model::kernels::VectorIsa;
+  const VectorIsa isa = model::kernels::ChosenVectorIsa();
+  const ReachFit expected = isa == VectorIsa::kAvx512    ? FitReachDistancesAvx512
+                            : isa == VectorIsa::kAvx2Fma ? FitReachDistancesAvx2
+                                                         : FitReachDistancesBaseline;
+  EXPECT_EQ(ChosenReachFit(), expected) << model::kernels::InstructionSet();
+  ExpectTheScalarFits(FitReachDistances, model::kernels::InstructionSet());
 }
 
 }  // namespace

@@ -236,10 +236,14 @@ void PredictionServer::PublishForecast(const ForecastJob& job, const Forecast& f
   m.variant(predictor_->Variant());
   m.server_id(config_.server_id);
   m.out_of_distribution(forecast.out_of_distribution);
-  const double written_at = dds::WallClockSeconds();
-  const double latency = written_at - job.received_at;
-  m.server_latency(latency);
-  forecast_writer_.WriteStamped(m, written_at);
+  double latency;
+  {
+    std::lock_guard<std::mutex> lock(forecast_write_mutex_);
+    const double written_at = dds::WallClockSeconds();
+    latency = written_at - job.received_at;
+    m.server_latency(latency);
+    forecast_writer_.WriteStamped(m, written_at);
+  }
   ++counters->published;
   counters->out_of_distribution += forecast.out_of_distribution ? 1 : 0;
   counters->last_lag = latency;

@@ -71,6 +71,7 @@ class PredictionServer {
   std::unique_ptr<Predictor> predictor_;
   dds::DdsParticipant participant_;
   dds::TopicWriter<gazecast_msgs::msg::ForecastPubSubType> forecast_writer_;
+  std::mutex forecast_write_mutex_;  // the workers' forecasts stamped in the order they are written
   dds::TopicWriter<gazecast_msgs::msg::StatusPubSubType> status_writer_;
   PeerDirectory peers_;
 

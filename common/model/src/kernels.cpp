@@ -20,6 +20,7 @@ struct Choice {
   AffineFn affine;
   AffineTransposedFn affine_transposed;
   const char* name;
+  VectorIsa isa;
 };
 
 Choice Choose() {
@@ -28,10 +29,10 @@ Choice Choose() {
   const bool allow_avx2 = allow_avx512 || std::strcmp(cap, "avx2") == 0;
   __builtin_cpu_init();
   if (allow_avx512 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma"))
-    return {AffineAvx512, AffineTransposedAvx512, "avx512f"};
+    return {AffineAvx512, AffineTransposedAvx512, "avx512f", VectorIsa::kAvx512};
   if (allow_avx2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-    return {AffineAvx2, AffineTransposedAvx2, "avx2+fma"};
-  return {AffineBaseline, AffineTransposedBaseline, "baseline"};
+    return {AffineAvx2, AffineTransposedAvx2, "avx2+fma", VectorIsa::kAvx2Fma};
+  return {AffineBaseline, AffineTransposedBaseline, "baseline", VectorIsa::kBaseline};
 }
 
 const Choice& Chosen() {
@@ -52,6 +53,10 @@ void AffineTransposed(const float* x, int rows, int in, const float* wt, int str
 
 const char* InstructionSet() {
   return Chosen().name;
+}
+
+VectorIsa ChosenVectorIsa() {
+  return Chosen().isa;
 }
 
 }  // namespace gazecast::model::kernels

@@ -1,13 +1,8 @@
 #include "gazecast/predict/reach_fit.hpp"
 
 #include <algorithm>
-#include <string>
 
 #include "gazecast/model/kernels.hpp"
-
-#define GAZECAST_FIT FitReachDistancesBaseline
-#define GAZECAST_FIT_BYTES 16
-#include "reach_fit_lanes.inc"
 
 namespace gazecast {
 
@@ -26,16 +21,22 @@ FittedReach FitFromSums(const ReachCandidate& candidate, double rr, double rg, d
   return fit;
 }
 
-void FitReachDistances(const std::vector<double>& distances, double frame_rate, double peak_speed,
+ReachFit ChosenReachFit() {
+  switch (model::kernels::ChosenVectorIsa()) {
+    case model::kernels::VectorIsa::kAvx512:
+      return FitReachDistancesAvx512;
+    case model::kernels::VectorIsa::kAvx2Fma:
+      return FitReachDistancesAvx2;
+    case model::kernels::VectorIsa::kBaseline:
+      break;
+  }
+  return FitReachDistancesBaseline;
+}
+
+void FitReachDistances(const double* distances, size_t frames, double frame_rate, double peak_speed,
                        const ReachCandidate* candidates, size_t count, FittedReach* fits) {
-  using Fit = void (*)(const double*, size_t, double, double, const ReachCandidate*, size_t, FittedReach*);
-  static const Fit chosen = [] {  // as the networks' kernels are chosen, $GAZECAST_KERNELS included
-    const std::string set = model::kernels::InstructionSet();
-    return set == "avx512f"    ? FitReachDistancesAvx512
-           : set == "avx2+fma" ? FitReachDistancesAvx2
-                               : FitReachDistancesBaseline;
-  }();
-  chosen(distances.data(), distances.size(), frame_rate, peak_speed, candidates, count, fits);
+  static const ReachFit chosen = ChosenReachFit();
+  chosen(distances, frames, frame_rate, peak_speed, candidates, count, fits);
 }
 
 }  // namespace gazecast

@@ -3,6 +3,9 @@
 // contraction. Every width fits 8 candidates per pass over the frames, each lane taking the same steps. It
 // calls no inline function of a header: a copy compiled here with wider instructions could be the one the
 // linker keeps for every caller.
+#ifndef GAZECAST_FIT
+#error "define GAZECAST_FIT and GAZECAST_FIT_BYTES before including reach_fit_lanes.inc"
+#endif
 #include "gazecast/predict/reach_fit.hpp"
 
 namespace gazecast {
@@ -11,19 +14,20 @@ void GAZECAST_FIT(const double* distances, size_t frames, double frame_rate, dou
                   const ReachCandidate* candidates, size_t count, FittedReach* fits) {
   using Lanes = double __attribute__((vector_size(GAZECAST_FIT_BYTES)));
   constexpr size_t kWidth = GAZECAST_FIT_BYTES / sizeof(double), kPass = 8, kVectors = kPass / kWidth;
+  static_assert(kPass % kWidth == 0, "a pass fills whole vectors");
   const Lanes zero = {}, one = zero + 1;
   double rr = 0;  // least squares of distance ≈ start distance · share of it left
   for (size_t i = 0; i < frames; ++i) rr += distances[i] * distances[i];
   for (size_t first = 0; first < count; first += kPass) {
     const size_t lanes = count - first < kPass ? count - first : kPass;
-    double starts[kPass], durations[kPass];
+    double pass_starts[kPass], pass_durations[kPass];
     for (size_t l = 0; l < kPass; ++l) {  // unused lanes repeat the last candidate
       const ReachCandidate& c = candidates[first + (l < lanes ? l : lanes - 1)];
-      starts[l] = c.start, durations[l] = c.duration;
+      pass_starts[l] = c.start, pass_durations[l] = c.duration;
     }
     Lanes start[kVectors], duration[kVectors], rg[kVectors] = {}, gg[kVectors] = {};
-    __builtin_memcpy(start, starts, sizeof start);
-    __builtin_memcpy(duration, durations, sizeof duration);
+    __builtin_memcpy(start, pass_starts, sizeof start);
+    __builtin_memcpy(duration, pass_durations, sizeof duration);
     for (size_t i = 0; i < frames; ++i) {
       const double t = i / frame_rate;
       for (size_t p = 0; p < kVectors; ++p) {
@@ -42,3 +46,6 @@ void GAZECAST_FIT(const double* distances, size_t frames, double frame_rate, dou
 }
 
 }  // namespace gazecast
+
+#undef GAZECAST_FIT
+#undef GAZECAST_FIT_BYTES

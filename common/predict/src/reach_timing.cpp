@@ -37,7 +37,8 @@ std::optional<double> ObservedTimeLeft(const std::vector<Frame>& held, double fr
   size_t count = 0;
   FittedReach best;
   const auto keep_best = [&] {
-    FitReachDistances(distances, frame_rate, peak_speed, candidates.data(), count, fits.data());
+    FitReachDistances(distances.data(), distances.size(), frame_rate, peak_speed, candidates.data(), count,
+                      fits.data());
     for (size_t i = 0; i < count; ++i)
       if (fits[i].cost < best.cost) best = fits[i];
     count = 0;

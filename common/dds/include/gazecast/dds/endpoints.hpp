@@ -35,10 +35,11 @@ class TopicWriter {
 
   bool Write(const Message& message) { return writer_->write(const_cast<Message*>(&message)); }
   // As Write, with `wall_seconds` (WallClockSeconds(), the clock Fast DDS stamps with) as the sample's
-  // source timestamp instead of the moment Fast DDS takes it.
+  // source timestamp instead of the moment Fast DDS takes it. Callers on several threads keep the stamps in
+  // the order of their writes (readers may order samples by source timestamp).
   bool WriteStamped(const Message& message, double wall_seconds) {
     return writer_->write_w_timestamp(const_cast<Message*>(&message), eprosima::fastdds::dds::HANDLE_NIL,
-                                      eprosima::fastrtps::Time_t(static_cast<long double>(wall_seconds))) ==
+                                      eprosima::fastrtps::Time_t(wall_seconds)) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
   int MatchedReaders() const {

@@ -20,8 +20,11 @@ void AffineTransposed(const float* x, int rows, int in, const float* wt, int str
                       float* y);
 
 // "avx512f", "avx2+fma" or "baseline": the variant Affine runs. $GAZECAST_KERNELS=baseline|avx2 caps it
-// (for comparisons and tests).
+// (for comparisons and tests), and with it every other code that follows VectorIsa (the timed reach's fit,
+// predict/reach_fit.hpp).
 const char* InstructionSet();
+enum class VectorIsa { kBaseline, kAvx2Fma, kAvx512 };
+VectorIsa ChosenVectorIsa();  // the same choice
 
 // The variants themselves, each only to be called where the CPU has its instructions.
 void AffineBaseline(const float* x, int rows, int in, const float* w, int out, const float* b, float* y);

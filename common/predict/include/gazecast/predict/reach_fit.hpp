@@ -1,11 +1,11 @@
 // The least-squares fit ObservedTimeLeft (reach_timing.hpp) searches over: a minimum-jerk reach from rest,
 // of a candidate start and duration, to the palm's distances from its goal. Its variants for wider vectors
-// are compiled with other instruction sets, so this header includes nothing with code of its own.
+// are compiled with other instruction sets and must emit no inline function a baseline caller could be
+// linked to: they include this header only, and use nothing from it but its declarations.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
-#include <vector>
 
 namespace gazecast {
 
@@ -24,12 +24,17 @@ struct FittedReach {
 // of it left): rr of the distances squared, rg of distance times share left, gg of share left squared.
 FittedReach FitFromSums(const ReachCandidate& candidate, double rr, double rg, double gg, double peak_speed);
 
-// fits[i]: the best starting distance and the cost for candidates[i]. The prior: a reach of that distance at
-// `peak_speed`. Eight candidates are fitted side by side in vector registers, each lane taking the steps of
-// one candidate fitted alone, so a fit depends neither on its neighbours nor (compiled without FMA
-// contraction, as CMake compiles it) on the CPU or the vector width: the widest variant the networks'
-// kernels use (model/kernels.hpp) runs.
-void FitReachDistances(const std::vector<double>& distances, double frame_rate, double peak_speed,
+// fits[i]: the best starting distance and the cost for candidates[i], from the palm's distances to its goal
+// at `frames` frames. The prior: a reach of that distance at `peak_speed`. Eight candidates are fitted side
+// by side in vector registers, each lane taking the steps of one candidate fitted alone in the same order,
+// compiled without FMA contraction: on a machine every variant gives the same fits to the bit, whatever its
+// neighbours in the lanes.
+using ReachFit = void (*)(const double* distances, size_t frames, double frame_rate, double peak_speed,
+                          const ReachCandidate* candidates, size_t count, FittedReach* fits);
+
+// The variant for the vector instructions the networks' kernels use (model::kernels::ChosenVectorIsa).
+ReachFit ChosenReachFit();
+void FitReachDistances(const double* distances, size_t frames, double frame_rate, double peak_speed,
                        const ReachCandidate* candidates, size_t count, FittedReach* fits);
 
 // The variants themselves (SSE2, AVX2, AVX-512), each only to be called where the CPU has its instructions.

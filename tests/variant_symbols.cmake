@@ -1,0 +1,25 @@
+# Fails when an instruction-set variant's object defines a global symbol besides its own function: an inline
+# function emitted there, compiled for AVX2 or AVX-512, could be the copy the linker keeps for every caller.
+cmake_minimum_required(VERSION 3.22)
+# Usage: cmake -DNM=<nm> "-DOBJECTS=<object files>" -P variant_symbols.cmake
+set(checked 0)
+foreach(object ${OBJECTS})
+  if(NOT object MATCHES "reach_fit_(baseline|avx2|avx512)\\.cpp\\.o$")
+    continue()
+  endif()
+  math(EXPR checked "${checked} + 1")
+  execute_process(COMMAND ${NM} --defined-only --extern-only --demangle ${object}
+                  OUTPUT_VARIABLE symbols RESULT_VARIABLE failed)
+  if(failed)
+    message(FATAL_ERROR "${NM} could not read ${object}")
+  endif()
+  string(STRIP "${symbols}" symbols)
+  string(REPLACE "\n" ";" symbols "${symbols}")
+  list(LENGTH symbols count)
+  if(NOT count EQUAL 1 OR NOT symbols MATCHES " T gazecast::FitReachDistances")
+    message(FATAL_ERROR "${object} defines more than its variant:\n${symbols}")
+  endif()
+endforeach()
+if(NOT checked EQUAL 3)
+  message(FATAL_ERROR "expected the three reach fit variants' objects, found ${checked}")
+endif()
