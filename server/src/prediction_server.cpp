@@ -237,12 +237,19 @@ void PredictionServer::PublishForecast(const ForecastJob& job, const Forecast& f
   m.server_id(config_.server_id);
   m.out_of_distribution(forecast.out_of_distribution);
   double latency;
+  bool written;
   {
     std::lock_guard<std::mutex> lock(forecast_write_mutex_);
     const double written_at = dds::WallClockSeconds();
     latency = written_at - job.received_at;
     m.server_latency(latency);
-    forecast_writer_.WriteStamped(m, written_at);
+    written = forecast_writer_.WriteStamped(m, written_at);
+  }
+  if (!written) {  // e.g. the history stayed full for the writer's max_blocking_time
+    ++counters->failed;
+    log_.Report("publish",
+                "forecast for '" + Printable(job.device) + "' was not written: the writer refused it");
+    return;
   }
   ++counters->published;
   counters->out_of_distribution += forecast.out_of_distribution ? 1 : 0;
