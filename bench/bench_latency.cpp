@@ -9,8 +9,8 @@
 // gives the p99 of each stage, by the samples' DDS source and reception timestamps (one clock, as on
 // loopback; the server stamps each forecast with the clock reading its server_latency ends at): "in", from
 // the hand sample's publication to the server's listener taking it; the server's own time (to its write of
-// the forecast); "out", from that write to the subscriber's reception (serialisation, the writer's wait for
-// other workers' writes, transport). Percentiles of stages do not add up to the end-to-end one.
+// the forecast, the wait for other workers' writes included); "out", from that write to the subscriber's
+// reception (serialisation, transport). Percentiles of stages do not add up to the end-to-end one.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

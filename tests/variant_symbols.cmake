@@ -2,6 +2,9 @@
 # function emitted there, compiled for AVX2 or AVX-512, could be the copy the linker keeps for every caller.
 cmake_minimum_required(VERSION 3.22)
 # Usage: cmake -DNM=<nm> "-DOBJECTS=<object files>" -P variant_symbols.cmake
+if(NOT NM)
+  message(FATAL_ERROR "no nm: CMake found none (CMAKE_NM)")
+endif()
 set(checked 0)
 foreach(object ${OBJECTS})
   if(NOT object MATCHES "reach_fit_(baseline|avx2|avx512)\\.cpp\\.o$")
