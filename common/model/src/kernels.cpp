@@ -19,7 +19,6 @@ using AffineTransposedFn = void (*)(const float*, int, int, const float*, int, i
 struct Choice {
   AffineFn affine;
   AffineTransposedFn affine_transposed;
-  const char* name;
   VectorIsa isa;
 };
 
@@ -29,10 +28,10 @@ Choice Choose() {
   const bool allow_avx2 = allow_avx512 || std::strcmp(cap, "avx2") == 0;
   __builtin_cpu_init();
   if (allow_avx512 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma"))
-    return {AffineAvx512, AffineTransposedAvx512, "avx512f", VectorIsa::kAvx512};
+    return {AffineAvx512, AffineTransposedAvx512, VectorIsa::kAvx512};
   if (allow_avx2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-    return {AffineAvx2, AffineTransposedAvx2, "avx2+fma", VectorIsa::kAvx2Fma};
-  return {AffineBaseline, AffineTransposedBaseline, "baseline", VectorIsa::kBaseline};
+    return {AffineAvx2, AffineTransposedAvx2, VectorIsa::kAvx2Fma};
+  return {AffineBaseline, AffineTransposedBaseline, VectorIsa::kBaseline};
 }
 
 const Choice& Chosen() {
@@ -52,7 +51,15 @@ void AffineTransposed(const float* x, int rows, int in, const float* wt, int str
 }
 
 const char* InstructionSet() {
-  return Chosen().name;
+  switch (Chosen().isa) {
+    case VectorIsa::kAvx512:
+      return "avx512f";
+    case VectorIsa::kAvx2Fma:
+      return "avx2+fma";
+    case VectorIsa::kBaseline:
+      break;
+  }
+  return "baseline";
 }
 
 VectorIsa ChosenVectorIsa() {
