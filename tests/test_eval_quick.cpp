@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -190,8 +191,10 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("gazecast_eval_quick_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const std::string command = std::string(GAZECAST_BIN_DIR) + "/gazecast eval --quick --out " + out.string() +
-                              " > " + (out.string() + ".log") + " 2>&1";
+  // One extra synthetic subject (S05 after S01–S04) for training only.
+  const std::string command = std::string(GAZECAST_BIN_DIR) +
+                              "/gazecast eval --quick --train-subjects 1 --out " + out.string() + " > " +
+                              (out.string() + ".log") + " 2>&1";
   const int rc = std::system(command.c_str());
   const std::string log = ReadFile(out.string() + ".log");
   ASSERT_EQ(rc, 0) << log;
@@ -234,6 +237,18 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
     for (const auto& fold : j["settings"][setting]["folds"])
       for (const auto& s : fold["test_subjects"])
         for (const auto& tr : fold["train_subjects"]) EXPECT_NE(s, tr);
+  // The extra subject is in no fold: every split trains on it, none tests on it.
+  const auto& data = j.at("run").at("data");
+  EXPECT_EQ(data.at("extra_train_subjects").get<int>(), 1);
+  EXPECT_GT(data.at("extra_train_trials").get<int>(), 0);
+  for (const auto& group : j.at("run").at("fold_subjects"))
+    for (const auto& s : group) EXPECT_NE(s, "S05");
+  for (const char* setting : {"CS", "CM", "CSM"})
+    for (const auto& fold : j["settings"][setting]["folds"]) {
+      const auto train = fold.at("train_subjects").get<std::vector<std::string>>();
+      EXPECT_NE(std::find(train.begin(), train.end(), "S05"), train.end()) << setting;
+      for (const auto& s : fold.at("test_subjects")) EXPECT_NE(s, "S05") << setting;
+    }
 
   const std::string md = ReadFile(out / "tables.md");
   for (const char* row :
@@ -247,6 +262,19 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
   EXPECT_EQ(png.substr(1, 3), "PNG");
   fs::remove_all(out);
   fs::remove(out.string() + ".log");
+}
+
+TEST(EvalQuick, ExtraTrainingSubjectsAreRefusedForLeaveOneStyleOut) {
+  const std::string log =
+      (std::filesystem::temp_directory_path() / ("gazecast_eval_loso_" + std::to_string(::getpid())))
+          .string();
+  const std::string command = std::string(GAZECAST_BIN_DIR) +
+                              "/gazecast eval --quick --settings LOSO --train-subjects 1 --out " + log +
+                              ".out > " + log + " 2>&1";
+  EXPECT_NE(std::system(command.c_str()), 0);
+  EXPECT_NE(ReadFile(log).find("--train-subjects does not apply to LOSO"), std::string::npos)
+      << ReadFile(log);
+  std::filesystem::remove(log);
 }
 
 TEST(EvalQuick, TrainingSetsInParallelGiveTheSameNumbers) {

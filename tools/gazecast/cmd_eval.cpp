@@ -60,8 +60,19 @@ int Eval(EvalArgs a) {
   const int folds = a.folds, run_folds = a.run_folds;
 
   const auto start = std::chrono::steady_clock::now();
-  const SubjectSplit data = LoadSplit(a.source.data_dir, a.source.subjects, a.source.synth_seed, 0);
-  const auto groups = eval::SubjectFolds(data.train, folds);
+  if (a.source.extra_train_subjects > 0 &&
+      std::find(settings.begin(), settings.end(), "LOSO") != settings.end())
+    throw std::invalid_argument("--train-subjects does not apply to LOSO, whose styles come from --data");
+  const SubjectSplit data =
+      LoadSplit(a.source.data_dir, a.source.subjects, a.source.synth_seed, 0, a.source.extra_train_subjects);
+  // The folds are made of the data set's subjects; the extra ones are in no fold, so every split trains on
+  // them (less the held-out motions, as for any training trial) and none tests on them.
+  std::vector<Trial> folded;
+  for (const Trial& t : data.train)
+    if (std::find(data.extra_train_subjects.begin(), data.extra_train_subjects.end(), t.subject) ==
+        data.extra_train_subjects.end())
+      folded.push_back(t);
+  const auto groups = eval::SubjectFolds(folded, folds);
   std::vector<eval::EvalSplit> splits;
   for (const auto& s : settings)
     for (auto& split : eval::MakeSplits(s, data.train, groups, eval::kHeldOutMotions, run_folds))
@@ -75,9 +86,10 @@ int Eval(EvalArgs a) {
                      {"goal", static_cast<double>(splits.size()) * c.train.goal_steps}},
                     jobs);
   c.train.progress = &progress;
-  progress.Line(std::to_string(data.train.size()) + " trials, " + std::to_string(groups.size()) + " folds, " +
-                std::to_string(splits.size()) + " training sets × (1 VQ-VAE + " +
-                std::to_string(c.variants.size()) + " generators)");
+  progress.Line(std::to_string(folded.size()) + " trials (and " +
+                std::to_string(data.train.size() - folded.size()) + " of extra training subjects), " +
+                std::to_string(groups.size()) + " folds, " + std::to_string(splits.size()) +
+                " training sets × (1 VQ-VAE + " + std::to_string(c.variants.size()) + " generators)");
   std::vector<eval::SettingResult> results;  // one per split setting name, in the order they come
   for (const auto& split : splits)
     if (std::none_of(results.begin(), results.end(),
@@ -119,6 +131,7 @@ int Eval(EvalArgs a) {
                         {"held_out_motions", eval::kHeldOutMotions},
                         {"input_frames", c.input_frames},
                         {"lead_frames", c.lead_frames},
+                        {"validation_subjects", c.validation_subjects},
                         {"variants", c.variants},
                         {"vq", model::ToJson(c.vq)},
                         {"generator", model::ToJson(c.generator)},
@@ -132,7 +145,8 @@ int Eval(EvalArgs a) {
                         {"jobs", jobs},
                         {"quick", a.quick},
                         {"seconds", progress.Elapsed()}};
-  run["data"]["trials"] = data.train.size();
+  run["data"]["trials"] = folded.size();
+  run["data"]["extra_train_trials"] = data.train.size() - folded.size();
   run["data"].erase("train_trials");
   run["data"].erase("held_out_trials");
   run["data"].erase("held_out_subjects");
@@ -194,6 +208,11 @@ Command AddEval(CLI::App& tool) {
       ->capture_default_str();
   AddTrainingOptions(app, Setup(a.get()));
   app->add_flag("--quick", a->quick, "4 subjects, 2 folds, tiny models, a few steps (for tests)");
+  app->add_option(
+         "--validation", c.validation_subjects,
+         "the last training subjects of each split kept from the networks to fit the served blend on")
+      ->check(CLI::Range(1, 98))
+      ->capture_default_str();
   app->add_option("--reach-speed", c.reach_peak_speed, "the minimum-jerk baseline's peak speed (m/s)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -20,7 +20,7 @@ namespace {
 struct TrainArgs {
   std::string out, stage = "all", init, fusion = "linear";
   DataSource source;
-  int held_out = 3, train_subjects = 0, validation = 2, batch = 16;
+  int held_out = 3, validation = 2, batch = 16;
   bool no_augment = false;
   bool quick = false, no_ema = false;
   model::VqConfig vq;
@@ -68,7 +68,7 @@ int Train(TrainArgs a) {
   const auto start = std::chrono::steady_clock::now();
   if (a.no_augment) a.train.augment.SetAll(false);
   const SubjectSplit split = LoadSplit(a.source.data_dir, a.source.subjects, a.source.synth_seed, a.held_out,
-                                       a.train_subjects, a.validation);
+                                       a.source.extra_train_subjects, a.validation);
   const OnsetConfig onset;
   int without_reach = 0;
   const auto train = train::PrepareTrials(split.train, onset, &without_reach);
@@ -136,10 +136,6 @@ Command AddTrain(CLI::App& tool) {
   AddDataSourceOptions(app, &a->source);
   app->add_option("--held-out", a->held_out, "subjects kept out of training, the last in name order")
       ->check(CLI::Range(1, 98))
-      ->capture_default_str();
-  app->add_option("--train-subjects", a->train_subjects,
-                  "more synthetic subjects of the same seed (S16, S17, ...) for training only")
-      ->check(CLI::Range(0, 900))
       ->capture_default_str();
   app->add_option("--stage", a->stage, "what to train")
       ->check(CLI::IsMember({"all", "vqvae", "generator", "goal", "serving"}))

@@ -46,6 +46,8 @@ SubjectSplit LoadSplit(const std::string& data_dir, int subjects, long synth_see
       for (auto& t : synth::GenerateSubject(s, options)) {
         if (held.count(t.subject))
           throw std::logic_error("extra training subject " + t.subject + " is held out");
+        if (split.extra_train_subjects.empty() || split.extra_train_subjects.back() != t.subject)
+          split.extra_train_subjects.push_back(t.subject);
         split.train.push_back(std::move(t));
       }
   }
@@ -94,6 +96,10 @@ void AddDataSourceOptions(CLI::App* app, DataSource* source) {
       ->check(CLI::Range(2, 99))
       ->capture_default_str();
   app->add_option("--synth-seed", source->synth_seed, "seed of the synthetic subjects")
+      ->capture_default_str();
+  app->add_option("--train-subjects", source->extra_train_subjects,
+                  "more synthetic subjects of the same seed (S16, S17, ... for 15) for training only")
+      ->check(CLI::Range(0, 900))
       ->capture_default_str();
 }
 

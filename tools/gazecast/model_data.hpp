@@ -13,15 +13,17 @@ namespace gazecast::tool {
 
 struct SubjectSplit {
   std::vector<Trial> train, validation, held_out;
-  nlohmann::json description;  // stored in the model file's "data" metadata
+  std::vector<std::string> extra_train_subjects;  // the names of the extra subjects among train, validation
+  nlohmann::json description;                     // stored in the model file's "data" metadata
 };
 
 // Where the trials come from, as `gazecast train` and `gazecast eval` take it: --data, --subjects,
-// --synth-seed.
+// --synth-seed, --train-subjects.
 struct DataSource {
   std::string data_dir;  // empty: synthetic subjects
   int subjects = 15;
   long synth_seed = 1;
+  int extra_train_subjects = 0;  // more synthetic subjects, for training only
 };
 void AddDataSourceOptions(CLI::App* app, DataSource* source);
 
