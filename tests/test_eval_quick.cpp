@@ -191,10 +191,8 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("gazecast_eval_quick_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  // One extra synthetic subject (S05 after S01–S04) for training only.
-  const std::string command = std::string(GAZECAST_BIN_DIR) +
-                              "/gazecast eval --quick --train-subjects 1 --out " + out.string() + " > " +
-                              (out.string() + ".log") + " 2>&1";
+  const std::string command = std::string(GAZECAST_BIN_DIR) + "/gazecast eval --quick --out " + out.string() +
+                              " > " + (out.string() + ".log") + " 2>&1";
   const int rc = std::system(command.c_str());
   const std::string log = ReadFile(out.string() + ".log");
   ASSERT_EQ(rc, 0) << log;
@@ -237,18 +235,6 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
     for (const auto& fold : j["settings"][setting]["folds"])
       for (const auto& s : fold["test_subjects"])
         for (const auto& tr : fold["train_subjects"]) EXPECT_NE(s, tr);
-  // The extra subject is in no fold: every split trains on it, none tests on it.
-  const auto& data = j.at("run").at("data");
-  EXPECT_EQ(data.at("extra_train_subjects").get<int>(), 1);
-  EXPECT_GT(data.at("extra_train_trials").get<int>(), 0);
-  for (const auto& group : j.at("run").at("fold_subjects"))
-    for (const auto& s : group) EXPECT_NE(s, "S05");
-  for (const char* setting : {"CS", "CM", "CSM"})
-    for (const auto& fold : j["settings"][setting]["folds"]) {
-      const auto train = fold.at("train_subjects").get<std::vector<std::string>>();
-      EXPECT_NE(std::find(train.begin(), train.end(), "S05"), train.end()) << setting;
-      for (const auto& s : fold.at("test_subjects")) EXPECT_NE(s, "S05") << setting;
-    }
 
   const std::string md = ReadFile(out / "tables.md");
   for (const char* row :
@@ -264,6 +250,38 @@ TEST(EvalQuick, RunsEndToEndAndWritesFiniteResults) {
   fs::remove(out.string() + ".log");
 }
 
+// One extra synthetic subject (S05 after S01–S04): every split trains on it, none tests on it, and it is in
+// no fold (one variant, no served fit, to keep the sanitizer build's run short).
+TEST(EvalQuick, ExtraTrainingSubjectsTrainEverySplitAndAreNeverTested) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("gazecast_eval_extra_" + std::to_string(::getpid()));
+  const std::string command = std::string(GAZECAST_BIN_DIR) +
+                              "/gazecast eval --quick --settings CS,CM --run-folds 1 --variants none "
+                              "--train-subjects 1 --out " +
+                              out.string() + " > " + out.string() + ".log 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << ReadFile(out.string() + ".log");
+  const auto j = nlohmann::json::parse(ReadFile(out / "results.json"));
+  const auto& data = j.at("run").at("data");
+  EXPECT_EQ(data.at("extra_train_subjects").get<int>(), 1);
+  EXPECT_GT(data.at("extra_train_trials").get<int>(), 0);
+  for (const auto& group : j.at("run").at("fold_subjects"))
+    for (const auto& s : group) EXPECT_NE(s, "S05");
+  for (const char* setting : {"CS", "CM"}) {
+    ASSERT_FALSE(j.at("settings").at(setting).at("folds").empty()) << setting;
+    for (const auto& fold : j["settings"][setting]["folds"]) {
+      const auto train = fold.at("train_subjects").get<std::vector<std::string>>();
+      EXPECT_NE(std::find(train.begin(), train.end(), "S05"), train.end()) << setting;
+      for (const auto& s : fold.at("test_subjects")) EXPECT_NE(s, "S05") << setting;
+      EXPECT_EQ(fold.at("test_subjects"), j["run"]["fold_subjects"][fold.at("fold").get<size_t>()])
+          << setting;
+      const auto validation = fold.at("validation_subjects").get<std::vector<std::string>>();
+      EXPECT_EQ(validation, std::vector<std::string>({"S04", "S05"})) << setting;  // --quick keeps 2
+    }
+  }
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}
+
 TEST(EvalQuick, ExtraTrainingSubjectsAreRefusedForLeaveOneStyleOut) {
   const std::string log =
       (std::filesystem::temp_directory_path() / ("gazecast_eval_loso_" + std::to_string(::getpid())))
@@ -275,6 +293,7 @@ TEST(EvalQuick, ExtraTrainingSubjectsAreRefusedForLeaveOneStyleOut) {
   EXPECT_NE(ReadFile(log).find("--train-subjects does not apply to LOSO"), std::string::npos)
       << ReadFile(log);
   std::filesystem::remove(log);
+  std::filesystem::remove_all(log + ".out");
 }
 
 TEST(EvalQuick, TrainingSetsInParallelGiveTheSameNumbers) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <thread>
 
 #include "commands.hpp"
@@ -62,16 +63,17 @@ int Eval(EvalArgs a) {
   const auto start = std::chrono::steady_clock::now();
   if (a.source.extra_train_subjects > 0 &&
       std::find(settings.begin(), settings.end(), "LOSO") != settings.end())
-    throw std::invalid_argument("--train-subjects does not apply to LOSO, whose styles come from --data");
+    throw std::invalid_argument(
+        "--train-subjects does not apply to LOSO (its test groups are drawn from every subject of each "
+        "style)");
   const SubjectSplit data =
       LoadSplit(a.source.data_dir, a.source.subjects, a.source.synth_seed, 0, a.source.extra_train_subjects);
   // The folds are made of the data set's subjects; the extra ones are in no fold, so every split trains on
   // them (less the held-out motions, as for any training trial) and none tests on them.
+  const std::set<std::string> extra(data.extra_train_subjects.begin(), data.extra_train_subjects.end());
   std::vector<Trial> folded;
   for (const Trial& t : data.train)
-    if (std::find(data.extra_train_subjects.begin(), data.extra_train_subjects.end(), t.subject) ==
-        data.extra_train_subjects.end())
-      folded.push_back(t);
+    if (!extra.count(t.subject)) folded.push_back(t);
   const auto groups = eval::SubjectFolds(folded, folds);
   std::vector<eval::EvalSplit> splits;
   for (const auto& s : settings)
@@ -131,7 +133,7 @@ int Eval(EvalArgs a) {
                         {"held_out_motions", eval::kHeldOutMotions},
                         {"input_frames", c.input_frames},
                         {"lead_frames", c.lead_frames},
-                        {"validation_subjects", c.validation_subjects},
+                        {"validation_subject_count", c.validation_subjects},
                         {"variants", c.variants},
                         {"vq", model::ToJson(c.vq)},
                         {"generator", model::ToJson(c.generator)},
@@ -191,7 +193,7 @@ Command AddEval(CLI::App& tool) {
          "group); 0: all")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app->add_option("--settings", a->settings, "validation settings")
+  app->add_option("--settings", a->settings, "evaluation settings")
       ->delimiter(',')
       ->check(CLI::IsMember({"CS", "CM", "CSM", "LOSO"}))
       ->capture_default_str();
@@ -210,8 +212,9 @@ Command AddEval(CLI::App& tool) {
   app->add_flag("--quick", a->quick, "4 subjects, 2 folds, tiny models, a few steps (for tests)");
   app->add_option(
          "--validation", c.validation_subjects,
-         "the last training subjects of each split kept from the networks to fit the served blend on")
-      ->check(CLI::Range(1, 98))
+         "the last training subjects of each split (natural name order) kept from the networks to fit the "
+         "served blend on")
+      ->check(CLI::Range(1, 500))
       ->capture_default_str();
   app->add_option("--reach-speed", c.reach_peak_speed, "the minimum-jerk baseline's peak speed (m/s)")
       ->check(CLI::PositiveNumber)

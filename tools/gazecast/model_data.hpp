@@ -1,5 +1,5 @@
-// Where `gazecast train` and `gazecast info --eval` get their trials: a data set folder or synthetic
-// subjects generated in memory, split into training and held-out subjects.
+// Where `gazecast train`, `gazecast eval` and `gazecast info --eval` get their trials: a data set folder or
+// synthetic subjects generated in memory, split into training and held-out subjects.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -82,6 +82,7 @@ nlohmann::json ToJson(const FoldResult& f) {
           {"gaze_on_target_fraction", gaze},
           {"train_subjects", f.train_subjects},
           {"test_subjects", f.test_subjects},
+          {"validation_subjects", f.validation_subjects},
           {"train_trials", f.train_trials},
           {"test_trials", f.test_trials},
           {"methods", methods},

@@ -1,8 +1,12 @@
 #include "gazecast/eval/runner.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cstddef>
 #include <memory>
 #include <set>
+#include <tuple>
 
 #include "gazecast/eval/gaze_diagnostics.hpp"
 #include "gazecast/eval/metrics.hpp"
@@ -25,6 +29,28 @@ double Since(std::chrono::steady_clock::time_point t) {
 
 std::string Label(const EvalSplit& s) {
   return s.setting == "CM" ? std::string("CM") : s.setting + " fold " + std::to_string(s.index + 1);
+}
+
+// Name order with a name's trailing number read as a number: S99 before S100 (string order puts S100
+// between S10 and S11).
+bool NaturalLess(const std::string& a, const std::string& b) {
+  auto split = [](const std::string& s) {
+    size_t digits = s.size();
+    while (digits > 0 && std::isdigit(static_cast<unsigned char>(s[digits - 1]))) --digits;
+    size_t number = digits;
+    while (number + 1 < s.size() && s[number] == '0') ++number;  // leading zeros
+    return std::make_tuple(s.substr(0, digits), s.size() - number, s.substr(number), s);
+  };
+  return split(a) < split(b);
+}
+
+// The split's last `count` training subjects in natural name order, at most all but one: they fit the
+// served blend.
+std::vector<std::string> ValidationSubjects(const EvalSplit& split, int count) {
+  std::vector<std::string> names = split.train_subjects;
+  std::sort(names.begin(), names.end(), NaturalLess);
+  const size_t n = std::min(names.size() - 1, static_cast<size_t>(std::max(count, 0)));
+  return {names.end() - static_cast<std::ptrdiff_t>(n), names.end()};
 }
 
 }  // namespace
@@ -58,12 +84,11 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
   // Only the split's training trials reach training: normalisation, VQ-VAE, generators; its last
   // validation subjects are kept from the networks to fit the served blend on.
   std::vector<Trial> fit_trials, validation;
-  const size_t subjects = split.train_subjects.size();
-  const size_t kept = subjects - std::min(subjects - 1, static_cast<size_t>(c.validation_subjects));
-  const std::set<std::string> network_subjects(split.train_subjects.begin(),
-                                               split.train_subjects.begin() + kept);
+  const std::vector<std::string> validation_subjects = ValidationSubjects(split, c.validation_subjects);
+  const std::set<std::string> held_for_validation(validation_subjects.begin(), validation_subjects.end());
   for (const Trial& t : split.train)
-    (network_subjects.count(t.subject) ? fit_trials : validation).push_back(t);
+    (held_for_validation.count(t.subject) ? validation : fit_trials).push_back(t);
+  for (auto& f : out) f.validation_subjects = validation_subjects;
   model::GeneratorConfig gen = c.generator;
   std::shared_ptr<model::ForecastModel> m = model::ForecastModel::Create(c.vq, gen, c.train.seed);
   m->lead_frames = std::max(m->lead_frames, c.lead_frames);

@@ -1,6 +1,6 @@
 // The paper's evaluation settings as splits of a data set (DESIGN.md, Evaluation):
-// - CS: subjects in name order form `folds` contiguous groups; fold k trains on every trial of the other
-//   groups and tests on every trial of group k.
+// - CS: subjects in name order form `folds` contiguous groups; fold k trains on every trial not in group k
+//   (subjects in no group too) and tests on every trial of group k.
 // - CM: one training set, every subject's trials of the motions not held out; it is tested on the held-out
 //   motions of each group, so its spread over folds is over test groups (one set of models).
 // - CSM: fold k trains on the other groups' trials of the motions not held out and tests on group k's

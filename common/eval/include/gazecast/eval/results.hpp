@@ -28,6 +28,7 @@ struct FoldResult {
   std::string setting;
   int fold = 0;
   std::vector<std::string> train_subjects, test_subjects;
+  std::vector<std::string> validation_subjects;  // of train_subjects: kept from the networks, fit the blend
   int train_trials = 0, test_trials = 0;
   std::map<std::string, Curve> methods;
   std::map<int, double> gaze_on_target;  // by input frames: fraction of trials, see gaze_diagnostics.hpp

@@ -21,7 +21,8 @@ struct RunConfig {
   std::vector<std::string> variants = kLearnedVariants;
   std::vector<int> input_frames = {8, 12, 16, 20, 24, 28, 32, 36, 40, 44};
   int lead_frames = 0;          // input windows start this many frames before the detected onset
-  int validation_subjects = 2;  // the split's last training subjects, kept to fit the served blend on
+  int validation_subjects = 2;  // the split's last training subjects (natural name order: S99, S100; at most
+                                // all but one), kept to fit the served blend on
   std::string served_variant = "linear";  // the variant the served forecast blends with the rules
   double reach_peak_speed = 0.85;         // m/s, the minimum-jerk baseline's
   ServingFitOptions serving_fit;
