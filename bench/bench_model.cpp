@@ -1,7 +1,8 @@
 // Speed of the default model on one core: time per forecast at 8 and 44 input frames (full horizon), its
 // FLOP count and the fraction of the core's peak, frozen for inference (as served) and as training holds it
 // (the general matrix product, the baseline); one reach as served, with and without the device's memory;
-// several devices' decoding steps, one after another and in one pass; training throughput of both stages.
+// several devices' decoding steps, one after another and in one pass; the one-row kernel against where its
+// weights sit (L2 or beyond); training throughput of both stages.
 //   bench_model [MODEL]   (default: models/gazecast-default.safetensors of the source tree)
 // Peak = cpu MHz (/proc/cpuinfo) × FLOPs per cycle: 64 for AVX-512 (two 512-bit FMA pipes, single
 // precision), 32 for AVX2 + FMA (two 256-bit FMA pipes), 8 for the SSE2 code a build without -march flags
@@ -10,11 +11,13 @@
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "allocation_count.hpp"
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/data/synth/generator.hpp"
+#include "gazecast/model/kernels.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/predict/learned_predictor.hpp"
 #include "gazecast/predict/served_predictor.hpp"
@@ -198,6 +201,29 @@ BENCHMARK(BM_DecodingSteps)
     ->ArgsProduct({{1, 2, 4, 8, 16}, {0, 1}})
     ->ArgNames({"devices", "together"})
     ->Unit(benchmark::kMicrosecond);
+
+// The one-row kernel of a decoding step, a 128-input × 512-output map (a transformer MLP's first layer) from
+// its transposed weights, cycling over `matrices` such maps: 1 (256 KiB, stays in L2), 12 (3 MiB, about a
+// step's transformer weights) or 48 (12 MiB). Bytes per second: the weights streamed.
+void BM_OneRowKernel(benchmark::State& state) {
+  constexpr int kIn = 128, kOut = 512;
+  const int matrices = static_cast<int>(state.range(0));
+  const size_t size = static_cast<size_t>(kIn) * kOut;
+  std::vector<float> weights(size * static_cast<size_t>(matrices)), x(kIn), bias(kOut), y(kOut);
+  for (size_t i = 0; i < weights.size(); ++i)
+    weights[i] = static_cast<float>((i * 2654435761u) % 1000) * 1e-3f;
+  for (int i = 0; i < kIn; ++i) x[static_cast<size_t>(i)] = 0.01f * static_cast<float>(i);
+  int next = 0;
+  for (auto _ : state) {
+    model::kernels::AffineTransposed(x.data(), 1, kIn, weights.data() + size * static_cast<size_t>(next),
+                                     kOut, kOut, bias.data(), y.data());
+    benchmark::DoNotOptimize(y.data());
+    benchmark::ClobberMemory();
+    next = (next + 1) % matrices;
+  }
+  state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(size * sizeof(float)));
+}
+BENCHMARK(BM_OneRowKernel)->Arg(1)->Arg(12)->Arg(48)->ArgName("matrices");
 
 struct TrainingSetup {
   std::unique_ptr<model::ForecastModel> model;
