@@ -153,10 +153,13 @@ TEST_P(SecurityTest, AParticipantWithoutCredentialsGetsNoForecastAndIsNotHeard) 
   // Open, every player waits for all three readers: any two of them could be the loggers, matched before the
   // server. Secured, the outsider finds only its own logger, and the authorised player all but that one.
   const std::string readers = Secured() ? "2" : "3";
-  ChildProcess outsider(Bin("gazecast-player"),
-                        {"--domain", domain_, "--synth-subjects", "1", "--trials", "1", "--devices", "1",
-                         "--speed", "3", "--readers", readers, "--wait-for-server", Secured() ? "5" : "60"},
-                        Path("outsider.txt"));
+  // A device of its own: the authorised player starts as soon as this one ends, and samples of one device
+  // with stamps older than its last are rejected (time_backwards).
+  ChildProcess outsider(
+      Bin("gazecast-player"),
+      {"--domain", domain_, "--synth-subjects", "1", "--trials", "1", "--devices", "1", "--device-prefix",
+       "outsider-", "--speed", "3", "--readers", readers, "--wait-for-server", Secured() ? "5" : "60"},
+      Path("outsider.txt"));
   ASSERT_EQ(outsider.Wait(60), 0) << outsider.Output();
   // Then an authorised sensor, so that the server has forecasts to keep from the outsider.
   ChildProcess player(Bin("gazecast-player"),
