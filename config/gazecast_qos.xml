@@ -54,6 +54,10 @@
 
     <!-- sensors to server: KEEP_ALL, so a sample leaves the writer only once every reliable reader has it
          (KEEP_LAST would overwrite samples a slow reader has not acknowledged yet: gaps in the logger) -->
+    <!-- Every writer heartbeats every 100 ms (Fast DDS: every 3 s). A reader acknowledges and asks for what it
+         lost only when a heartbeat comes, and Fast DDS adds one to the data only once per send buffer
+         (4 MiB, below) of it: at 3 s a datagram lost on a lossy link held its stream for up to 3 s, and the
+         acknowledgements came in bursts (docs/deployment.md, "Heartbeats"). -->
     <data_writer profile_name="gaze_writer">
       <qos>
         <reliability>
@@ -66,6 +70,9 @@
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos><max_samples>4096</max_samples><allocated_samples>256</allocated_samples></resourceLimitsQos>
       </topic>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_writer profile_name="hands_writer">
       <qos>
@@ -79,6 +86,9 @@
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos><max_samples>4096</max_samples><allocated_samples>256</allocated_samples></resourceLimitsQos>
       </topic>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_writer profile_name="objects_writer">
       <qos>
@@ -86,6 +96,9 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
 
     <!-- the server's inputs: a deep history holds the input window of every device without loss -->
@@ -119,6 +132,9 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="forecast_reader">
       <qos>
@@ -134,6 +150,9 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="status_reader">
       <qos>
@@ -148,6 +167,9 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="assist_reader">
       <qos>

@@ -4,10 +4,11 @@
   recording.py complete REC --devices N [--timeout S]
       Waits until the recording is complete: its newest status lists N devices, none of them still in a
       reach ("active"), and it holds every forecast that status counts as published. Exit 1 on timeout.
-  recording.py latency --sensors REC --clients REC [--label TEXT]
+  recording.py latency --sensors REC --clients REC [--label TEXT] [--max-p99-ms MS]
       Forecast latency, end to end: from the arrival of a hands sample at a logger beside the player (the
       moment it was published, give or take a local hop) to the arrival of the forecast stamped with it at
-      a logger beside the clients. Both loggers read one clock (one machine). Prints percentiles in ms.
+      a logger beside the clients. Both loggers read one clock (one machine). Prints percentiles in ms;
+      exit 1 if the p99 is over MS.
   recording.py drift REC [--window S] [--json FILE]
       Forecast latency over time from one logger that records both hands and forecasts: p50 and p99 of the
       first and of the last S seconds (default 60), from the hands sample's arrival to its forecast's.
@@ -75,6 +76,9 @@ def latency(args):
         return 1
     print(f"{args.label}: forecast latency over {len(ms)} forecasts: p50 {percentile(ms, 0.5):.1f} ms, "
           f"p90 {percentile(ms, 0.9):.1f} ms, p99 {percentile(ms, 0.99):.1f} ms, max {max(ms):.1f} ms")
+    if args.max_p99_ms is not None and percentile(ms, 0.99) > args.max_p99_ms:
+        print(f"{args.label}: p99 over {args.max_p99_ms:g} ms")
+        return 1
     return 0
 
 
@@ -123,6 +127,7 @@ def main():
     lat.add_argument("--sensors", required=True)
     lat.add_argument("--clients", required=True)
     lat.add_argument("--label", default="forecast latency")
+    lat.add_argument("--max-p99-ms", type=float)
     lat.set_defaults(run=latency)
     d = commands.add_parser("drift")
     d.add_argument("recording")

@@ -5,9 +5,13 @@
 # (gazecast_qos_udp.xml). Run twice: on a clean link, then on a lossy and narrow one (every host drops 1 % of
 # the UDP datagrams it sends, nftables numgen random, and sends at most $RATE, tc tbf). Both times the
 # reliable topics must lose nothing: every sample the player sent is accepted by the server, the loggers
-# see no gap, and the clients get every forecast the server published. Prints the forecast latency, end to
-# end, of both runs (docs/deployment.md). Root only (namespaces); builds build/release if needed.
-# Environment: RATE (default 20mbit), LOSS_PERCENT (default 1), TRIALS per device (default 3).
+# see no gap, and the clients get every forecast the server published. A lost datagram must cost one repair,
+# not a stalled stream: on the lossy link the forecast latency's p99, end to end, stays under MAX_P99_MS and
+# the server publishes at least 90 % as many forecasts as on the clean one (a stalled stream's forecasts are
+# superseded by the inputs that arrive together after it). Prints the latency of both runs
+# (docs/deployment.md). Root only (namespaces); builds build/release if needed.
+# Environment: RATE (default 20mbit), LOSS_PERCENT (default 1), TRIALS per device (default 3), MAX_P99_MS
+# (default 500).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/steps.sh
@@ -15,6 +19,7 @@ source scripts/lib/steps.sh
 RATE=${RATE:-20mbit}
 LOSS_PERCENT=${LOSS_PERCENT:-1}
 TRIALS=${TRIALS:-3}
+MAX_P99_MS=${MAX_P99_MS:-500}
 step "install packages" scripts/install-deps.sh --deployment
 build() {
   nice -n 19 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
@@ -118,12 +123,18 @@ run() {
   [ "$sent" -eq "$accepted" ] || fail "$name: the server accepted $accepted of $sent samples"
   [ "$robot_got" -eq "$published" ] || fail "$name: the robot got $robot_got of $published forecasts"
   python3 scripts/recording.py latency --sensors "$dir/sensors.jsonl" --clients "$dir/clients.jsonl" \
-    --label "$name" | tee "$dir/latency.txt"
+    --label "$name" --max-p99-ms "$MAX_P99_MS" >"$dir/latency.txt" || fail "$(cat "$dir/latency.txt")"
+  cat "$dir/latency.txt"
+  echo "$published" >"$dir/published.txt"
 }
 
 step "clean link: server, sensors, clients on 3 hosts" run clean
 step "lossy ($LOSS_PERCENT % UDP dropped) and narrow ($RATE) link" impair
 step "lossy and narrow link: server, sensors, clients on 3 hosts" run lossy
+clean_published=$(cat "$out/clean/published.txt")
+lossy_published=$(cat "$out/lossy/published.txt")
+[ $((lossy_published * 10)) -ge $((clean_published * 9)) ] ||
+  fail "lossy link: $lossy_published forecasts published against $clean_published on the clean link"
 for h in server sensors clients; do
   echo "$h: $(ip netns exec "$tag-$h" nft list chain inet gazecast_lossy out | grep -oE 'packets [0-9]+' |
     sed 's/packets/dropped/') datagrams; tc: $(ip netns exec "$tag-$h" tc -s qdisc show dev eth0 |

@@ -68,6 +68,8 @@ if(TARGET gazecast-cyclone-listener)
   target_compile_definitions(test_interop_cyclone PRIVATE GAZECAST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   add_dependencies(test_interop_cyclone gazecast-server gazecast-cyclone-listener gazecast-cyclone-hands)
 endif()
+gazecast_test(test_qos_profiles test_qos_profiles.cpp LINK gazecast_dds)
+target_compile_definitions(test_qos_profiles PRIVATE GAZECAST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 # Trains small models for every split: minutes under the sanitizers.
 gazecast_test(test_eval_quick test_eval_quick.cpp TIMEOUT 900 LINK gazecast_eval)
 gazecast_test(test_input_pipeline test_input_pipeline.cpp LINK gazecast_server_core gazecast_eval)
