@@ -56,8 +56,8 @@
          (KEEP_LAST would overwrite samples a slow reader has not acknowledged yet: gaps in the logger) -->
     <!-- Every writer heartbeats every 100 ms (Fast DDS: every 3 s). A reader acknowledges and asks for what it
          lost only when a heartbeat comes, and Fast DDS adds one to the data only once per send buffer
-         (4 MiB, below) of it: at 3 s a datagram lost on a lossy link held its stream for up to 3 s, and the
-         acknowledgements came in bursts (docs/deployment.md, "Heartbeats"). -->
+         (4 MiB, above) of it: at 3 s a datagram lost on a lossy link held its stream for up to 3 s
+         (docs/deployment.md, "Heartbeats"). -->
     <data_writer profile_name="gaze_writer">
       <qos>
         <reliability>
