@@ -9,8 +9,8 @@
 # not a stalled stream: on both links the forecast latency's p99, end to end, stays under MAX_P99_MS (with
 # under 100 forecasts, the p99 is the slowest), and on the lossy one the server publishes at least 90 % as
 # many forecasts as on the clean one (a stalled stream's forecasts are superseded by the inputs that arrive
-# together after it). Prints the latency of both runs
-# (docs/deployment.md). Root only (namespaces); builds build/release if needed.
+# together after it). Prints the latency of both runs (docs/deployment.md). Root only (namespaces); builds
+# build/release if needed.
 # Environment: RATE (default 20mbit), LOSS_PERCENT (default 1), TRIALS per device (default 3), MAX_P99_MS
 # (default 500).
 set -euo pipefail
