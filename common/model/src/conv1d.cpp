@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
+#include <vector>
 
 namespace gazecast::model {
 
@@ -15,44 +16,57 @@ Conv1d<S>::Conv1d(ParamArena<S>* arena, const std::string& name, const ConvShape
   b_ = arena->Add(name + ".bias", {shape.out}, false);
 }
 
-// Row t − first holds the k input rows that output step t sees, side by side (zeros where padding).
+// Row t − first of `cols` gets the k input rows that output step t sees, side by side (padding stays as
+// it was: zeros).
 template <class S>
-Mat<S> Conv1d<S>::Columns(const Mat<S>& x, int first) const {
-  const int t_in = static_cast<int>(x.rows());
-  const int t_out = shape_.OutLength(t_in);
-  Mat<S> cols = Mat<S>::Zero(std::max(0, t_out - first), shape_.kernel * shape_.in);
-  for (int t = first; t < t_out; ++t)
+void Conv1d<S>::FillColumns(const Mat<S>& x, int first, int rows, S* cols) const {
+  const int t_in = static_cast<int>(x.rows()), width = shape_.kernel * shape_.in;
+  for (int t = first; t < first + rows; ++t)
     for (int k = 0; k < shape_.kernel; ++k) {
       const int src = t * shape_.stride - shape_.pad + k * shape_.dilation;
-      if (src >= 0 && src < t_in) cols.block(t - first, k * shape_.in, 1, shape_.in) = x.row(src);
+      if (src >= 0 && src < t_in)
+        std::copy_n(x.data() + static_cast<size_t>(src) * shape_.in, shape_.in,
+                    cols + static_cast<size_t>(t - first) * width + static_cast<size_t>(k) * shape_.in);
     }
+}
+
+template <class S>
+Mat<S> Conv1d<S>::Columns(const Mat<S>& x, int first) const {
+  const int rows = std::max(0, shape_.OutLength(static_cast<int>(x.rows())) - first);
+  Mat<S> cols = Mat<S>::Zero(rows, shape_.kernel * shape_.in);
+  FillColumns(x, first, rows, cols.data());
   return cols;
 }
 
 template <class S>
-Mat<S> Conv1d<S>::Affine(const Mat<S>& cols) const {
-  const ParamArena<S>* a = arena_;
+Mat<S> Conv1d<S>::Affine(const S* cols, int rows) const {
+  const ParamArena<S>& a = *arena_;  // read-only: a frozen arena refuses writable views
   const int width = shape_.kernel * shape_.in;
   if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernels
-    Mat<S> y(cols.rows(), shape_.out);
-    ArenaAffine(*a, w_, cols.data(), static_cast<int>(cols.rows()), width, shape_.out, a->Value(b_),
-                y.data());
+    Mat<S> y(rows, shape_.out);
+    ArenaAffine(a, w_, cols, rows, width, shape_.out, a.Value(b_), y.data());
     return y;
   } else {
-    Mat<S> y = cols * a->ValueMat(w_, shape_.out, width).transpose();
-    y.rowwise() += a->ValueRow(b_, shape_.out);
+    Mat<S> y = Eigen::Map<const Mat<S>>(cols, rows, width) * a.ValueMat(w_, shape_.out, width).transpose();
+    y.rowwise() += a.ValueRow(b_, shape_.out);
     return y;
   }
 }
 
 template <class S>
 Mat<S> Conv1d<S>::Apply(const Mat<S>& x) const {
-  return Affine(Columns(x));
+  return ApplyRows(x, 0);
 }
 
 template <class S>
 Mat<S> Conv1d<S>::ApplyRows(const Mat<S>& x, int first) const {
-  return Affine(Columns(x, first));
+  const int rows = std::max(0, shape_.OutLength(static_cast<int>(x.rows())) - first);
+  if (Pointwise()) return Affine(x.data() + static_cast<size_t>(first) * shape_.in, rows);
+  // im2col's rows in a buffer of the thread's: only the output is allocated
+  thread_local std::vector<S> buffer;
+  buffer.assign(static_cast<size_t>(rows) * shape_.kernel * shape_.in, S(0));
+  FillColumns(x, first, rows, buffer.data());
+  return Affine(buffer.data(), rows);
 }
 
 template <class S>
@@ -75,7 +89,7 @@ template <class S>
 Mat<S> Conv1d<S>::Forward(const Mat<S>& x) {
   t_in_ = static_cast<int>(x.rows());
   cols_ = Columns(x);
-  return Affine(cols_);
+  return Affine(cols_.data(), static_cast<int>(cols_.rows()));
 }
 
 template <class S>

@@ -72,7 +72,7 @@ Mat<float> GazeFeatures(const Normalizer& n, const CanonicalWindow& w, int begin
   for (int c = 0; c < codes; ++c)
     for (int f = 0; f < kFramesPerCode; ++f) {
       const int r = Row(w, begin + c * kFramesPerCode + f);
-      out.block<1, 3>(c, kGazeFrameDims * f) = n.Points(w.gaze.row(r));
+      for (int axis = 0; axis < 3; ++axis) out(c, kGazeFrameDims * f + axis) = n.Point(w.gaze(r, axis), axis);
       out(c, kGazeFrameDims * f + 3) = static_cast<float>(w.gaze_valid(r));
     }
   return out;

@@ -55,8 +55,8 @@ Eigen::MatrixXd Normalizer::Denormalise(const Eigen::MatrixXf& normalised) const
 
 Eigen::MatrixXf Normalizer::Points(const Eigen::MatrixXd& xyz) const {
   Eigen::MatrixXf out(xyz.rows(), xyz.cols());
-  for (int c = 0; c < xyz.cols(); ++c)
-    out.col(c) = ((xyz.col(c).array() - point_mean(c % 3)) / point_std(c % 3)).cast<float>();
+  for (Eigen::Index r = 0; r < xyz.rows(); ++r)
+    for (int c = 0; c < xyz.cols(); ++c) out(r, c) = Point(xyz(r, c), c % 3);
   return out;
 }
 

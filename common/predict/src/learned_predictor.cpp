@@ -304,6 +304,7 @@ LearnedForecast LearnedPredictor::Assemble(const PredictorInput& input, NetworkI
   forecast.moving_hand = MovingHand(input.frames);
   const int first = n - begin;  // the first decoded row after the newest input frame
   const int count = std::min(static_cast<int>(decoded.rows()) - first, m.max_horizon_frames);
+  forecast.frames.reserve(static_cast<size_t>(std::max(1, count)));
   for (int k = 0; k < count; ++k)
     forecast.frames.push_back(w.frame.ToWorld(Pose(decoded.row(first + k).transpose())));
   if (forecast.frames.empty()) forecast.frames.push_back(input.frames.back().joints);  // End at once: here

@@ -40,6 +40,7 @@ std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_ra
   const Pose& now = held.back().joints;
   const int back = std::min(kVelocityFrames, n - 1);
   std::vector<Quintic> paths;
+  paths.reserve(goals.size());
   long longest = 1;
   for (const ReachGoal& g : goals) {
     const Eigen::Vector3d p0 = PalmPosition(now, g.hand);
@@ -51,6 +52,7 @@ std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_ra
   }
   const int frames = static_cast<int>(std::min<long>(longest, horizon));
   std::vector<Pose> out;
+  out.reserve(static_cast<size_t>(std::max(0, frames)));
   for (int k = 1; k <= frames; ++k) {
     // The longest reach's last frame is its end (at rest on the goal) unless the horizon cuts it short.
     const double t = k == longest ? INFINITY : k / frame_rate;

@@ -22,17 +22,16 @@ void ChooseTarget(const std::vector<SceneObject>& objects, Forecast* forecast, d
   forecast->target_probability = 0.0;
   if (objects.empty()) return;
   const Eigen::Vector3d palm = PalmPosition(forecast->end_pose, forecast->moving_hand);
-  std::vector<double> distance;
   double nearest = INFINITY;
   for (const auto& o : objects) {
-    distance.push_back(o.DistanceTo(palm));
-    if (distance.back() < nearest) {
-      nearest = distance.back();
+    const double d = o.DistanceTo(palm);
+    if (d < nearest) {
+      nearest = d;
       forecast->target_object_id = o.id;
     }
   }
   double total = 0.0;
-  for (double d : distance) total += std::exp(-(d - nearest) / scale);
+  for (const auto& o : objects) total += std::exp(-(o.DistanceTo(palm) - nearest) / scale);
   forecast->target_probability = 1.0 / total;
 }
 

@@ -37,13 +37,18 @@ class Conv1d {
   int FirstOutputSeeing(int row) const;
 
   const ConvShape& shape() const { return shape_; }
+  // Output row t is input row t times the weights: im2col would copy the input as it is.
+  bool Pointwise() const {
+    return shape_.kernel == 1 && shape_.stride == 1 && shape_.pad == 0 && shape_.RightPad() == 0;
+  }
   double Flops(int t_in) const {
     return 2.0 * shape_.OutLength(t_in) * shape_.kernel * shape_.in * shape_.out;
   }
 
  private:
-  Mat<S> Columns(const Mat<S>& x, int first = 0) const;  // output rows [first, T_out)
-  Mat<S> Affine(const Mat<S>& cols) const;               // cols · wᵀ + b
+  Mat<S> Columns(const Mat<S>& x, int first = 0) const;  // im2col of output rows [first, T_out)
+  void FillColumns(const Mat<S>& x, int first, int rows, S* cols) const;  // rows [first, first + rows)
+  Mat<S> Affine(const S* cols, int rows) const;  // cols (rows × k·C_in) · wᵀ + b
 
   ParamArena<S>* arena_ = nullptr;
   size_t w_ = 0, b_ = 0;

@@ -23,6 +23,9 @@ struct Normalizer {
   Eigen::MatrixXf Poses(const Eigen::MatrixXd& poses) const;  // (n × 126) → normalised
   Eigen::MatrixXd Denormalise(const Eigen::MatrixXf& normalised) const;
   Eigen::MatrixXf Points(const Eigen::MatrixXd& xyz_columns) const;  // (n × 3k) xyz triples
+  float Point(double coordinate, int axis) const {                   // one coordinate of Points, to the bit
+    return static_cast<float>((coordinate - point_mean(axis)) / point_std(axis));
+  }
 };
 
 }  // namespace gazecast::model
