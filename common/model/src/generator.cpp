@@ -45,7 +45,7 @@ GeneratorGradients<S> Generator<S>::Backward(const Mat<S>& dlogits) {
 }
 
 template <class S>
-Mat<S> Generator<S>::Head(const Mat<S>& tokens, DecodeState<S>* state) const {
+const Mat<S>& Generator<S>::Head(const Mat<S>& tokens, DecodeState<S>* state) const {
   const int rows = static_cast<int>(tokens.rows());
   if (state->position + rows > config_.max_tokens)
     throw std::out_of_range("decoding past the position table");
@@ -80,12 +80,12 @@ DecodeState<S> Generator<S>::Begin(const Mat<S>& objects, const std::vector<int>
 }
 
 template <class S>
-Mat<S> Generator<S>::Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const {
+const Mat<S>& Generator<S>::Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const {
   return Head(fusion_.Apply({code}, gaze_row), state);
 }
 
 template <class S>
-Mat<S> Generator<S>::Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows,
+const Mat<S>& Generator<S>::Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows,
                             DecodeState<S>* state) const {
   return Head(fusion_.Apply(codes, gaze_rows), state);
 }

@@ -43,7 +43,8 @@ int NetworkMemory::ReusePrefix(const Mat<float>& objects, const std::vector<int>
       !std::equal(prefix_codes_.begin(), prefix_codes_.end(), codes.begin()) ||
       prefix_gaze_ != gaze.topRows(kept))
     return -1;
-  *state = prefix_state_;
+  *state = std::move(spare_state_);
+  state->RestoreFrom(prefix_state_);
   *logits = prefix_logits_;
   prefix_tokens_reused_ += static_cast<uint64_t>(kept);
   return kept;
@@ -55,7 +56,7 @@ void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>
   prefix_objects_ = objects;
   prefix_codes_ = codes;
   prefix_gaze_ = gaze.topRows(static_cast<Eigen::Index>(codes.size()));
-  prefix_state_ = state;
+  prefix_state_.RestoreFrom(state);
   prefix_logits_ = logits;
   has_prefix_ = true;
 }
@@ -112,6 +113,7 @@ namespace {
 
 // One forecast's networks under way: the encoder has run and the transformer has read the input.
 struct Decoding {
+  NetworkMemory* memory = nullptr;  // the device's, or null
   NetworkOutput out;
   DecodeState<float> state;
   Mat<float> logits;  // of the next token
@@ -121,6 +123,7 @@ struct Decoding {
 Decoding StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMemory* memory) {
   const Mat<float>& gaze = in.gaze_features;
   Decoding d;
+  d.memory = memory;
   std::vector<int>& input_codes = d.out.codes.input_codes;
   input_codes = memory ? memory->Encode(*m.vqvae, in.pose_features) : m.vqvae->Encode(in.pose_features);
   const Generator<float>& gen = *m.generator;
@@ -159,6 +162,7 @@ NetworkOutput FinishDecoding(const ForecastModel& m, Decoding* d) {
   std::vector<int> all = d->out.codes.input_codes;
   all.insert(all.end(), d->out.codes.predicted_codes.begin(), d->out.codes.predicted_codes.end());
   d->out.decoded = m.normalizer.Denormalise(m.vqvae->Decode(all));
+  if (d->memory) d->memory->Recycle(std::move(d->state));
   return std::move(d->out);
 }
 

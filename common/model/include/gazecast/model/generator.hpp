@@ -32,6 +32,13 @@ struct DecodeState {
   // logits it returns: the residual stream, the blocks' intermediates, the last row, its norm and logits.
   Mat<S> stream, last, normed, logits;
   BlockBuffers<S> block;
+
+  // The decoding of `kept` (its caches and position), this state's buffers kept: caches of the same
+  // shapes are copied without an allocation.
+  void RestoreFrom(const DecodeState& kept) {
+    caches = kept.caches;
+    position = kept.position;
+  }
 };
 
 template <class S>
@@ -46,14 +53,15 @@ class Generator {
   GeneratorGradients<S> Backward(const Mat<S>& dlogits);
 
   // Cached decoding: Begin feeds the object token, Step one code token, Extend several at once; each gives
-  // the logits of its last position (Begin through `logits`). Begin with codes (gaze_rows: one row each)
+  // the logits of its last position (Begin through `logits`; Step and Extend return the state's own, valid
+  // until its next step). Begin with codes (gaze_rows: one row each)
   // feeds the object token and them in one pass over the weights; once frozen for inference that is Begin
   // then Extend to the bit.
   DecodeState<S> Begin(const Mat<S>& objects, Mat<S>* logits) const;
   DecodeState<S> Begin(const Mat<S>& objects, const std::vector<int>& codes, const Mat<S>& gaze_rows,
                        Mat<S>* logits) const;
-  Mat<S> Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const;
-  Mat<S> Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows, DecodeState<S>* state) const;
+  const Mat<S>& Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const;
+  const Mat<S>& Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows, DecodeState<S>* state) const;
   // One Step for each of several decodings in one pass over the weights: code i and gaze row i go to
   // states[i]; row i of the result is that Step's logits, to the bit, once frozen for inference.
   Mat<S> StepEach(const std::vector<int>& codes, const Mat<S>& gaze_rows,
@@ -66,7 +74,7 @@ class Generator {
   double TokenFlops(int position) const;  // one cached step at `position`
 
  private:
-  Mat<S> Head(const Mat<S>& x, DecodeState<S>* state) const;
+  const Mat<S>& Head(const Mat<S>& x, DecodeState<S>* state) const;
 
   GeneratorConfig config_;
   int codes_;

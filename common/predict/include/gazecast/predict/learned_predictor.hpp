@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gazecast/model/features.hpp"
@@ -58,6 +59,8 @@ class NetworkMemory : public ForecastMemory {
   void KeepPrefix(const model::Mat<float>& objects, const std::vector<int>& codes,
                   const model::Mat<float>& gaze, const model::DecodeState<float>& state,
                   const model::Mat<float>& logits);
+  // A finished decoding's state, whose buffers and caches ReusePrefix fills next time instead of new ones.
+  void Recycle(model::DecodeState<float>&& state) { spare_state_ = std::move(state); }
 
   // The codes of these encoder input rows (VqVae::Encode), with a frozen model from the encoder's trace of
   // the last rows encoded here: only the rows after their common leading ones are encoded again.
@@ -75,7 +78,7 @@ class NetworkMemory : public ForecastMemory {
   bool has_prefix_ = false;
   model::Mat<float> prefix_objects_, prefix_gaze_, prefix_logits_;
   std::vector<int> prefix_codes_;
-  model::DecodeState<float> prefix_state_;
+  model::DecodeState<float> prefix_state_, spare_state_;
   model::Mat<float> encoded_pose_;
   model::EncoderTrace<float> encoder_trace_;
   uint64_t reused_ = 0, computed_ = 0, prefix_tokens_reused_ = 0, encoded_frames_reused_ = 0;
