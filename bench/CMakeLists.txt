@@ -5,11 +5,16 @@ target_compile_definitions(bench_latency PRIVATE GAZECAST_BIN_DIR="${CMAKE_BINAR
 target_link_libraries(bench_latency PRIVATE gazecast_player_core gazecast_cli)
 add_dependencies(bench_latency gazecast-server)
 
+# Counts every heap allocation of the program that links it (bench_model, tests/test_allocations.cpp).
+add_library(gazecast_allocation_count OBJECT allocation_count.cpp)
+target_include_directories(gazecast_allocation_count PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 # The model's speed (docs/model.md): Google Benchmark, built when it is installed.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
-  add_executable(bench_model bench_model.cpp allocation_count.cpp)
-  target_link_libraries(bench_model PRIVATE gazecast_eval gazecast_data benchmark::benchmark)
+  add_executable(bench_model bench_model.cpp)
+  target_link_libraries(bench_model PRIVATE gazecast_allocation_count gazecast_eval gazecast_data
+                                            benchmark::benchmark)
   target_compile_definitions(bench_model PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -1,0 +1,74 @@
+// Heap allocations of the forecast path, counted by the program's own malloc (bench/allocation_count.hpp).
+// Not counted in a sanitizer build, whose runtime owns malloc: the tests skip there.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "allocation_count.hpp"
+#include "gazecast/core/reach_tracker.hpp"
+#include "gazecast/core/rng.hpp"
+#include "gazecast/core/trial_window.hpp"
+#include "gazecast/data/synth/generator.hpp"
+#include "gazecast/model/conv1d.hpp"
+#include "gazecast/model/model_file.hpp"
+#include "gazecast/predict/served_predictor.hpp"
+
+namespace {
+
+using namespace gazecast;
+
+// Allocations made by `f`, or nothing where they are not counted.
+template <class F>
+std::optional<uint64_t> AllocationsOf(F&& f) {
+  const auto before = bench::AllocationsSoFar();
+  f();
+  const auto after = bench::AllocationsSoFar();
+  if (!before || !after) return std::nullopt;
+  return after->allocations - before->allocations;
+}
+
+// A frozen convolution's Apply allocates its output and nothing else once its thread has applied one as
+// large: im2col's rows go into a buffer of the thread's, and a pointwise convolution reads its input.
+TEST(Allocations, AFrozenConvolutionAllocatesOnlyItsOutput) {
+  for (const model::ConvShape shape : {model::ConvShape{32, 48, 3, 1, 2, 4, 0},  // dilated, causal
+                                       model::ConvShape{32, 48, 4, 2, 1, 1, 1},  // strided
+                                       model::ConvShape{32, 48, 1, 1, 1, 0}}) {  // pointwise
+    model::ParamArena<float> arena;
+    Rng rng(7);
+    const model::Conv1d<float> conv(&arena, "conv", shape, rng);
+    arena.FreezeForInference();
+    const model::Mat<float> x = model::Mat<float>::Random(44, 32);
+    model::Mat<float> first = conv.Apply(x), second;
+    const auto allocations = AllocationsOf([&] { second = conv.Apply(x); });
+    if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
+    EXPECT_EQ(*allocations, 1u) << "kernel " << shape.kernel << ", stride " << shape.stride;
+    EXPECT_EQ(first, second);
+  }
+}
+
+// The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
+// sees them (BM_ServedReach/1). 200 allocations per forecast on 2026-12-19, 86 on 2026-12-20: a bound that
+// catches a layer going back to building its intermediates anew, not the aim (none).
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan100Blocks) {
+  const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
+      model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
+  const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
+  const int onset = DetectedOnset(trial, served.Model().onset);
+  std::vector<PredictorInput> inputs;
+  for (int n = 8; n <= 44; n += 2) inputs.push_back(TrialWindow(trial, onset, n));
+  const auto reach = [&] {
+    const std::unique_ptr<ForecastMemory> memory = served.NewMemory();
+    for (const PredictorInput& input : inputs) served.PredictReusing(input, memory.get());
+  };
+  reach();  // the thread's buffers grow to the reach's largest input
+  const auto allocations = AllocationsOf(reach);
+  if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
+  const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
+  std::cout << per_forecast << " allocations per forecast\n";
+  EXPECT_LT(per_forecast, 100.0);
+}
+
+}  // namespace
