@@ -19,37 +19,36 @@ Conv1d<S>::Conv1d(ParamArena<S>* arena, const std::string& name, const ConvShape
 // Row t − first of `cols` gets the k input rows that output step t sees, side by side (padding stays as
 // it was: zeros).
 template <class S>
-void Conv1d<S>::FillColumns(const Mat<S>& x, int first, int rows, S* cols) const {
-  const int t_in = static_cast<int>(x.rows()), width = shape_.kernel * shape_.in;
+void Conv1d<S>::FillColumns(const S* x, int t_in, int first, int rows, S* cols) const {
+  const int width = shape_.kernel * shape_.in;
   for (int t = first; t < first + rows; ++t)
     for (int k = 0; k < shape_.kernel; ++k) {
       const int src = t * shape_.stride - shape_.pad + k * shape_.dilation;
       if (src >= 0 && src < t_in)
-        std::copy_n(x.data() + static_cast<size_t>(src) * shape_.in, shape_.in,
+        std::copy_n(x + static_cast<size_t>(src) * shape_.in, shape_.in,
                     cols + static_cast<size_t>(t - first) * width + static_cast<size_t>(k) * shape_.in);
     }
 }
 
 template <class S>
-Mat<S> Conv1d<S>::Columns(const Mat<S>& x, int first) const {
-  const int rows = std::max(0, shape_.OutLength(static_cast<int>(x.rows())) - first);
+Mat<S> Conv1d<S>::Columns(const Mat<S>& x) const {
+  const int t_in = static_cast<int>(x.rows()), rows = shape_.OutLength(t_in);
   Mat<S> cols = Mat<S>::Zero(rows, shape_.kernel * shape_.in);
-  FillColumns(x, first, rows, cols.data());
+  FillColumns(x.data(), t_in, 0, rows, cols.data());
   return cols;
 }
 
 template <class S>
-Mat<S> Conv1d<S>::Affine(const S* cols, int rows) const {
+void Conv1d<S>::AffineInto(const S* cols, int rows, S* y) const {
   const ParamArena<S>& a = *arena_;  // read-only: a frozen arena refuses writable views
   const int width = shape_.kernel * shape_.in;
   if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernels
-    Mat<S> y(rows, shape_.out);
-    ArenaAffine(a, w_, cols, rows, width, shape_.out, a.Value(b_), y.data());
-    return y;
+    ArenaAffine(a, w_, cols, rows, width, shape_.out, a.Value(b_), y);
   } else {
-    Mat<S> y = Eigen::Map<const Mat<S>>(cols, rows, width) * a.ValueMat(w_, shape_.out, width).transpose();
-    y.rowwise() += a.ValueRow(b_, shape_.out);
-    return y;
+    Eigen::Map<Mat<S>> ym(y, rows, shape_.out);
+    ym.noalias() =
+        Eigen::Map<const Mat<S>>(cols, rows, width) * a.ValueMat(w_, shape_.out, width).transpose();
+    ym.rowwise() += a.ValueRow(b_, shape_.out);
   }
 }
 
@@ -60,13 +59,24 @@ Mat<S> Conv1d<S>::Apply(const Mat<S>& x) const {
 
 template <class S>
 Mat<S> Conv1d<S>::ApplyRows(const Mat<S>& x, int first) const {
-  const int rows = std::max(0, shape_.OutLength(static_cast<int>(x.rows())) - first);
-  if (Pointwise()) return Affine(x.data() + static_cast<size_t>(first) * shape_.in, rows);
-  // im2col's rows in a buffer of the thread's: only the output is allocated
-  thread_local std::vector<S> buffer;
-  buffer.assign(static_cast<size_t>(rows) * shape_.kernel * shape_.in, S(0));
-  FillColumns(x, first, rows, buffer.data());
-  return Affine(buffer.data(), rows);
+  Mat<S> y(std::max(0, shape_.OutLength(static_cast<int>(x.rows())) - first), shape_.out);
+  ApplyInto(x.data(), static_cast<int>(x.rows()), first, y.data());
+  return y;
+}
+
+template <class S>
+int Conv1d<S>::ApplyInto(const S* x, int t_in, int first, S* y) const {
+  const int rows = std::max(0, shape_.OutLength(t_in) - first);
+  if (Pointwise()) {
+    AffineInto(x + static_cast<size_t>(first) * shape_.in, rows, y);
+    return rows;
+  }
+  // im2col's rows in a buffer of the thread's
+  thread_local std::vector<S> cols;
+  cols.assign(static_cast<size_t>(rows) * shape_.kernel * shape_.in, S(0));
+  FillColumns(x, t_in, first, rows, cols.data());
+  AffineInto(cols.data(), rows, y);
+  return rows;
 }
 
 template <class S>
@@ -89,7 +99,9 @@ template <class S>
 Mat<S> Conv1d<S>::Forward(const Mat<S>& x) {
   t_in_ = static_cast<int>(x.rows());
   cols_ = Columns(x);
-  return Affine(cols_.data(), static_cast<int>(cols_.rows()));
+  Mat<S> y(cols_.rows(), shape_.out);
+  AffineInto(cols_.data(), static_cast<int>(cols_.rows()), y.data());
+  return y;
 }
 
 template <class S>

@@ -86,7 +86,7 @@ const Mat<S>& Generator<S>::Step(int code, const Mat<S>& gaze_row, DecodeState<S
 
 template <class S>
 const Mat<S>& Generator<S>::Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows,
-                            DecodeState<S>* state) const {
+                                   DecodeState<S>* state) const {
   return Head(fusion_.Apply(codes, gaze_rows), state);
 }
 

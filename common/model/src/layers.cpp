@@ -1,5 +1,6 @@
 #include "gazecast/model/layers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -14,6 +15,12 @@ template <class S>
 Mat<S> Relu<S>::Apply(Mat<S>&& x) const {
   x = x.cwiseMax(S(0));
   return std::move(x);
+}
+
+template <class S>
+void Relu<S>::ApplyInPlace(S* x, int rows, int cols) const {
+  Eigen::Map<Mat<S>> m(x, rows, cols);
+  m = m.cwiseMax(S(0));
 }
 
 template <class S>
@@ -68,8 +75,17 @@ Mat<S> Gelu<S>::Backward(const Mat<S>& dy) const {
 template <class S>
 Mat<S> Upsample2<S>::Forward(const Mat<S>& x) const {
   Mat<S> y(2 * x.rows(), x.cols());
-  for (Eigen::Index t = 0; t < x.rows(); ++t) y.row(2 * t) = y.row(2 * t + 1) = x.row(t);
+  ApplyInto(x.data(), static_cast<int>(x.rows()), static_cast<int>(x.cols()), y.data());
   return y;
+}
+
+template <class S>
+void Upsample2<S>::ApplyInto(const S* x, int rows, int cols, S* y) const {
+  const size_t width = static_cast<size_t>(cols);
+  for (size_t t = 0; t < static_cast<size_t>(rows); ++t) {
+    std::copy_n(x + t * width, width, y + 2 * t * width);
+    std::copy_n(x + t * width, width, y + (2 * t + 1) * width);
+  }
 }
 
 template <class S>

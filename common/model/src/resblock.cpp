@@ -1,6 +1,7 @@
 #include "gazecast/model/resblock.hpp"
 
 #include <algorithm>
+#include <vector>
 
 namespace gazecast::model {
 
@@ -23,11 +24,35 @@ Mat<S> ResBlock<S>::Backward(const Mat<S>& dy) {
   return dy + relu1_.Backward(dilated_.Backward(relu2_.Backward(pointwise_.Backward(dy))));
 }
 
+// Rows [first, t) of the branch over the t rows at x, added to x's rows there, into y ((t − first) rows; y
+// may be x + first·width). Its intermediates are in the thread's buffers.
+template <class S>
+void ResBlock<S>::AddBranch(const S* x, int t, int first, S* y) const {
+  const int width = dilated_.shape().in, rows = t - first;
+  thread_local std::vector<S> a, b;
+  for (std::vector<S>* buffer : {&a, &b})
+    buffer->resize(std::max(buffer->size(), static_cast<size_t>(t) * width));
+  std::copy_n(x, static_cast<size_t>(t) * width, a.data());
+  relu1_.ApplyInPlace(a.data(), t, width);
+  dilated_.ApplyInto(a.data(), t, first, b.data());
+  relu2_.ApplyInPlace(b.data(), rows, width);
+  pointwise_.ApplyInto(b.data(), rows, 0, a.data());
+  // branch + x, as Apply always added them (x + branch is the same to the bit)
+  Eigen::Map<Mat<S>>(y, rows, width) =
+      Eigen::Map<const Mat<S>>(a.data(), rows, width) +
+      Eigen::Map<const Mat<S>>(x + static_cast<size_t>(first) * width, rows, width);
+}
+
 template <class S>
 Mat<S> ResBlock<S>::Apply(const Mat<S>& x) const {
-  Mat<S> y = pointwise_.Apply(relu2_.Apply(dilated_.Apply(relu1_.Apply(x))));
-  y += x;  // the residual added into the branch's output: no new matrix, and b + a is a + b to the bit
+  Mat<S> y(x.rows(), x.cols());
+  AddBranch(x.data(), static_cast<int>(x.rows()), 0, y.data());
   return y;
+}
+
+template <class S>
+void ResBlock<S>::ApplyInPlace(S* x, int t) const {
+  AddBranch(x, t, 0, x);
 }
 
 template <class S>
@@ -35,11 +60,7 @@ int ResBlock<S>::ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const {
   const int t = static_cast<int>(x.rows());
   const int first = std::min({dilated_.FirstOutputSeeing(changed), static_cast<int>(y->rows()), t});
   y->conservativeResize(t, x.cols());
-  if (first < t) {
-    Mat<S> branch = pointwise_.Apply(relu2_.Apply(dilated_.ApplyRows(relu1_.Apply(x), first)));
-    branch += x.bottomRows(t - first);  // as Apply adds it, row for row
-    y->bottomRows(t - first) = branch;
-  }
+  if (first < t) AddBranch(x.data(), t, first, y->data() + static_cast<size_t>(first) * x.cols());
   return first;
 }
 

@@ -1,6 +1,9 @@
 #include "gazecast/model/vq_codec.hpp"
 
+#include <algorithm>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace gazecast::model {
 
@@ -42,12 +45,21 @@ Mat<S> VqEncoder<S>::Backward(const Mat<S>& de) {
 
 template <class S>
 Mat<S> VqEncoder<S>::Apply(const Mat<S>& x) const {
-  Mat<S> h = relu_.Apply(in_.Apply(x));
+  // Every layer's output goes into the thread's two buffers: only the result is allocated.
+  const int width = in_.shape().out, rows = in_.shape().OutLength(static_cast<int>(x.rows()));
+  thread_local std::vector<S> h, a;
+  for (std::vector<S>* buffer : {&h, &a})
+    buffer->resize(std::max(buffer->size(), static_cast<size_t>(rows) * width));
+  int t = in_.ApplyInto(x.data(), static_cast<int>(x.rows()), 0, h.data());
+  relu_.ApplyInPlace(h.data(), t, width);
   for (int level = 0; level < 2; ++level) {
-    h = down_[level].Apply(h);
-    for (const auto& block : res_[level]) h = block.Apply(h);
+    t = down_[level].ApplyInto(h.data(), t, 0, a.data());
+    std::swap(h, a);
+    for (const auto& block : res_[level]) block.ApplyInPlace(h.data(), t);
   }
-  return out_.Apply(h);
+  Mat<S> y(out_.shape().OutLength(t), out_.shape().out);
+  out_.ApplyInto(h.data(), t, 0, y.data());
+  return y;
 }
 
 template <class S>
@@ -112,12 +124,23 @@ Mat<S> VqDecoder<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> VqDecoder<S>::Apply(const Mat<S>& q) const {
-  Mat<S> h = relu_in_.Apply(in_.Apply(q));
+  // Every layer's output goes into the thread's two buffers: only the result is allocated.
+  const int width = in_.shape().out, n = static_cast<int>(q.rows());
+  thread_local std::vector<S> h, a;
+  for (std::vector<S>* buffer : {&h, &a})
+    buffer->resize(std::max(buffer->size(), static_cast<size_t>(4 * n) * width));
+  int t = in_.ApplyInto(q.data(), n, 0, h.data());
+  relu_in_.ApplyInPlace(h.data(), t, width);
   for (int level = 0; level < 2; ++level) {
-    for (const auto& block : res_[level]) h = block.Apply(h);
-    h = up_conv_[level].Apply(up_.Forward(h));
+    for (const auto& block : res_[level]) block.ApplyInPlace(h.data(), t);
+    up_.ApplyInto(h.data(), t, width, a.data());
+    t = up_conv_[level].ApplyInto(a.data(), 2 * t, 0, h.data());
   }
-  return out_.Apply(relu_post_.Apply(post_.Apply(h)));
+  t = post_.ApplyInto(h.data(), t, 0, a.data());
+  relu_post_.ApplyInPlace(a.data(), t, width);
+  Mat<S> y(out_.shape().OutLength(t), out_.shape().out);
+  out_.ApplyInto(a.data(), t, 0, y.data());
+  return y;
 }
 
 template <class S>

@@ -29,6 +29,8 @@ class Conv1d {
   Mat<S> Apply(const Mat<S>& x) const;
   // Rows [first, T_out) of Apply(x).
   Mat<S> ApplyRows(const Mat<S>& x, int first) const;
+  // ApplyRows of the t_in rows (row-major, C_in wide) at x, written to y; returns how many rows.
+  int ApplyInto(const S* x, int t_in, int first, S* y) const;
   // Brings y, Apply of an input whose rows before `changed` were x's, up to Apply(x): recomputes the rows
   // that see row `changed` or a later one (and any y lacks), keeps the others; returns the first row it
   // recomputed. With a frozen arena every row is Apply's to the bit (the kernel computes rows alone).
@@ -46,9 +48,10 @@ class Conv1d {
   }
 
  private:
-  Mat<S> Columns(const Mat<S>& x, int first = 0) const;  // im2col of output rows [first, T_out)
-  void FillColumns(const Mat<S>& x, int first, int rows, S* cols) const;  // rows [first, first + rows)
-  Mat<S> Affine(const S* cols, int rows) const;  // cols (rows × k·C_in) · wᵀ + b
+  Mat<S> Columns(const Mat<S>& x) const;  // im2col
+  // im2col's rows [first, first + rows) of the t_in rows at x.
+  void FillColumns(const S* x, int t_in, int first, int rows, S* cols) const;
+  void AffineInto(const S* cols, int rows, S* y) const;  // y = cols (rows × k·C_in) · wᵀ + b
 
   ParamArena<S>* arena_ = nullptr;
   size_t w_ = 0, b_ = 0;

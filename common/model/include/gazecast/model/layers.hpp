@@ -14,6 +14,7 @@ class Relu {
   Mat<S> Backward(const Mat<S>& dy) const;
   Mat<S> Apply(const Mat<S>& x) const;
   Mat<S> Apply(Mat<S>&& x) const;
+  void ApplyInPlace(S* x, int rows, int cols) const;  // Apply of the row-major rows × cols at x, there
 
  private:
   Mat<S> x_;
@@ -38,6 +39,7 @@ class Upsample2 {
  public:
   Mat<S> Forward(const Mat<S>& x) const;
   Mat<S> Backward(const Mat<S>& dy) const;
+  void ApplyInto(const S* x, int rows, int cols, S* y) const;  // Forward of the row-major rows × cols at x
 };
 
 }  // namespace gazecast::model

@@ -20,12 +20,15 @@ class ResBlock {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
   Mat<S> Apply(const Mat<S>& x) const;
+  void ApplyInPlace(S* x, int t) const;  // Apply of the t rows (row-major, width wide) at x, there
   // As Conv1d::ApplyFrom: y brought up to Apply(x), recomputing the rows that see row `changed` of x or a
   // later one; returns the first row recomputed.
   int ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const;
   double Flops(int t) const { return dilated_.Flops(t) + pointwise_.Flops(t); }
 
  private:
+  void AddBranch(const S* x, int t, int first, S* y) const;
+
   Relu<S> relu1_, relu2_;
   Conv1d<S> dilated_, pointwise_;
 };
