@@ -50,9 +50,10 @@ TEST(Allocations, AFrozenConvolutionAllocatesOnlyItsOutput) {
 }
 
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
-// sees them (BM_ServedReach/1). 200 allocations per forecast on 2026-12-19, 86 on 2026-12-20: a bound that
-// catches a layer going back to building its intermediates anew, not the aim (none).
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan100Blocks) {
+// sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 69 after: a bound that
+// catches the networks going back to building their intermediates anew (the VQ-VAE's were 25), not the
+// aim (none).
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan85Blocks) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
@@ -68,7 +69,7 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan100Blocks
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
   std::cout << per_forecast << " allocations per forecast\n";
-  EXPECT_LT(per_forecast, 100.0);
+  EXPECT_LT(per_forecast, 85.0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/kinematics.hpp"
@@ -116,13 +117,12 @@ ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* 
   return PartsFrom(input, learned_.Run(input, memory));
 }
 
-ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, const LearnedForecast& learned) const {
+ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, LearnedForecast&& learned) const {
   ServedParts parts;
   parts.input_frames = static_cast<int>(input.frames.size());
   parts.input_reconstruction_error = learned.input_reconstruction_error;
   const model::ServingParams& serving = learned_.Model().serving;
   parts.out_of_distribution = serving.fitted && learned.input_reconstruction_error > serving.ood_threshold_m;
-  parts.forecasts[Index(Component::kLearned)] = learned.forecast;
   parts.forecasts[Index(Component::kLearnedReach)] =
       LearnedReach(input, learned.forecast, MaxHorizonFrames());
   parts.forecasts[Index(Component::kConstantVelocity)] = constant_velocity_.Predict(input);
@@ -137,6 +137,7 @@ ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, const Learne
   parts.agreement = !gazed ? GazeAgreement::kNoGaze
                            : (learned.forecast.target_object_id == gazed->id ? GazeAgreement::kAgrees
                                                                              : GazeAgreement::kDisagrees);
+  parts.forecasts[Index(Component::kLearned)] = std::move(learned.forecast);
   return parts;
 }
 
@@ -151,7 +152,8 @@ void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
     result.error = std::move(learned.error);
     if (result.error.empty()) {
       try {
-        result.forecast = Serve(*requests[i].input, PartsFrom(*requests[i].input, learned.learned));
+        result.forecast =
+            Serve(*requests[i].input, PartsFrom(*requests[i].input, std::move(learned.learned)));
       } catch (const std::exception& e) {
         result.error = e.what();
       }

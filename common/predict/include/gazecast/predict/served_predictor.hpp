@@ -61,7 +61,7 @@ class ServedPredictor : public Predictor {
   const model::ForecastModel& Model() const { return learned_.Model(); }
 
  private:
-  ServedParts PartsFrom(const PredictorInput& input, const LearnedForecast& learned) const;
+  ServedParts PartsFrom(const PredictorInput& input, LearnedForecast&& learned) const;
   Forecast Serve(const PredictorInput& input, const ServedParts& parts) const;  // the blend, calibrated
 
   LearnedPredictor learned_;
