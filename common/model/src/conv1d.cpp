@@ -91,7 +91,9 @@ int Conv1d<S>::ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const {
   const int t_out = shape_.OutLength(static_cast<int>(x.rows()));
   const int first = std::min({FirstOutputSeeing(changed), static_cast<int>(y->rows()), t_out});
   y->conservativeResize(t_out, shape_.out);
-  if (first < t_out) y->bottomRows(t_out - first) = ApplyRows(x, first);
+  if (first < t_out)
+    ApplyInto(x.data(), static_cast<int>(x.rows()), first,
+              y->data() + static_cast<size_t>(first) * shape_.out);
   return first;
 }
 
