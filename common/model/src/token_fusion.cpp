@@ -58,17 +58,23 @@ Mat<S> TokenFusion<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> TokenFusion<S>::Apply(const std::vector<int>& codes, const Mat<S>& gaze) const {
+  if (fusion_ == Fusion::kLinear) {
+    // code and gaze rows side by side in buffers of the thread's, as large as the last call's: only the
+    // tokens are allocated
+    thread_local Mat<S> both, g;
+    both.resize(static_cast<Eigen::Index>(codes.size()), 2 * dim_);
+    for (size_t i = 0; i < codes.size(); ++i)
+      both.row(static_cast<Eigen::Index>(i)).head(dim_) = code_.Row(codes[i]);
+    gaze_.ApplyInto(gaze, &g);
+    both.rightCols(dim_) = g;
+    return relu_.Apply(mix_.Apply(both));
+  }
   const Mat<S> e = code_.Apply(codes);
   if (fusion_ == Fusion::kNone) return e;
   const Mat<S> g = gaze_.Apply(gaze);
   if (fusion_ == Fusion::kSum) return e + g;
-  if (fusion_ == Fusion::kConv) {
-    const S* k = static_cast<const ParamArena<S>*>(arena_)->Value(conv_);
-    return (k[0] * e + k[1] * g).array() + k[2];
-  }
-  Mat<S> both(e.rows(), 2 * dim_);
-  both << e, g;
-  return relu_.Apply(mix_.Apply(both));
+  const S* k = static_cast<const ParamArena<S>*>(arena_)->Value(conv_);
+  return (k[0] * e + k[1] * g).array() + k[2];
 }
 
 template <class S>
