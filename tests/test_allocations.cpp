@@ -14,6 +14,8 @@
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/model/conv1d.hpp"
 #include "gazecast/model/model_file.hpp"
+#include "gazecast/model/resblock.hpp"
+#include "gazecast/model/vq_codec.hpp"
 #include "gazecast/predict/served_predictor.hpp"
 
 namespace {
@@ -49,11 +51,41 @@ TEST(Allocations, AFrozenConvolutionAllocatesOnlyItsOutput) {
   }
 }
 
+// The VQ-VAE's networks, frozen, allocate only their results, and a residual block applied in place
+// nothing, once their thread has applied them to an input as long: every intermediate is in the thread's
+// buffers (model/scratch.hpp).
+TEST(Allocations, TheFrozenVqVaeNetworksAllocateOnlyTheirResults) {
+  for (const bool causal : {true, false}) {
+    model::VqConfig config;
+    config.causal_encoder = causal;
+    model::ParamArena<float> arena;
+    Rng rng(11);
+    const model::VqEncoder<float> encoder(&arena, config, 40, rng);
+    const model::VqDecoder<float> decoder(&arena, config, 30, rng);
+    const model::ResBlock<float> block(&arena, "block", config.width, 3, rng, causal);
+    arena.FreezeForInference();
+    const model::Mat<float> frames = model::Mat<float>::Random(44, 40);
+    const model::Mat<float> codes = model::Mat<float>::Random(11, config.code_dim);
+    model::Mat<float> trunk = model::Mat<float>::Random(22, config.width), encoded, decoded;
+    encoded = encoder.Apply(frames);  // the thread's buffers grow to these inputs
+    decoded = decoder.Apply(codes);
+    block.ApplyInPlace(trunk.data(), 22);
+    const auto encoding = AllocationsOf([&] { encoded = encoder.Apply(frames); });
+    const auto decoding = AllocationsOf([&] { decoded = decoder.Apply(codes); });
+    const auto residual = AllocationsOf([&] { block.ApplyInPlace(trunk.data(), 22); });
+    if (!encoding) GTEST_SKIP() << "allocations are not counted in this build";
+    EXPECT_EQ(*encoding, 1u) << "causal " << causal;
+    EXPECT_EQ(*decoding, 1u) << "causal " << causal;
+    EXPECT_EQ(*residual, 0u) << "causal " << causal;
+    EXPECT_EQ(encoded.rows(), 11);
+    EXPECT_EQ(decoded.rows(), 44);
+  }
+}
+
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
-// sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 69 after: a bound that
-// catches the networks going back to building their intermediates anew (the VQ-VAE's were 25), not the
-// aim (none).
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan85Blocks) {
+// sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 62 after: a bound a few
+// layers' worth above today's, not the aim (none); the tests above pin the networks' own.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan70Blocks) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
@@ -69,7 +101,7 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan85Blocks)
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
   std::cout << per_forecast << " allocations per forecast\n";
-  EXPECT_LT(per_forecast, 85.0);
+  EXPECT_LT(per_forecast, 70.0);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "gazecast/model/scratch.hpp"
+
 namespace gazecast::model {
 
 template <class S>
@@ -71,11 +73,12 @@ int Conv1d<S>::ApplyInto(const S* x, int t_in, int first, S* y) const {
     AffineInto(x + static_cast<size_t>(first) * shape_.in, rows, y);
     return rows;
   }
-  // im2col's rows in a buffer of the thread's
-  thread_local std::vector<S> cols;
-  cols.assign(static_cast<size_t>(rows) * shape_.kernel * shape_.in, S(0));
-  FillColumns(x, t_in, first, rows, cols.data());
-  AffineInto(cols.data(), rows, y);
+  thread_local std::vector<S> cols_buffer;  // im2col's rows
+  const size_t size = static_cast<size_t>(rows) * shape_.kernel * shape_.in;
+  S* cols = Grown(cols_buffer, size);
+  std::fill_n(cols, size, S(0));
+  FillColumns(x, t_in, first, rows, cols);
+  AffineInto(cols, rows, y);
   return rows;
 }
 

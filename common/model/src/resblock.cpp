@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "gazecast/model/scratch.hpp"
+
 namespace gazecast::model {
 
 template <class S>
@@ -25,22 +27,22 @@ Mat<S> ResBlock<S>::Backward(const Mat<S>& dy) {
 }
 
 // Rows [first, t) of the branch over the t rows at x, added to x's rows there, into y ((t − first) rows; y
-// may be x + first·width). Its intermediates are in the thread's buffers.
+// may be x + first·width). Its intermediates are in the thread's buffers (scratch.hpp).
 template <class S>
 void ResBlock<S>::AddBranch(const S* x, int t, int first, S* y) const {
   const int width = dilated_.shape().in, rows = t - first;
-  thread_local std::vector<S> a, b;
-  for (std::vector<S>* buffer : {&a, &b})
-    buffer->resize(std::max(buffer->size(), static_cast<size_t>(t) * width));
-  std::copy_n(x, static_cast<size_t>(t) * width, a.data());
-  relu1_.ApplyInPlace(a.data(), t, width);
-  dilated_.ApplyInto(a.data(), t, first, b.data());
-  relu2_.ApplyInPlace(b.data(), rows, width);
-  pointwise_.ApplyInto(b.data(), rows, 0, a.data());
+  const size_t size = static_cast<size_t>(t) * width;
+  thread_local std::vector<S> a_buffer, b_buffer;
+  S* a = Grown(a_buffer, size);
+  S* b = Grown(b_buffer, size);
+  std::copy_n(x, size, a);
+  relu1_.ApplyInPlace(a, t, width);
+  dilated_.ApplyInto(a, t, first, b);
+  relu2_.ApplyInPlace(b, rows, width);
+  pointwise_.ApplyInto(b, rows, 0, a);
   // branch + x, as Apply always added them (x + branch is the same to the bit)
-  Eigen::Map<Mat<S>>(y, rows, width) =
-      Eigen::Map<const Mat<S>>(a.data(), rows, width) +
-      Eigen::Map<const Mat<S>>(x + static_cast<size_t>(first) * width, rows, width);
+  MatMap<S>(y, rows, width) =
+      ConstMatMap<S>(a, rows, width) + ConstMatMap<S>(x + static_cast<size_t>(first) * width, rows, width);
 }
 
 template <class S>

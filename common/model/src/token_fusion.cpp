@@ -59,8 +59,8 @@ Mat<S> TokenFusion<S>::Backward(const Mat<S>& dy) {
 template <class S>
 Mat<S> TokenFusion<S>::Apply(const std::vector<int>& codes, const Mat<S>& gaze) const {
   if (fusion_ == Fusion::kLinear) {
-    // code and gaze rows side by side in buffers of the thread's, as large as the last call's: only the
-    // tokens are allocated
+    // code and gaze rows side by side in matrices of the thread's, reallocated only when the row count
+    // changes (a step after a step allocates only the tokens)
     thread_local Mat<S> both, g;
     both.resize(static_cast<Eigen::Index>(codes.size()), 2 * dim_);
     for (size_t i = 0; i < codes.size(); ++i)

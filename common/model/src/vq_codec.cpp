@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "gazecast/model/scratch.hpp"
+
 namespace gazecast::model {
 
 template <class S>
@@ -45,20 +47,20 @@ Mat<S> VqEncoder<S>::Backward(const Mat<S>& de) {
 
 template <class S>
 Mat<S> VqEncoder<S>::Apply(const Mat<S>& x) const {
-  // Every layer's output goes into the thread's two buffers: only the result is allocated.
+  // Every layer's output goes into the thread's two buffers (scratch.hpp): only the result is allocated.
   const int width = in_.shape().out, rows = in_.shape().OutLength(static_cast<int>(x.rows()));
-  thread_local std::vector<S> h, a;
-  for (std::vector<S>* buffer : {&h, &a})
-    buffer->resize(std::max(buffer->size(), static_cast<size_t>(rows) * width));
-  int t = in_.ApplyInto(x.data(), static_cast<int>(x.rows()), 0, h.data());
-  relu_.ApplyInPlace(h.data(), t, width);
+  thread_local std::vector<S> h_buffer, a_buffer;
+  S* h = Grown(h_buffer, static_cast<size_t>(rows) * width);
+  S* a = Grown(a_buffer, static_cast<size_t>(rows) * width);
+  int t = in_.ApplyInto(x.data(), static_cast<int>(x.rows()), 0, h);
+  relu_.ApplyInPlace(h, t, width);
   for (int level = 0; level < 2; ++level) {
-    t = down_[level].ApplyInto(h.data(), t, 0, a.data());
+    t = down_[level].ApplyInto(h, t, 0, a);
     std::swap(h, a);
-    for (const auto& block : res_[level]) block.ApplyInPlace(h.data(), t);
+    for (const auto& block : res_[level]) block.ApplyInPlace(h, t);
   }
   Mat<S> y(out_.shape().OutLength(t), out_.shape().out);
-  out_.ApplyInto(h.data(), t, 0, y.data());
+  out_.ApplyInto(h, t, 0, y.data());
   return y;
 }
 
@@ -124,22 +126,22 @@ Mat<S> VqDecoder<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> VqDecoder<S>::Apply(const Mat<S>& q) const {
-  // Every layer's output goes into the thread's two buffers: only the result is allocated.
+  // Every layer's output goes into the thread's two buffers (scratch.hpp): only the result is allocated.
   const int width = in_.shape().out, n = static_cast<int>(q.rows());
-  thread_local std::vector<S> h, a;
-  for (std::vector<S>* buffer : {&h, &a})
-    buffer->resize(std::max(buffer->size(), static_cast<size_t>(4 * n) * width));
-  int t = in_.ApplyInto(q.data(), n, 0, h.data());
-  relu_in_.ApplyInPlace(h.data(), t, width);
+  thread_local std::vector<S> h_buffer, a_buffer;
+  S* h = Grown(h_buffer, static_cast<size_t>(4 * n) * width);  // two upsamplings: 4n rows at most
+  S* a = Grown(a_buffer, static_cast<size_t>(4 * n) * width);
+  int t = in_.ApplyInto(q.data(), n, 0, h);
+  relu_in_.ApplyInPlace(h, t, width);
   for (int level = 0; level < 2; ++level) {
-    for (const auto& block : res_[level]) block.ApplyInPlace(h.data(), t);
-    up_.ApplyInto(h.data(), t, width, a.data());
-    t = up_conv_[level].ApplyInto(a.data(), 2 * t, 0, h.data());
+    for (const auto& block : res_[level]) block.ApplyInPlace(h, t);
+    up_.ApplyInto(h, t, width, a);
+    t = up_conv_[level].ApplyInto(a, 2 * t, 0, h);
   }
-  t = post_.ApplyInto(h.data(), t, 0, a.data());
-  relu_post_.ApplyInPlace(a.data(), t, width);
+  t = post_.ApplyInto(h, t, 0, a);
+  relu_post_.ApplyInPlace(a, t, width);
   Mat<S> y(out_.shape().OutLength(t), out_.shape().out);
-  out_.ApplyInto(a.data(), t, 0, y.data());
+  out_.ApplyInto(a, t, 0, y.data());
   return y;
 }
 

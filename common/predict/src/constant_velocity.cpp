@@ -25,7 +25,7 @@ Forecast ConstantVelocityPredictor::Predict(const PredictorInput& input) const {
       if (d < closest) closest = d, end = k;
     }
   }
-  forecast.frames.reserve(static_cast<size_t>(end));
+  forecast.frames.reserve(static_cast<size_t>(std::max(0, end)));
   for (int k = 1; k <= end; ++k) forecast.frames.push_back(last + k * velocity);
   forecast.end_pose = forecast.frames.back();
   forecast.time_to_contact = end / input.frame_rate;

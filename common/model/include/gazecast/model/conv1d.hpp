@@ -29,7 +29,8 @@ class Conv1d {
   Mat<S> Apply(const Mat<S>& x) const;
   // Rows [first, T_out) of Apply(x).
   Mat<S> ApplyRows(const Mat<S>& x, int first) const;
-  // ApplyRows of the t_in rows (row-major, C_in wide) at x, written to y; returns how many rows.
+  // ApplyRows of the t_in rows (row-major, C_in wide) at x, written to y, which holds
+  // max(0, T_out − first) × C_out values and does not overlap x; returns that row count.
   int ApplyInto(const S* x, int t_in, int first, S* y) const;
   // Brings y, Apply of an input whose rows before `changed` were x's, up to Apply(x): recomputes the rows
   // that see row `changed` or a later one (and any y lacks), keeps the others; returns the first row it

@@ -28,8 +28,8 @@ template <class S>
 struct DecodeState {
   std::vector<KvCache<S>> caches;
   int position = 0;
-  // Kept from step to step, so that a step of as many rows as the last allocates only its token and the
-  // logits it returns: the residual stream, the blocks' intermediates, the last row, its norm and logits.
+  // Kept from step to step, so that a step of as many rows as the last allocates only its token: the
+  // residual stream, the blocks' intermediates, the last row, its norm and logits.
   Mat<S> stream, last, normed, logits;
   BlockBuffers<S> block;
 
@@ -53,8 +53,8 @@ class Generator {
   GeneratorGradients<S> Backward(const Mat<S>& dlogits);
 
   // Cached decoding: Begin feeds the object token, Step one code token, Extend several at once; each gives
-  // the logits of its last position (Begin through `logits`; Step and Extend return the state's own, valid
-  // until its next step). Begin with codes (gaze_rows: one row each)
+  // the logits of its last position. Begin writes them to `logits`; Step and Extend return the state's
+  // own, valid while the state lives and takes no other step. Begin with codes (gaze_rows: one row each)
   // feeds the object token and them in one pass over the weights; once frozen for inference that is Begin
   // then Extend to the bit.
   DecodeState<S> Begin(const Mat<S>& objects, Mat<S>* logits) const;

@@ -39,7 +39,8 @@ class Upsample2 {
  public:
   Mat<S> Forward(const Mat<S>& x) const;
   Mat<S> Backward(const Mat<S>& dy) const;
-  void ApplyInto(const S* x, int rows, int cols, S* y) const;  // Forward of the row-major rows × cols at x
+  // Forward of the row-major rows × cols at x, into y's 2·rows × cols (not overlapping x).
+  void ApplyInto(const S* x, int rows, int cols, S* y) const;
 };
 
 }  // namespace gazecast::model
