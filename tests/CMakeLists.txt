@@ -74,10 +74,11 @@ target_compile_definitions(test_qos_profiles PRIVATE GAZECAST_CONFIG_DIR="${PROJ
 gazecast_test(test_eval_quick test_eval_quick.cpp TIMEOUT 900 LINK gazecast_eval)
 gazecast_test(test_input_pipeline test_input_pipeline.cpp LINK gazecast_server_core gazecast_eval)
 target_compile_definitions(test_input_pipeline PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Its own malloc counts every allocation (bench/allocation_count.cpp): a program of its own.
-gazecast_test(test_allocations test_allocations.cpp LINK gazecast_allocation_count gazecast_predict gazecast_data)
-target_compile_definitions(test_allocations PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_eval_quick gazecast)
+# Its own malloc counts every allocation (bench/allocation_count.cpp): a program of its own.
+gazecast_test(test_allocations test_allocations.cpp
+              LINK gazecast_allocation_count gazecast_predict gazecast_data)
+target_compile_definitions(test_allocations PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Deployment (docs/deployment.md): the install moved to another folder runs and serves, an out-of-tree
 # consumer builds against it (examples/), and the Debian packages declare and hold what they must.

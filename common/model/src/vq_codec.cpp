@@ -1,6 +1,5 @@
 #include "gazecast/model/vq_codec.hpp"
 
-#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>

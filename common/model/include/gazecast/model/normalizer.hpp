@@ -23,7 +23,8 @@ struct Normalizer {
   Eigen::MatrixXf Poses(const Eigen::MatrixXd& poses) const;  // (n × 126) → normalised
   Eigen::MatrixXd Denormalise(const Eigen::MatrixXf& normalised) const;
   Eigen::MatrixXf Points(const Eigen::MatrixXd& xyz_columns) const;  // (n × 3k) xyz triples
-  float Point(double coordinate, int axis) const {                   // one coordinate of Points, to the bit
+  // One coordinate of Points, to the bit.
+  float Point(double coordinate, int axis) const {
     return static_cast<float>((coordinate - point_mean(axis)) / point_std(axis));
   }
 };
