@@ -13,9 +13,11 @@
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/model/conv1d.hpp"
+#include "gazecast/model/goal_net.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/model/resblock.hpp"
 #include "gazecast/model/vq_codec.hpp"
+#include "gazecast/predict/min_jerk_reach.hpp"
 #include "gazecast/predict/served_predictor.hpp"
 
 namespace {
@@ -82,10 +84,37 @@ TEST(Allocations, TheFrozenVqVaeNetworksAllocateOnlyTheirResults) {
   }
 }
 
+// The goal network, frozen, allocates only its output once its thread has applied it to as large a batch:
+// its hidden layers are in the thread's matrices.
+TEST(Allocations, TheFrozenGoalNetworkAllocatesOnlyItsOutput) {
+  model::GoalNet<float> net(32, 5);
+  net.arena().FreezeForInference();
+  const model::Mat<float> query = model::Mat<float>::Random(1, model::kGoalFeatureDims);
+  model::Mat<float> first = net.Apply(query), second;
+  const auto allocations = AllocationsOf([&] { second = net.Apply(query); });
+  if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
+  EXPECT_EQ(*allocations, 1u);
+  EXPECT_EQ(first, second);
+}
+
+// A minimum-jerk reach of both hands allocates only its frames: its goals and paths are held in place.
+TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
+  std::vector<Frame> held(12);
+  for (size_t t = 0; t < held.size(); ++t) held[t].joints.setConstant(0.01 * static_cast<double>(t));
+  ReachGoals goals;
+  goals.Add({Side::kLeft, Eigen::Vector3d(0.3, 0.1, 0.8), 0.6});
+  goals.Add({Side::kRight, Eigen::Vector3d(0.5, -0.1, 0.8), 0.9});
+  std::vector<Pose> frames;
+  const auto allocations = AllocationsOf([&] { frames = MinJerkReaches(held, 30.0, goals, 60); });
+  if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
+  EXPECT_EQ(*allocations, 1u);
+  EXPECT_EQ(frames.size(), 27u);  // the longer reach, 0.9 s at 30 frames/s
+}
+
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
-// sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 62 after: a bound a few
-// layers' worth above today's, not the aim (none); the tests above pin the networks' own.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan70Blocks) {
+// sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after
+// stop 35: a bound a few layers' worth above today's, not the aim (none); the tests above pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan50Blocks) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
@@ -101,7 +130,7 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan70Blocks)
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
   std::cout << per_forecast << " allocations per forecast\n";
-  EXPECT_LT(per_forecast, 70.0);
+  EXPECT_LT(per_forecast, 50.0);
 }
 
 }  // namespace

@@ -39,4 +39,9 @@ std::vector<Frame> HeldLastTracked(std::vector<Frame> frames) {
   return frames;
 }
 
+void HeldLastTracked(const std::vector<Frame>& frames, std::vector<Frame>* held) {
+  held->assign(frames.begin(), frames.end());
+  HoldLastTracked(held);
+}
+
 }  // namespace gazecast

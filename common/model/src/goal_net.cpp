@@ -106,7 +106,13 @@ void GoalNet<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> GoalNet<S>::Apply(const Mat<S>& x) const {
-  return out_.Apply(relu_mid_.Apply(mid_.Apply(relu_in_.Apply(in_.Apply(x)))));
+  // the hidden layers in matrices of the thread's, reallocated only when the batch changes
+  thread_local Mat<S> first, second;
+  in_.ApplyInto(x, &first);
+  relu_in_.ApplyInPlace(first.data(), static_cast<int>(first.rows()), static_cast<int>(first.cols()));
+  mid_.ApplyInto(first, &second);
+  relu_mid_.ApplyInPlace(second.data(), static_cast<int>(second.rows()), static_cast<int>(second.cols()));
+  return out_.Apply(second);
 }
 
 template class GoalNet<float>;

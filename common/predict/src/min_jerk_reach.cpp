@@ -18,8 +18,9 @@ constexpr int kVelocityFrames = 4;
 // velocity and acceleration at T (and zero acceleration at 0).
 struct Quintic {
   Eigen::Vector3d p0, v0, b3, b4, b5;
-  double duration;
+  double duration = 1.0;
 
+  Quintic() = default;
   Quintic(const Eigen::Vector3d& from, const Eigen::Vector3d& velocity, const Eigen::Vector3d& goal, double T)
       : p0(from), v0(velocity), duration(T) {
     const Eigen::Vector3d h = goal - p0 - v0 * T, r = -v0 * T;
@@ -34,20 +35,26 @@ struct Quintic {
 
 }  // namespace
 
-std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate,
-                                 const std::vector<ReachGoal>& goals, int horizon) {
+void ReachGoals::Add(const ReachGoal& goal) {
+  for (const ReachGoal& g : *this)
+    if (g.hand == goal.hand) throw std::invalid_argument("a reach has one goal per hand");
+  goals_[count_++] = goal;
+}
+
+std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
+                                 int horizon) {
   const int n = static_cast<int>(held.size());
   const Pose& now = held.back().joints;
   const int back = std::min(kVelocityFrames, n - 1);
-  std::vector<Quintic> paths;
-  paths.reserve(goals.size());
+  std::array<Quintic, 2> paths;
   long longest = 1;
-  for (const ReachGoal& g : goals) {
+  for (size_t i = 0; i < goals.size(); ++i) {
+    const ReachGoal& g = goals[i];
     const Eigen::Vector3d p0 = PalmPosition(now, g.hand);
     const Eigen::Vector3d v0 =
         back > 0 ? Eigen::Vector3d((p0 - PalmPosition(held[n - 1 - back].joints, g.hand)) * frame_rate / back)
                  : Eigen::Vector3d::Zero();
-    paths.emplace_back(p0, v0, g.palm_goal, g.duration);
+    paths[i] = Quintic(p0, v0, g.palm_goal, g.duration);
     longest = std::max(longest, std::lround(g.duration * frame_rate));
   }
   const int frames = static_cast<int>(std::min<long>(longest, horizon));
@@ -68,10 +75,14 @@ std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_ra
 }
 
 Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
+  return PredictHeld(input, HeldLastTracked(input.frames));
+}
+
+Forecast MinJerkReachPredictor::PredictHeld(const PredictorInput& input,
+                                            const std::vector<Frame>& held) const {
   const int n = static_cast<int>(input.frames.size());
   if (n < MinInputFrames())
     throw std::invalid_argument("the minimum-jerk reach needs at least 2 input frames");
-  const std::vector<Frame> held = HeldLastTracked(input.frames);
   const Pose& now = held.back().joints;
   Forecast forecast;
   forecast.moving_hand = MovingHand(input.frames);
@@ -91,7 +102,7 @@ Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
   if (observed_timing_)
     if (const auto left = ObservedTimeLeft(held, input.frame_rate, hand, goal, peak_speed_))
       duration = std::max(1.0 / input.frame_rate, *left);
-  forecast.frames = MinJerkReaches(held, input.frame_rate, {{hand, goal, duration}}, horizon_);
+  forecast.frames = MinJerkReaches(held, input.frame_rate, ReachGoals({hand, goal, duration}), horizon_);
   forecast.end_pose = forecast.frames.back();
   forecast.time_to_contact = forecast.frames.size() / input.frame_rate;
   ChooseTarget(input.objects, &forecast);

@@ -24,14 +24,14 @@ int Index(Component c) {
 }
 
 // Each hand whose learned end palm is away from where it is now reaches there, timed by the learned forecast.
-Forecast LearnedReach(const PredictorInput& input, const Forecast& learned, int horizon) {
-  const std::vector<Frame> held = HeldLastTracked(input.frames);
-  std::vector<ReachGoal> goals;
+Forecast LearnedReach(const PredictorInput& input, const std::vector<Frame>& held, const Forecast& learned,
+                      int horizon) {
+  ReachGoals goals;
   const double duration = std::max(kMinReachDuration, learned.time_to_contact);
   for (Side side : {Side::kLeft, Side::kRight}) {
     const Eigen::Vector3d goal = PalmPosition(learned.end_pose, side);
     if ((goal - PalmPosition(held.back().joints, side)).norm() > kMovedGoal)
-      goals.push_back({side, goal, duration});
+      goals.Add({side, goal, duration});
   }
   Forecast f;
   f.moving_hand = learned.moving_hand;
@@ -44,10 +44,9 @@ Forecast LearnedReach(const PredictorInput& input, const Forecast& learned, int 
 
 // The reaching hand goes where the goal network puts its palm at contact, timed by it; without a goal
 // network or gaze, this is the gaze reach.
-Forecast GoalReach(const PredictorInput& input, const model::ForecastModel& m,
+Forecast GoalReach(const PredictorInput& input, const std::vector<Frame>& held, const model::ForecastModel& m,
                    const model::CanonicalWindow& w, const Forecast& gaze_reach, int horizon) {
   if (!m.goal_net) return gaze_reach;
-  const std::vector<Frame> held = HeldLastTracked(input.frames);
   const auto query = model::QueryFor(held, input.objects, w, input.frame_rate);
   if (!query) return gaze_reach;
   const model::Mat<float> out = m.goal_net->Apply(query->features.transpose().cast<float>());
@@ -56,7 +55,8 @@ Forecast GoalReach(const PredictorInput& input, const model::ForecastModel& m,
   f.moving_hand = query->hand;
   f.frames = MinJerkReaches(
       held, input.frame_rate,
-      {{query->hand, w.frame.ToWorld(goal.palm), std::max(kMinReachDuration, goal.seconds)}}, horizon);
+      ReachGoals({query->hand, w.frame.ToWorld(goal.palm), std::max(kMinReachDuration, goal.seconds)}),
+      horizon);
   f.end_pose = f.frames.back();
   f.time_to_contact = f.frames.size() / input.frame_rate;
   ChooseTarget(input.objects, &f);
@@ -123,13 +123,15 @@ ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, LearnedForec
   parts.input_reconstruction_error = learned.input_reconstruction_error;
   const model::ServingParams& serving = learned_.Model().serving;
   parts.out_of_distribution = serving.fitted && learned.input_reconstruction_error > serving.ood_threshold_m;
+  thread_local std::vector<Frame> held;  // only its capacity outlives the call
+  HeldLastTracked(input.frames, &held);
   parts.forecasts[Index(Component::kLearnedReach)] =
-      LearnedReach(input, learned.forecast, MaxHorizonFrames());
+      LearnedReach(input, held, learned.forecast, MaxHorizonFrames());
   parts.forecasts[Index(Component::kConstantVelocity)] = constant_velocity_.Predict(input);
-  parts.forecasts[Index(Component::kGazeReach)] = gaze_reach_.Predict(input);
-  parts.forecasts[Index(Component::kTimedReach)] = timed_reach_.Predict(input);
+  parts.forecasts[Index(Component::kGazeReach)] = gaze_reach_.PredictHeld(input, held);
+  parts.forecasts[Index(Component::kTimedReach)] = timed_reach_.PredictHeld(input, held);
   parts.forecasts[Index(Component::kGoalReach)] =
-      GoalReach(input, learned_.Model(), learned.window, parts.forecasts[Index(Component::kGazeReach)],
+      GoalReach(input, held, learned_.Model(), learned.window, parts.forecasts[Index(Component::kGazeReach)],
                 MaxHorizonFrames());
   const SceneObject* gazed = GazedObject(input.frames, input.objects);
   parts.gazed_object_id = gazed ? gazed->id : -1;

@@ -8,6 +8,7 @@
 // reads from the input where it can. The other hand holds. No gaze point or no objects: every joint holds.
 #pragma once
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -23,12 +24,29 @@ struct ReachGoal {
   double duration = 1.0;  // s
 };
 
+// The goals of one forecast's reaches, at most one per hand, held without the heap.
+class ReachGoals {
+ public:
+  ReachGoals() = default;
+  explicit ReachGoals(const ReachGoal& goal) { Add(goal); }
+  void Add(const ReachGoal& goal);  // throws std::invalid_argument if the hand has a goal already
+
+  const ReachGoal* begin() const { return goals_.data(); }
+  const ReachGoal* end() const { return goals_.data() + count_; }
+  size_t size() const { return count_; }
+  const ReachGoal& operator[](size_t i) const { return goals_[i]; }
+
+ private:
+  std::array<ReachGoal, 2> goals_{};
+  size_t count_ = 0;
+};
+
 // The frames after the last of `held` (frames whose untracked hands hold their last pose) in which each
 // goal's hand is translated rigidly along a quintic from its palm, with its velocity over the last few
 // frames, to its goal, arriving at rest; hands without a goal hold. Frames run to the longest reach's end,
 // at most `horizon`; a hand that has arrived holds.
-std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate,
-                                 const std::vector<ReachGoal>& goals, int horizon);
+std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
+                                 int horizon);
 
 class MinJerkReachPredictor : public Predictor {
  public:
@@ -41,6 +59,8 @@ class MinJerkReachPredictor : public Predictor {
         grasp_(std::move(grasp)) {}
 
   Forecast Predict(const PredictorInput& input) const override;
+  // Predict, given the input's frames held (HeldLastTracked): a caller of several rules holds them once.
+  Forecast PredictHeld(const PredictorInput& input, const std::vector<Frame>& held) const;
   std::string ModelId() const override { return "min-jerk-reach"; }
   std::string Variant() const override { return "baseline"; }
   int MaxHorizonFrames() const override { return horizon_; }
