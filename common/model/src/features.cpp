@@ -10,7 +10,8 @@ namespace gazecast::model {
 CanonicalWindow MakeCanonicalWindow(const std::vector<Frame>& frames,
                                     const std::vector<SceneObject>& objects) {
   const int n = static_cast<int>(frames.size());
-  const std::vector<Frame> held = HeldLastTracked(frames);
+  thread_local std::vector<Frame> held;  // only its capacity outlives the call
+  HeldLastTracked(frames, &held);
   CanonicalWindow w;
   w.frame = CanonicalFrame::Of(held, objects);
   w.poses = Eigen::MatrixXd::Zero(n, kPoseDims);
@@ -52,17 +53,22 @@ int Row(const CanonicalWindow& w, int r) {
   return std::clamp(r, 0, w.Frames() - 1);
 }
 
+// Rows [begin, begin + count) of the window's poses, normalised, into the first kPoseDims columns of `out`.
+void NormalisedPoses(const Normalizer& n, const CanonicalWindow& w, int begin, int count, Mat<float>* out) {
+  for (int i = 0; i < count; ++i) n.Pose(w.poses.row(Row(w, begin + i)), out->row(i).data());
+}
+
 }  // namespace
 
 Mat<float> PoseTargets(const Normalizer& n, const CanonicalWindow& w, int begin, int count) {
-  Eigen::MatrixXd rows(count, kPoseDims);
-  for (int i = 0; i < count; ++i) rows.row(i) = w.poses.row(Row(w, begin + i));
-  return n.Poses(rows);
+  Mat<float> out(count, kPoseDims);
+  NormalisedPoses(n, w, begin, count, &out);
+  return out;
 }
 
 Mat<float> PoseFeatures(const Normalizer& n, const CanonicalWindow& w, int begin, int count) {
   Mat<float> out(count, kPoseFeatureDims);
-  out.leftCols(kPoseDims) = PoseTargets(n, w, begin, count);
+  NormalisedPoses(n, w, begin, count, &out);
   for (int i = 0; i < count; ++i) out.row(i).tail<2>() = w.tracked.row(Row(w, begin + i)).cast<float>();
   return out;
 }

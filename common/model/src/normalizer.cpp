@@ -43,9 +43,9 @@ Normalizer Normalizer::Fit(const std::vector<CanonicalWindow>& windows) {
   return n;
 }
 
-Eigen::MatrixXf Normalizer::Poses(const Eigen::MatrixXd& poses) const {
-  return ((poses.rowwise() - pose_mean.transpose()).array().rowwise() / pose_std.transpose().array())
-      .cast<float>();
+void Normalizer::Pose(const Eigen::Matrix<double, 1, kPoseDims>& pose, float* out) const {
+  Eigen::Map<Eigen::Matrix<float, 1, kPoseDims>> normalised(out);
+  normalised = ((pose - pose_mean.transpose()).array() / pose_std.transpose().array()).cast<float>();
 }
 
 Eigen::MatrixXd Normalizer::Denormalise(const Eigen::MatrixXf& normalised) const {

@@ -20,7 +20,8 @@ struct Normalizer {
   // From the frames observed (flags set) in the windows: held and never-observed values do not count.
   static Normalizer Fit(const std::vector<CanonicalWindow>& windows);
 
-  Eigen::MatrixXf Poses(const Eigen::MatrixXd& poses) const;  // (n × 126) → normalised
+  // One pose normalised, into the kPoseDims values at `out`.
+  void Pose(const Eigen::Matrix<double, 1, kPoseDims>& pose, float* out) const;
   Eigen::MatrixXd Denormalise(const Eigen::MatrixXf& normalised) const;
   Eigen::MatrixXf Points(const Eigen::MatrixXd& xyz_columns) const;  // (n × 3k) xyz triples
   // One coordinate of Points, to the bit.
