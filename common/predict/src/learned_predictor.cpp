@@ -53,6 +53,7 @@ int NetworkMemory::ReusePrefix(const Mat<float>& objects, const std::vector<int>
 void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>& codes,
                                const Mat<float>& gaze, const DecodeState<float>& state,
                                const Mat<float>& logits) {
+  has_prefix_ = false;  // until the prefix is all of this one's (a copy may throw half way)
   prefix_objects_ = objects;
   prefix_codes_ = codes;
   prefix_gaze_ = gaze.topRows(static_cast<Eigen::Index>(codes.size()));
