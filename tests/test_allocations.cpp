@@ -84,8 +84,8 @@ TEST(Allocations, TheFrozenVqVaeNetworksAllocateOnlyTheirResults) {
   }
 }
 
-// The goal network, frozen, allocates only its output once its thread has applied it to as large a batch:
-// its hidden layers are in the thread's matrices.
+// The goal network, frozen, allocates only its output once its thread has applied it to a batch of the same
+// size: its hidden layers are in the thread's matrices, which reallocate when the batch size changes.
 TEST(Allocations, TheFrozenGoalNetworkAllocatesOnlyItsOutput) {
   model::GoalNet<float> net(32, 5);
   net.arena().FreezeForInference();

@@ -14,7 +14,9 @@
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/eval/serving_fit.hpp"
+#include "gazecast/model/features.hpp"
 #include "gazecast/model/model_file.hpp"
+#include "gazecast/model/normalizer.hpp"
 #include "gazecast/predict/served_predictor.hpp"
 #include "gazecast/train/trainer.hpp"
 
@@ -114,6 +116,33 @@ TEST(CanonicalFrame, AnyYawAndShiftOfTheWorldLeavesCanonicalCoordinatesAlone) {
           1e-9);
     const Pose back = other.ToWorld(other.ToCanonical(moved.frames[5].joints));
     EXPECT_LT(MaxDistance(back, moved.frames[5].joints), 1e-9);
+  }
+}
+
+// The VQ-VAE's input rows are the window's poses normalised per dimension, (pose − mean) / std in double
+// rounded to float, then the two tracking flags; rows past the window's end hold its last.
+TEST(InputPipeline, PoseFeaturesAreTheWindowsNormalisedPosesAndTrackingFlags) {
+  const Trial trial = Subject(1)[0];
+  const std::vector<Frame> frames(trial.frames.begin(), trial.frames.begin() + 12);
+  const model::CanonicalWindow w = model::MakeCanonicalWindow(frames, trial.objects);
+  model::Normalizer n;
+  Rng rng(4);
+  for (int d = 0; d < kPoseDims; ++d)
+    n.pose_mean(d) = rng.Uniform(-0.5, 0.5), n.pose_std(d) = rng.Uniform(0.05, 0.3);
+  const int begin = 4, count = 12;
+  const model::Mat<float> features = model::PoseFeatures(n, w, begin, count);
+  const model::Mat<float> targets = model::PoseTargets(n, w, begin, count);
+  ASSERT_EQ(features.rows(), count);
+  ASSERT_EQ(features.cols(), model::kPoseFeatureDims);
+  for (int i = 0; i < count; ++i) {
+    const int r = std::min(begin + i, w.Frames() - 1);
+    for (int d = 0; d < kPoseDims; ++d) {
+      const float expected = static_cast<float>((w.poses(r, d) - n.pose_mean(d)) / n.pose_std(d));
+      ASSERT_EQ(features(i, d), expected) << "row " << i << ", dimension " << d;
+      ASSERT_EQ(targets(i, d), expected) << "row " << i << ", dimension " << d;
+    }
+    EXPECT_EQ(features(i, kPoseDims), static_cast<float>(w.tracked(r, 0)));
+    EXPECT_EQ(features(i, kPoseDims + 1), static_cast<float>(w.tracked(r, 1)));
   }
 }
 

@@ -1,20 +1,32 @@
-// The timed reach's fit: it reads a reach's timing back from the frames observed, and its candidates fitted
-// side by side in vector lanes come out as the scalar fit gives them, to the bit.
+// The reaches' goals, and the timed reach's fit: it reads a reach's timing back from the frames observed,
+// and its candidates fitted side by side in vector lanes come out as the scalar fit gives them, to the bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 #include "gazecast/core/rng.hpp"
 #include "gazecast/model/kernels.hpp"
+#include "gazecast/predict/min_jerk_reach.hpp"
 #include "gazecast/predict/reach_fit.hpp"
 #include "gazecast/predict/reach_timing.hpp"
 
 namespace {
 
 using namespace gazecast;
+
+// A reach's goals are one per hand: a second for a hand is refused, and so are more than two.
+TEST(ReachTiming, AReachHasOneGoalPerHand) {
+  ReachGoals goals({Side::kLeft, Eigen::Vector3d(0.3, 0.1, 0.8), 0.6});
+  EXPECT_THROW(goals.Add({Side::kLeft, Eigen::Vector3d(0.4, 0.1, 0.8), 0.7}), std::invalid_argument);
+  goals.Add({Side::kRight, Eigen::Vector3d(0.5, -0.1, 0.8), 0.9});
+  EXPECT_EQ(goals.size(), 2u);
+  EXPECT_THROW(goals.Add({Side::kRight, Eigen::Vector3d(0.5, -0.1, 0.8), 0.9}), std::invalid_argument);
+  EXPECT_EQ(goals[1].hand, Side::kRight);
+}
 
 // A palm that reaches from rest along a minimum-jerk profile: the time left is read back from the frames
 // observed, whatever the reach's speed (the prior's 0.85 m/s gives 1.1 s here): to within a frame from 12

@@ -1,6 +1,7 @@
 #include "gazecast/core/held_frames.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace gazecast {
 namespace {
@@ -39,7 +40,8 @@ std::vector<Frame> HeldLastTracked(std::vector<Frame> frames) {
   return frames;
 }
 
-void HeldLastTracked(const std::vector<Frame>& frames, std::vector<Frame>* held) {
+void HoldLastTrackedInto(const std::vector<Frame>& frames, std::vector<Frame>* held) {
+  if (held == &frames) throw std::invalid_argument("HoldLastTrackedInto: held is the frames themselves");
   held->assign(frames.begin(), frames.end());
   HoldLastTracked(held);
 }

@@ -10,8 +10,8 @@ namespace gazecast::model {
 CanonicalWindow MakeCanonicalWindow(const std::vector<Frame>& frames,
                                     const std::vector<SceneObject>& objects) {
   const int n = static_cast<int>(frames.size());
-  thread_local std::vector<Frame> held;  // only its capacity outlives the call
-  HeldLastTracked(frames, &held);
+  thread_local std::vector<Frame> held;  // read only in this call; its capacity is kept for the next
+  HoldLastTrackedInto(frames, &held);
   CanonicalWindow w;
   w.frame = CanonicalFrame::Of(held, objects);
   w.poses = Eigen::MatrixXd::Zero(n, kPoseDims);
@@ -55,7 +55,8 @@ int Row(const CanonicalWindow& w, int r) {
 
 // Rows [begin, begin + count) of the window's poses, normalised, into the first kPoseDims columns of `out`.
 void NormalisedPoses(const Normalizer& n, const CanonicalWindow& w, int begin, int count, Mat<float>* out) {
-  for (int i = 0; i < count; ++i) n.Pose(w.poses.row(Row(w, begin + i)), out->row(i).data());
+  static_assert(Mat<float>::IsRowMajor, "a row's values are contiguous");
+  for (int i = 0; i < count; ++i) n.PoseInto(w.poses.row(Row(w, begin + i)), out->row(i).data());
 }
 
 }  // namespace

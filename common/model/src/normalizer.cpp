@@ -43,7 +43,7 @@ Normalizer Normalizer::Fit(const std::vector<CanonicalWindow>& windows) {
   return n;
 }
 
-void Normalizer::Pose(const Eigen::Matrix<double, 1, kPoseDims>& pose, float* out) const {
+void Normalizer::PoseInto(const Eigen::Matrix<double, 1, kPoseDims>& pose, float* out) const {
   Eigen::Map<Eigen::Matrix<float, 1, kPoseDims>> normalised(out);
   normalised = ((pose - pose_mean.transpose()).array() / pose_std.transpose().array()).cast<float>();
 }

@@ -77,6 +77,7 @@ std::vector<int> NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<floa
 }
 
 void NetworkMemory::Keep(const NetworkInput& in, const NetworkOutput& out) {
+  has_ = false;  // until what is kept is all of this forecast's (a copy may throw half way)
   pose_ = in.pose_features;
   gaze_ = in.gaze_features;
   objects_ = in.object_features;

@@ -38,6 +38,7 @@ struct Quintic {
 void ReachGoals::Add(const ReachGoal& goal) {
   for (const ReachGoal& g : *this)
     if (g.hand == goal.hand) throw std::invalid_argument("a reach has one goal per hand");
+  if (count_ == kCapacity) throw std::invalid_argument("a reach has at most one goal per hand");
   goals_[count_++] = goal;
 }
 
@@ -46,7 +47,7 @@ std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_ra
   const int n = static_cast<int>(held.size());
   const Pose& now = held.back().joints;
   const int back = std::min(kVelocityFrames, n - 1);
-  std::array<Quintic, 2> paths;
+  std::array<Quintic, ReachGoals::kCapacity> paths;
   long longest = 1;
   for (size_t i = 0; i < goals.size(); ++i) {
     const ReachGoal& g = goals[i];
@@ -83,6 +84,8 @@ Forecast MinJerkReachPredictor::PredictHeld(const PredictorInput& input,
   const int n = static_cast<int>(input.frames.size());
   if (n < MinInputFrames())
     throw std::invalid_argument("the minimum-jerk reach needs at least 2 input frames");
+  if (held.size() != input.frames.size())
+    throw std::invalid_argument("the minimum-jerk reach's held frames are not its input's");
   const Pose& now = held.back().joints;
   Forecast forecast;
   forecast.moving_hand = MovingHand(input.frames);

@@ -123,8 +123,8 @@ ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, LearnedForec
   parts.input_reconstruction_error = learned.input_reconstruction_error;
   const model::ServingParams& serving = learned_.Model().serving;
   parts.out_of_distribution = serving.fitted && learned.input_reconstruction_error > serving.ood_threshold_m;
-  thread_local std::vector<Frame> held;  // only its capacity outlives the call
-  HeldLastTracked(input.frames, &held);
+  thread_local std::vector<Frame> held;  // read only in this call; its capacity is kept for the next
+  HoldLastTrackedInto(input.frames, &held);
   parts.forecasts[Index(Component::kLearnedReach)] =
       LearnedReach(input, held, learned.forecast, MaxHorizonFrames());
   parts.forecasts[Index(Component::kConstantVelocity)] = constant_velocity_.Predict(input);

@@ -11,7 +11,7 @@ namespace gazecast {
 
 void HoldLastTracked(std::vector<Frame>* frames);
 std::vector<Frame> HeldLastTracked(std::vector<Frame> frames);
-// HeldLastTracked into `held`: a vector that had the capacity keeps it and allocates nothing.
-void HeldLastTracked(const std::vector<Frame>& frames, std::vector<Frame>* held);
+// HeldLastTracked into `held` (not `frames` itself): a vector that had the capacity allocates nothing.
+void HoldLastTrackedInto(const std::vector<Frame>& frames, std::vector<Frame>* held);
 
 }  // namespace gazecast

@@ -21,7 +21,7 @@ struct Normalizer {
   static Normalizer Fit(const std::vector<CanonicalWindow>& windows);
 
   // One pose normalised, into the kPoseDims values at `out`.
-  void Pose(const Eigen::Matrix<double, 1, kPoseDims>& pose, float* out) const;
+  void PoseInto(const Eigen::Matrix<double, 1, kPoseDims>& pose, float* out) const;
   Eigen::MatrixXd Denormalise(const Eigen::MatrixXf& normalised) const;
   Eigen::MatrixXf Points(const Eigen::MatrixXd& xyz_columns) const;  // (n × 3k) xyz triples
   // One coordinate of Points, to the bit.

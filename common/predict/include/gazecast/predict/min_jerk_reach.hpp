@@ -27,9 +27,11 @@ struct ReachGoal {
 // The goals of one forecast's reaches, at most one per hand, held without the heap.
 class ReachGoals {
  public:
+  static constexpr size_t kCapacity = 2;  // one per hand
+
   ReachGoals() = default;
   explicit ReachGoals(const ReachGoal& goal) { Add(goal); }
-  void Add(const ReachGoal& goal);  // throws std::invalid_argument if the hand has a goal already
+  void Add(const ReachGoal& goal);  // throws std::invalid_argument if the hand has one already
 
   const ReachGoal* begin() const { return goals_.data(); }
   const ReachGoal* end() const { return goals_.data() + count_; }
@@ -37,7 +39,7 @@ class ReachGoals {
   const ReachGoal& operator[](size_t i) const { return goals_[i]; }
 
  private:
-  std::array<ReachGoal, 2> goals_{};
+  std::array<ReachGoal, kCapacity> goals_{};
   size_t count_ = 0;
 };
 
