@@ -10,7 +10,8 @@
 // loopback; the server stamps each forecast with the clock reading its server_latency ends at): "in", from
 // the hand sample's publication to the server's listener taking it; the server's own time (to its write of
 // the forecast, the wait for other workers' writes included); "out", from that write to the subscriber's
-// reception (serialisation, transport). Percentiles of stages do not add up to the end-to-end one.
+// reception (serialisation, transport). Percentiles of stages do not add up to the end-to-end one;
+// --stages FILE writes each measured forecast's four times.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -210,6 +211,7 @@ struct BenchArgs {
   std::string clocks = "aligned";  // or "independent": the devices' camera ticks spread over a frame period
   std::string subscriber = "own";  // or "shared": the forecasts' reader in the sensors' participant
   std::string json_file;
+  std::string stages_file;  // every measured forecast's end to end and stages, as CSV
 };
 
 int RunBench(const BenchArgs& a) {
@@ -244,6 +246,11 @@ int RunBench(const BenchArgs& a) {
               "server p50 ms", "server p99 ms", "in p99 ms", "out p99 ms");
   nlohmann::json rows = nlohmann::json::array();
   int most_in_real_time = 0;
+  std::ofstream stages;
+  if (!a.stages_file.empty()) {
+    stages.open(a.stages_file);
+    stages << "devices,end_to_end_ms,in_ms,server_ms,out_ms\n";
+  }
   for (int devices : a.devices) {
     const RunResult r = probe.Run(devices, a.length, speed, a.clocks == "independent", 1);
     const double p50 = 1e3 * Percentile(r.end_to_end, 0.5), p99 = 1e3 * Percentile(r.end_to_end, 0.99);
@@ -256,6 +263,9 @@ int RunBench(const BenchArgs& a) {
         static_cast<unsigned long long>(r.skipped), p50, 1e3 * Percentile(r.end_to_end, 0.9), p99,
         1e3 * Percentile(r.end_to_end, 1.0), server_p50, server_p99, input_p99, output_p99);
     std::fflush(stdout);
+    for (size_t i = 0; stages.is_open() && i < r.end_to_end.size(); ++i)
+      stages << devices << ',' << 1e3 * r.end_to_end[i] << ',' << 1e3 * r.input[i] << ',' << 1e3 * r.server[i]
+             << ',' << 1e3 * r.output[i] << '\n';
     rows.push_back({{"devices", devices},
                     {"due", r.due},
                     {"received", r.received},
@@ -337,5 +347,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"own", "shared"}))
       ->capture_default_str();
   app.add_option("--json", a.json_file, "also write the rows to FILE as JSON");
+  app.add_option(
+      "--stages", a.stages_file,
+      "also write every measured forecast's end-to-end time and stages (in, server, out; ms) to FILE "
+      "as CSV");
   return gazecast::cli::RunProgram(app, argc, argv, [&] { return gazecast::bench::RunBench(a); });
 }
