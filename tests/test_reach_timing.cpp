@@ -18,7 +18,7 @@ namespace {
 
 using namespace gazecast;
 
-// A reach's goals are one per hand: a second for a hand is refused, and so are more than two.
+// A reach's goals are one per hand: a second goal for either hand is refused.
 TEST(ReachTiming, AReachHasOneGoalPerHand) {
   ReachGoals goals({Side::kLeft, Eigen::Vector3d(0.3, 0.1, 0.8), 0.6});
   EXPECT_THROW(goals.Add({Side::kLeft, Eigen::Vector3d(0.4, 0.1, 0.8), 0.7}), std::invalid_argument);
