@@ -97,24 +97,29 @@ TEST(Allocations, TheFrozenGoalNetworkAllocatesOnlyItsOutput) {
   EXPECT_EQ(first, second);
 }
 
-// A minimum-jerk reach of both hands allocates only its frames: its goals and paths are held in place.
+// A minimum-jerk reach of both hands allocates only its frames: its goals and paths are held in place. Into
+// frames that hold as many already, it allocates nothing.
 TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
   std::vector<Frame> held(12);
   for (size_t t = 0; t < held.size(); ++t) held[t].joints.setConstant(0.01 * static_cast<double>(t));
   ReachGoals goals;
   goals.Add({Side::kLeft, Eigen::Vector3d(0.3, 0.1, 0.8), 0.6});
   goals.Add({Side::kRight, Eigen::Vector3d(0.5, -0.1, 0.8), 0.9});
-  std::vector<Pose> frames;
+  std::vector<Pose> frames, into(70, Pose::Constant(3.0));  // `into` holds another forecast's frames
   const auto allocations = AllocationsOf([&] { frames = MinJerkReaches(held, 30.0, goals, 60); });
+  const auto allocations_into = AllocationsOf([&] { MinJerkReachesInto(held, 30.0, goals, 60, &into); });
+  EXPECT_EQ(frames.size(), 27u);  // the longer reach, 0.9 s at 30 frames/s
+  EXPECT_EQ(into, frames);
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   EXPECT_EQ(*allocations, 1u);
-  EXPECT_EQ(frames.size(), 27u);  // the longer reach, 0.9 s at 30 frames/s
+  EXPECT_EQ(*allocations_into, 0u);
 }
 
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
 // sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after
-// stop 35: a bound a few layers' worth above today's, not the aim (none); the tests above pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan50Blocks) {
+// stop 35, 39 with the served parts recycled: a bound a few above today's, not the aim (none); the tests
+// above pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan45Blocks) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
@@ -130,7 +135,7 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan50Blocks)
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
   std::cout << per_forecast << " allocations per forecast\n";
-  EXPECT_LT(per_forecast, 50.0);
+  EXPECT_LT(per_forecast, 45.0);
 }
 
 }  // namespace

@@ -5,9 +5,12 @@
 
 #include <cmath>
 #include <iostream>
+#include <string>
+#include <thread>
 
 #include "device_session.hpp"
 #include "gazecast/core/canonical_frame.hpp"
+#include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/kinematics.hpp"
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/core/rng.hpp"
@@ -401,6 +404,70 @@ TEST(ServedBlend, TheGazedObjectsLabelPicksTheKnownOrTheUnknownLabelCell) {
   expect_frames(ServedPredictor(m).Predict(input), cv.Predict(input), "label unknown");
   serving.grasp_offsets.by_label[gazed->label] = GraspOffset::Zero();
   expect_frames(ServedPredictor(m).Predict(input), gaze_reach.Predict(input), "label known");
+}
+
+void ExpectSameForecast(const Forecast& got, const Forecast& want, const std::string& what) {
+  ASSERT_EQ(got.frames.size(), want.frames.size()) << what;
+  for (size_t k = 0; k < got.frames.size(); ++k)
+    ASSERT_EQ(got.frames[k], want.frames[k]) << what << ", frame " << k;
+  EXPECT_EQ(got.end_pose, want.end_pose) << what;
+  EXPECT_EQ(got.target_object_id, want.target_object_id) << what;
+  EXPECT_EQ(got.target_probability, want.target_probability) << what;
+  EXPECT_EQ(got.time_to_contact, want.time_to_contact) << what;
+  EXPECT_EQ(got.moving_hand, want.moving_hand) << what;
+  EXPECT_EQ(got.out_of_distribution, want.out_of_distribution) << what;
+}
+
+// A forecast that holds frames and fields of another, as a thread's recycled forecasts do.
+Forecast UsedForecast() {
+  Forecast used;
+  used.frames.assign(70, Pose::Constant(3.0));
+  used.end_pose = Pose::Constant(-3.0);
+  used.target_object_id = 5, used.target_probability = 0.7, used.time_to_contact = 9.0;
+  used.moving_hand = Side::kLeft, used.out_of_distribution = true;
+  return used;
+}
+
+// The rules made into a used forecast give their fresh forecast: with gaze on an object and without.
+TEST(RuleForecasts, MadeIntoAUsedForecastTheyEqualTheirFreshForecast) {
+  const Trial trial = Subject(4).front();
+  PredictorInput gazing = TrialWindow(trial, DetectedOnset(trial, OnsetConfig{}), 12), blind = gazing;
+  for (Frame& f : blind.frames) f.gaze_valid = false;
+  const ConstantVelocityPredictor cv(45);
+  const MinJerkReachPredictor reach(45, 0.85, 0.3, /*observed_timing=*/true);
+  for (const PredictorInput* input : {&gazing, &blind}) {
+    const std::string what = input == &gazing ? "gaze on an object" : "no gaze";
+    Forecast into = UsedForecast();
+    cv.PredictInto(*input, &into);
+    ExpectSameForecast(into, cv.Predict(*input), "constant velocity, " + what);
+    into = UsedForecast();
+    reach.PredictHeldInto(*input, HeldLastTracked(input->frames), &into);
+    ExpectSameForecast(into, reach.Predict(*input), "minimum-jerk reach, " + what);
+  }
+}
+
+// The served predictor blends from parts its thread keeps for the next forecast: a forecast made after
+// others, longer and shorter, with and without gaze, equals the one a fresh thread makes, to the bit.
+TEST(ServedBlend, AForecastAfterOthersEqualsTheOneOfAFreshThread) {
+  const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
+      model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
+  std::vector<PredictorInput> inputs;
+  const std::vector<Trial> trials = Subject(9);
+  for (size_t t = 0; t < 4; ++t) {
+    const int onset = DetectedOnset(trials[t], served.Model().onset);
+    for (int n : {44, 8, 24}) inputs.push_back(TrialWindow(trials[t], onset, n));
+    PredictorInput blind = inputs.back();
+    for (Frame& f : blind.frames) f.gaze_valid = false;
+    inputs.push_back(blind);
+  }
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const Forecast after_others = served.Predict(inputs[i]);
+    Forecast on_a_fresh_thread;
+    std::thread([&] { on_a_fresh_thread = served.Predict(inputs[i]); }).join();
+    ExpectSameForecast(
+        after_others, on_a_fresh_thread,
+        "input " + std::to_string(i) + ", " + std::to_string(inputs[i].frames.size()) + " frames");
+  }
 }
 
 TEST(ServedBlend, AModelFileFromBeforeSchedulesKeepsOneSetOfWeightsForEveryFrame) {

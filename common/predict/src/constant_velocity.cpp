@@ -6,13 +6,20 @@
 namespace gazecast {
 
 Forecast ConstantVelocityPredictor::Predict(const PredictorInput& input) const {
+  Forecast forecast;
+  PredictInto(input, &forecast);
+  return forecast;
+}
+
+void ConstantVelocityPredictor::PredictInto(const PredictorInput& input, Forecast* out) const {
   const int n = static_cast<int>(input.frames.size());
   if (n < MinInputFrames()) throw std::invalid_argument("constant velocity needs at least 2 input frames");
   const int window = std::min(window_, n - 1);
   const Pose& last = input.frames.back().joints;
   const Pose velocity = (last - input.frames[n - 1 - window].joints) / window;  // per frame
 
-  Forecast forecast;
+  ResetKeepingCapacity(out);
+  Forecast& forecast = *out;
   forecast.moving_hand = MovingHand(input.frames);
   // The forecast ends where the moving palm passes closest to an object: the contact it is heading for.
   int end = horizon_;
@@ -30,7 +37,6 @@ Forecast ConstantVelocityPredictor::Predict(const PredictorInput& input) const {
   forecast.end_pose = forecast.frames.back();
   forecast.time_to_contact = end / input.frame_rate;
   ChooseTarget(input.objects, &forecast);
-  return forecast;
 }
 
 }  // namespace gazecast

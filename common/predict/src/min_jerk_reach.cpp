@@ -44,6 +44,13 @@ void ReachGoals::Add(const ReachGoal& goal) {
 
 std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
                                  int horizon) {
+  std::vector<Pose> frames;
+  MinJerkReachesInto(held, frame_rate, goals, horizon, &frames);
+  return frames;
+}
+
+void MinJerkReachesInto(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
+                        int horizon, std::vector<Pose>* out) {
   const int n = static_cast<int>(held.size());
   const Pose& now = held.back().joints;
   const int back = std::min(kVelocityFrames, n - 1);
@@ -59,8 +66,8 @@ std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_ra
     longest = std::max(longest, std::lround(g.duration * frame_rate));
   }
   const int frames = static_cast<int>(std::min<long>(longest, horizon));
-  std::vector<Pose> out;
-  out.reserve(static_cast<size_t>(std::max(0, frames)));
+  out->clear();
+  out->reserve(static_cast<size_t>(std::max(0, frames)));
   for (int k = 1; k <= frames; ++k) {
     // The longest reach's last frame is its end (at rest on the goal) unless the horizon cuts it short.
     const double t = k == longest ? INFINITY : k / frame_rate;
@@ -70,9 +77,8 @@ std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_ra
       const Eigen::Vector3d shift = paths[i].At(t) - paths[i].p0;
       for (int j = 0; j < kJointsPerHand; ++j) pose.segment<3>(offset + 3 * j) += shift;
     }
-    out.push_back(pose);
+    out->push_back(pose);
   }
-  return out;
 }
 
 Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
@@ -81,13 +87,21 @@ Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
 
 Forecast MinJerkReachPredictor::PredictHeld(const PredictorInput& input,
                                             const std::vector<Frame>& held) const {
+  Forecast forecast;
+  PredictHeldInto(input, held, &forecast);
+  return forecast;
+}
+
+void MinJerkReachPredictor::PredictHeldInto(const PredictorInput& input, const std::vector<Frame>& held,
+                                            Forecast* out) const {
   const int n = static_cast<int>(input.frames.size());
   if (n < MinInputFrames())
     throw std::invalid_argument("the minimum-jerk reach needs at least 2 input frames");
   if (held.size() != input.frames.size())
     throw std::invalid_argument("the minimum-jerk reach's held frames are not its input's");
   const Pose& now = held.back().joints;
-  Forecast forecast;
+  ResetKeepingCapacity(out);
+  Forecast& forecast = *out;
   forecast.moving_hand = MovingHand(input.frames);
   const SceneObject* target = GazedObject(input.frames, input.objects);
   if (!target) {
@@ -95,7 +109,7 @@ Forecast MinJerkReachPredictor::PredictHeld(const PredictorInput& input,
     forecast.end_pose = now;
     forecast.time_to_contact = 1.0 / input.frame_rate;
     ChooseTarget(input.objects, &forecast);
-    return forecast;
+    return;
   }
   const Side hand = ReachingHand(held, target->Centre());
   forecast.moving_hand = hand;
@@ -105,11 +119,10 @@ Forecast MinJerkReachPredictor::PredictHeld(const PredictorInput& input,
   if (observed_timing_)
     if (const auto left = ObservedTimeLeft(held, input.frame_rate, hand, goal, peak_speed_))
       duration = std::max(1.0 / input.frame_rate, *left);
-  forecast.frames = MinJerkReaches(held, input.frame_rate, ReachGoals({hand, goal, duration}), horizon_);
+  MinJerkReachesInto(held, input.frame_rate, ReachGoals({hand, goal, duration}), horizon_, &forecast.frames);
   forecast.end_pose = forecast.frames.back();
   forecast.time_to_contact = forecast.frames.size() / input.frame_rate;
   ChooseTarget(input.objects, &forecast);
-  return forecast;
 }
 
 }  // namespace gazecast

@@ -1,6 +1,7 @@
 #include "gazecast/predict/served_predictor.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -24,8 +25,8 @@ int Index(Component c) {
 }
 
 // Each hand whose learned end palm is away from where it is now reaches there, timed by the learned forecast.
-Forecast LearnedReach(const PredictorInput& input, const std::vector<Frame>& held, const Forecast& learned,
-                      int horizon) {
+void LearnedReachInto(const PredictorInput& input, const std::vector<Frame>& held, const Forecast& learned,
+                      int horizon, Forecast* out) {
   ReachGoals goals;
   const double duration = std::max(kMinReachDuration, learned.time_to_contact);
   for (Side side : {Side::kLeft, Side::kRight}) {
@@ -33,34 +34,41 @@ Forecast LearnedReach(const PredictorInput& input, const std::vector<Frame>& hel
     if ((goal - PalmPosition(held.back().joints, side)).norm() > kMovedGoal)
       goals.Add({side, goal, duration});
   }
-  Forecast f;
-  f.moving_hand = learned.moving_hand;
-  f.frames = MinJerkReaches(held, input.frame_rate, goals, horizon);
-  f.end_pose = f.frames.back();
-  f.time_to_contact = f.frames.size() / input.frame_rate;
-  ChooseTarget(input.objects, &f);
-  return f;
+  ResetKeepingCapacity(out);
+  out->moving_hand = learned.moving_hand;
+  MinJerkReachesInto(held, input.frame_rate, goals, horizon, &out->frames);
+  out->end_pose = out->frames.back();
+  out->time_to_contact = out->frames.size() / input.frame_rate;
+  ChooseTarget(input.objects, out);
 }
 
 // The reaching hand goes where the goal network puts its palm at contact, timed by it; without a goal
 // network or gaze, this is the gaze reach.
-Forecast GoalReach(const PredictorInput& input, const std::vector<Frame>& held, const model::ForecastModel& m,
-                   const model::CanonicalWindow& w, const Forecast& gaze_reach, int horizon) {
-  if (!m.goal_net) return gaze_reach;
-  const auto query = model::QueryFor(held, input.objects, w, input.frame_rate);
-  if (!query) return gaze_reach;
-  const model::Mat<float> out = m.goal_net->Apply(query->features.transpose().cast<float>());
-  const model::Goal goal = model::GoalFromOutput(*query, out.cast<double>());
-  Forecast f;
-  f.moving_hand = query->hand;
-  f.frames = MinJerkReaches(
+void GoalReachInto(const PredictorInput& input, const std::vector<Frame>& held, const model::ForecastModel& m,
+                   const model::CanonicalWindow& w, const Forecast& gaze_reach, int horizon, Forecast* out) {
+  const auto query = m.goal_net ? model::QueryFor(held, input.objects, w, input.frame_rate) : std::nullopt;
+  if (!query) {
+    *out = gaze_reach;
+    return;
+  }
+  const model::Mat<float> net_out = m.goal_net->Apply(query->features.transpose().cast<float>());
+  const model::Goal goal = model::GoalFromOutput(*query, net_out.cast<double>());
+  ResetKeepingCapacity(out);
+  out->moving_hand = query->hand;
+  MinJerkReachesInto(
       held, input.frame_rate,
       ReachGoals({query->hand, w.frame.ToWorld(goal.palm), std::max(kMinReachDuration, goal.seconds)}),
-      horizon);
-  f.end_pose = f.frames.back();
-  f.time_to_contact = f.frames.size() / input.frame_rate;
-  ChooseTarget(input.objects, &f);
-  return f;
+      horizon, &out->frames);
+  out->end_pose = out->frames.back();
+  out->time_to_contact = out->frames.size() / input.frame_rate;
+  ChooseTarget(input.objects, out);
+}
+
+// The parts a served forecast is blended from, read only until its blend is made; their frames' capacity is
+// kept for the thread's next forecast.
+ServedParts& PartsOfThisThread() {
+  thread_local ServedParts parts;
+  return parts;
 }
 
 bool Usable(const BlendWeights& w) {
@@ -114,37 +122,40 @@ ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> mod
                    /*observed_timing=*/true, grasp) {}
 
 ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* memory) const {
-  return PartsFrom(input, learned_.Run(input, memory));
-}
-
-ServedParts ServedPredictor::PartsFrom(const PredictorInput& input, LearnedForecast&& learned) const {
   ServedParts parts;
-  parts.input_frames = static_cast<int>(input.frames.size());
-  parts.input_reconstruction_error = learned.input_reconstruction_error;
-  const model::ServingParams& serving = learned_.Model().serving;
-  parts.out_of_distribution = serving.fitted && learned.input_reconstruction_error > serving.ood_threshold_m;
-  thread_local std::vector<Frame> held;  // read only in this call; its capacity is kept for the next
-  HoldLastTrackedInto(input.frames, &held);
-  parts.forecasts[Index(Component::kLearnedReach)] =
-      LearnedReach(input, held, learned.forecast, MaxHorizonFrames());
-  parts.forecasts[Index(Component::kConstantVelocity)] = constant_velocity_.Predict(input);
-  parts.forecasts[Index(Component::kGazeReach)] = gaze_reach_.PredictHeld(input, held);
-  parts.forecasts[Index(Component::kTimedReach)] = timed_reach_.PredictHeld(input, held);
-  parts.forecasts[Index(Component::kGoalReach)] =
-      GoalReach(input, held, learned_.Model(), learned.window, parts.forecasts[Index(Component::kGazeReach)],
-                MaxHorizonFrames());
-  const SceneObject* gazed = GazedObject(input.frames, input.objects);
-  parts.gazed_object_id = gazed ? gazed->id : -1;
-  parts.gazed_label_known = Grasp().Knows(gazed);
-  parts.agreement = !gazed ? GazeAgreement::kNoGaze
-                           : (learned.forecast.target_object_id == gazed->id ? GazeAgreement::kAgrees
-                                                                             : GazeAgreement::kDisagrees);
-  parts.forecasts[Index(Component::kLearned)] = std::move(learned.forecast);
+  PartsInto(input, learned_.Run(input, memory), &parts);
   return parts;
 }
 
+void ServedPredictor::PartsInto(const PredictorInput& input, LearnedForecast&& learned,
+                                ServedParts* parts) const {
+  parts->input_frames = static_cast<int>(input.frames.size());
+  parts->input_reconstruction_error = learned.input_reconstruction_error;
+  const model::ServingParams& serving = learned_.Model().serving;
+  parts->out_of_distribution = serving.fitted && learned.input_reconstruction_error > serving.ood_threshold_m;
+  thread_local std::vector<Frame> held;  // read only in this call; its capacity is kept for the next
+  HoldLastTrackedInto(input.frames, &held);
+  std::array<Forecast, model::kComponents>& forecasts = parts->forecasts;
+  LearnedReachInto(input, held, learned.forecast, MaxHorizonFrames(),
+                   &forecasts[Index(Component::kLearnedReach)]);
+  constant_velocity_.PredictInto(input, &forecasts[Index(Component::kConstantVelocity)]);
+  gaze_reach_.PredictHeldInto(input, held, &forecasts[Index(Component::kGazeReach)]);
+  timed_reach_.PredictHeldInto(input, held, &forecasts[Index(Component::kTimedReach)]);
+  GoalReachInto(input, held, learned_.Model(), learned.window, forecasts[Index(Component::kGazeReach)],
+                MaxHorizonFrames(), &forecasts[Index(Component::kGoalReach)]);
+  const SceneObject* gazed = GazedObject(input.frames, input.objects);
+  parts->gazed_object_id = gazed ? gazed->id : -1;
+  parts->gazed_label_known = Grasp().Knows(gazed);
+  parts->agreement = !gazed ? GazeAgreement::kNoGaze
+                            : (learned.forecast.target_object_id == gazed->id ? GazeAgreement::kAgrees
+                                                                              : GazeAgreement::kDisagrees);
+  forecasts[Index(Component::kLearned)] = std::move(learned.forecast);
+}
+
 Forecast ServedPredictor::PredictReusing(const PredictorInput& input, ForecastMemory* memory) const {
-  return Serve(input, Parts(input, memory));
+  ServedParts& parts = PartsOfThisThread();
+  PartsInto(input, learned_.Run(input, memory), &parts);
+  return Serve(input, parts);
 }
 
 void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
@@ -154,8 +165,9 @@ void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
     result.error = std::move(learned.error);
     if (result.error.empty()) {
       try {
-        result.forecast =
-            Serve(*requests[i].input, PartsFrom(*requests[i].input, std::move(learned.learned)));
+        ServedParts& parts = PartsOfThisThread();
+        PartsInto(*requests[i].input, std::move(learned.learned), &parts);
+        result.forecast = Serve(*requests[i].input, parts);
       } catch (const std::exception& e) {
         result.error = e.what();
       }

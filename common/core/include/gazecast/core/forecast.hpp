@@ -24,4 +24,16 @@ struct Forecast {
   bool out_of_distribution = false;  // the input is unlike what the model was trained on
 };
 
+// Makes `f` a default Forecast with no frames, keeping the capacity of its frames for a forecast made into
+// it.
+inline void ResetKeepingCapacity(Forecast* f) {
+  f->frames.clear();
+  f->end_pose.setZero();
+  f->target_object_id = -1;
+  f->target_probability = 0.0;
+  f->time_to_contact = 0.0;
+  f->moving_hand = Side::kRight;
+  f->out_of_distribution = false;
+}
+
 }  // namespace gazecast

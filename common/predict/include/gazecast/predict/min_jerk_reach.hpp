@@ -49,6 +49,9 @@ class ReachGoals {
 // at most `horizon`; a hand that has arrived holds.
 std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
                                  int horizon);
+// The same frames, into `frames` (what it held is replaced; its capacity is kept).
+void MinJerkReachesInto(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
+                        int horizon, std::vector<Pose>* frames);
 
 class MinJerkReachPredictor : public Predictor {
  public:
@@ -63,6 +66,8 @@ class MinJerkReachPredictor : public Predictor {
   Forecast Predict(const PredictorInput& input) const override;
   // Predict, given the input's frames held (HeldLastTracked): a caller of several rules holds them once.
   Forecast PredictHeld(const PredictorInput& input, const std::vector<Frame>& held) const;
+  // PredictHeld into `out`, whose frames' capacity is kept.
+  void PredictHeldInto(const PredictorInput& input, const std::vector<Frame>& held, Forecast* out) const;
   std::string ModelId() const override { return "min-jerk-reach"; }
   std::string Variant() const override { return "baseline"; }
   int MaxHorizonFrames() const override { return horizon_; }

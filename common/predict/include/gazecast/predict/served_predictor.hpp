@@ -61,7 +61,8 @@ class ServedPredictor : public Predictor {
   const model::ForecastModel& Model() const { return learned_.Model(); }
 
  private:
-  ServedParts PartsFrom(const PredictorInput& input, LearnedForecast&& learned) const;
+  // Every field of `parts` made anew; its forecasts' frames keep their capacity.
+  void PartsInto(const PredictorInput& input, LearnedForecast&& learned, ServedParts* parts) const;
   Forecast Serve(const PredictorInput& input, const ServedParts& parts) const;  // the blend, calibrated
 
   LearnedPredictor learned_;
