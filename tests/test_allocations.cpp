@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "allocation_count.hpp"
+#include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/core/rng.hpp"
 #include "gazecast/core/trial_window.hpp"
@@ -16,8 +17,10 @@
 #include "gazecast/model/goal_net.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/model/resblock.hpp"
+#include "gazecast/model/serving.hpp"
 #include "gazecast/model/vq_codec.hpp"
 #include "gazecast/predict/min_jerk_reach.hpp"
+#include "gazecast/predict/reach_timing.hpp"
 #include "gazecast/predict/served_predictor.hpp"
 
 namespace {
@@ -97,6 +100,37 @@ TEST(Allocations, TheFrozenGoalNetworkAllocatesOnlyItsOutput) {
   EXPECT_EQ(first, second);
 }
 
+// The goal network applied into a matrix of the caller's, the goal query, the observed reach timing and the
+// calibration features allocate nothing once their thread has made one as large: the served forecast's
+// goal reach, timed reach and calibration.
+TEST(Allocations, TheGoalQueryTimingAndCalibrationAllocateNothing) {
+  model::GoalNet<float> net(32, 5);
+  net.arena().FreezeForInference();
+  const Trial trial = synth::GenerateSubject(3, synth::SynthOptions{})[0];
+  const PredictorInput input = TrialWindow(trial, DetectedOnset(trial, OnsetConfig{}), 20);
+  const std::vector<Frame> held = HeldLastTracked(input.frames);
+  const model::CanonicalWindow window = model::MakeCanonicalWindow(input.frames, input.objects);
+  std::optional<model::GoalQuery> query;
+  std::optional<double> time_left;
+  model::Mat<float> net_in(1, model::kGoalFeatureDims), net_out;
+  const auto serve_parts = [&] {
+    int object = -1;
+    query = model::QueryFor(held, input.objects, window, input.frame_rate, &object);
+    if (!query) return model::CalibrationInput{};
+    net_in = query->features.transpose().cast<float>();
+    net.ApplyInto(net_in, &net_out);
+    time_left = ObservedTimeLeft(held, input.frame_rate, query->hand, input.objects[object].Centre(), 0.85);
+    return model::CalibrationFeatures(0.7, true, true, 20, false);
+  };
+  serve_parts();  // the thread's buffers grow to this input
+  const auto allocations = AllocationsOf(serve_parts);
+  ASSERT_TRUE(query.has_value()) << "the window's gaze is on an object";
+  EXPECT_TRUE(time_left.has_value()) << "the hand has closed on the object";
+  EXPECT_EQ(net_out.rows(), 1);
+  if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
+  EXPECT_EQ(*allocations, 0u);
+}
+
 // A minimum-jerk reach of both hands allocates only its frames: its goals and paths are held in place. Into
 // frames that hold as many already, it allocates nothing.
 TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
@@ -117,9 +151,9 @@ TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
 
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
 // sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after
-// stop 35, 39 with the served parts recycled: a bound a few above today's, not the aim (none); the tests
-// above pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan45Blocks) {
+// stop 35, 32 with the served parts recycled and the goal query, timing and calibration off the heap: a
+// bound a few above today's, not the aim (none); the tests above pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan36Blocks) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
@@ -135,7 +169,7 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan45Blocks)
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
   std::cout << per_forecast << " allocations per forecast\n";
-  EXPECT_LT(per_forecast, 45.0);
+  EXPECT_LT(per_forecast, 36.0);
 }
 
 }  // namespace

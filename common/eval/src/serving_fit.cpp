@@ -362,9 +362,10 @@ model::ServingParams FitServing(const model::ForecastModel& m, const std::vector
         Blend(w.parts, params.Schedule(w.parts.input_frames, w.parts.agreement, w.ood, w.label_known),
               w.trial->trial->objects, w.trial->trial->frame_rate);
     if (f.target_object_id < 0) continue;
-    features.push_back(model::CalibrationFeatures(
+    const model::CalibrationInput x = model::CalibrationFeatures(
         f.target_probability, f.target_object_id == w.parts.gazed_object_id,
-        w.parts.agreement != model::GazeAgreement::kNoGaze, w.parts.input_frames, w.ood));
+        w.parts.agreement != model::GazeAgreement::kNoGaze, w.parts.input_frames, w.ood);
+    features.emplace_back(x.begin(), x.end());
     labels.push_back(NamesATarget(*w.trial, f.target_object_id) ? 1.0 : 0.0);
   }
   if (!features.empty()) params.calibration = FitLogistic(features, labels);

@@ -1,6 +1,7 @@
 #include "gazecast/model/goal_net.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "gazecast/core/kinematics.hpp"
@@ -27,33 +28,34 @@ Eigen::Vector3d Palm(const CanonicalWindow& w, int frame, Side side) {
 
 }  // namespace
 
-GoalQuery MakeGoalQuery(const CanonicalWindow& w, int frames, Side hand, const Eigen::MatrixXd& keypoints,
+GoalQuery MakeGoalQuery(const CanonicalWindow& w, int frames, Side hand, const KeypointRow& keypoints,
                         double frame_rate) {
   GoalQuery q;
   q.hand = hand;
   const int points = static_cast<int>(keypoints.cols()) / 3;
   q.centre.setZero();
-  for (int k = 0; k < points; ++k) q.centre += keypoints.block<1, 3>(0, 3 * k).transpose();
+  for (int k = 0; k < points; ++k) q.centre += keypoints.segment<3>(3 * k).transpose();
   q.centre /= std::max(1, points);
   const int last = frames - 1, back = std::min(kVelocityFrames, last);
   const Side other = hand == Side::kLeft ? Side::kRight : Side::kLeft;
   const Eigen::Vector3d palm = Palm(w, last, hand);
-  std::vector<Eigen::Vector3d> f = {
-      palm - q.centre,
-      back > 0 ? Eigen::Vector3d((palm - Palm(w, last - back, hand)) * (frame_rate * kGoalScale / back))
-               : Eigen::Vector3d::Zero(),
-      Joint(w, last, hand, joint::kWrist) - palm,
-      Joint(w, last, hand, joint::kIndexTip) - palm,
-      Joint(w, last, hand, joint::kThumbTip) - palm,
-      Palm(w, 0, hand) - q.centre,
-      Palm(w, last, other) - q.centre,
-  };
+  std::array<Eigen::Vector3d, 8 + kMaxKeypoints> f;
+  size_t filled = 0;
+  const auto add = [&](const Eigen::Vector3d& v) { f.at(filled++) = v; };
+  add(palm - q.centre);
+  add(back > 0 ? Eigen::Vector3d((palm - Palm(w, last - back, hand)) * (frame_rate * kGoalScale / back))
+               : Eigen::Vector3d::Zero());
+  add(Joint(w, last, hand, joint::kWrist) - palm);
+  add(Joint(w, last, hand, joint::kIndexTip) - palm);
+  add(Joint(w, last, hand, joint::kThumbTip) - palm);
+  add(Palm(w, 0, hand) - q.centre);
+  add(Palm(w, last, other) - q.centre);
   for (int k = 0; k < kMaxKeypoints; ++k)
-    f.push_back(keypoints.block<1, 3>(0, 3 * std::min(k, points - 1)).transpose() - q.centre);
+    add(keypoints.segment<3>(3 * std::min(k, points - 1)).transpose() - q.centre);
   Eigen::Vector3d gaze = q.centre;
   for (int t = 0; t <= last; ++t)
     if (w.gaze_valid(t) > 0) gaze = w.gaze.row(t).transpose();
-  f.push_back(gaze - q.centre);
+  add(gaze - q.centre);
   int i = 0;
   for (const Eigen::Vector3d& v : f) q.features.segment<3>(3 * i++) = Mirrored(hand, v) / kGoalScale;
   for (int k = 0; k < kMaxKeypoints; ++k) q.features(3 * i + k) = points == k + 1 ? 1.0 : 0.0;
@@ -106,13 +108,20 @@ void GoalNet<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> GoalNet<S>::Apply(const Mat<S>& x) const {
+  Mat<S> y;
+  ApplyInto(x, &y);
+  return y;
+}
+
+template <class S>
+void GoalNet<S>::ApplyInto(const Mat<S>& x, Mat<S>* y) const {
   // the hidden layers in matrices of the thread's, reallocated only when the batch changes
   thread_local Mat<S> first, second;
   in_.ApplyInto(x, &first);
   relu_in_.ApplyInPlace(first.data(), static_cast<int>(first.rows()), static_cast<int>(first.cols()));
   mid_.ApplyInto(first, &second);
   relu_mid_.ApplyInPlace(second.data(), static_cast<int>(second.rows()), static_cast<int>(second.cols()));
-  return out_.Apply(second);
+  out_.ApplyInto(second, y);
 }
 
 template class GoalNet<float>;

@@ -71,8 +71,8 @@ const BlendSchedule& ServingParams::Schedule(int input_frames, GazeAgreement agr
       .at(label_known ? 1 : 0);
 }
 
-std::vector<double> CalibrationFeatures(double raw, bool target_is_gazed, bool gaze_valid, int input_frames,
-                                        bool ood) {
+CalibrationInput CalibrationFeatures(double raw, bool target_is_gazed, bool gaze_valid, int input_frames,
+                                     bool ood) {
   const double p = std::clamp(raw, 1e-4, 1 - 1e-4);
   return {1.0,
           std::log(p / (1 - p)),
@@ -82,7 +82,7 @@ std::vector<double> CalibrationFeatures(double raw, bool target_is_gazed, bool g
           ood ? 1.0 : 0.0};
 }
 
-double Calibrated(const std::vector<double>& c, const std::vector<double>& x) {
+double Calibrated(const std::vector<double>& c, const CalibrationInput& x) {
   double z = 0;
   for (size_t i = 0; i < c.size() && i < x.size(); ++i) z += c[i] * x[i];
   return 1.0 / (1.0 + std::exp(-z));

@@ -27,8 +27,8 @@ std::optional<double> ObservedTimeLeft(const std::vector<Frame>& held, double fr
                                        const Eigen::Vector3d& goal, double peak_speed) {
   const int n = static_cast<int>(held.size());
   if (n < kFitFrames) return std::nullopt;
-  std::vector<double> distances;
-  distances.reserve(held.size());
+  thread_local std::vector<double> distances;  // read only in this call; its capacity is kept for the next
+  distances.clear();
   for (const Frame& f : held) distances.push_back((goal - PalmPosition(f.joints, hand)).norm());
   if (distances.front() - distances.back() < kApproach) return std::nullopt;
   const double last = (n - 1) / frame_rate;

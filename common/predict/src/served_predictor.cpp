@@ -51,7 +51,9 @@ void GoalReachInto(const PredictorInput& input, const std::vector<Frame>& held, 
     *out = gaze_reach;
     return;
   }
-  const model::Mat<float> net_out = m.goal_net->Apply(query->features.transpose().cast<float>());
+  thread_local model::Mat<float> net_in, net_out;  // read only in this call; one row each
+  net_in = query->features.transpose().cast<float>();
+  m.goal_net->ApplyInto(net_in, &net_out);
   const model::Goal goal = model::GoalFromOutput(*query, net_out.cast<double>());
   ResetKeepingCapacity(out);
   out->moving_hand = query->hand;

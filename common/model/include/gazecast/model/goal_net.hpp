@@ -28,8 +28,10 @@ struct GoalQuery {
   Eigen::Matrix<double, kGoalFeatureDims, 1> features;
 };
 // `frames` of the window (at least 4) were observed; `object` is the gazed object, as canonical key points.
-GoalQuery MakeGoalQuery(const CanonicalWindow& w, int frames, Side hand,
-                        const Eigen::MatrixXd& object_keypoints, double frame_rate);
+// `object_keypoints`: one row of CanonicalWindow::objects.
+using KeypointRow = Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
+GoalQuery MakeGoalQuery(const CanonicalWindow& w, int frames, Side hand, const KeypointRow& object_keypoints,
+                        double frame_rate);
 
 // The query for an input window (held frames; `w` its canonical window): the gazed object and the hand
 // that reaches for it; none without valid gaze or objects. `object` (may be null) gets the object's index.
@@ -56,6 +58,7 @@ class GoalNet {
   Mat<S> Forward(const Mat<S>& x);  // (batch × kGoalFeatureDims) → (batch × kGoalOutputDims)
   void Backward(const Mat<S>& dy);
   Mat<S> Apply(const Mat<S>& x) const;
+  void ApplyInto(const Mat<S>& x, Mat<S>* y) const;  // Apply, into `y`
 
   int hidden() const { return hidden_; }
   ParamArena<S>& arena() { return arena_; }

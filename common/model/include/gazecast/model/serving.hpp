@@ -70,9 +70,11 @@ struct ServingParams {
 
 // The features of the target calibration: bias, logit of the raw probability, whether the blended target is
 // the gazed object, whether gaze is valid, the input length / 44, out of distribution.
-std::vector<double> CalibrationFeatures(double raw_probability, bool target_is_gazed, bool gaze_valid,
-                                        int input_frames, bool out_of_distribution);
-double Calibrated(const std::vector<double>& coefficients, const std::vector<double>& features);
+constexpr int kCalibrationFeatures = 6;
+using CalibrationInput = std::array<double, kCalibrationFeatures>;
+CalibrationInput CalibrationFeatures(double raw_probability, bool target_is_gazed, bool gaze_valid,
+                                     int input_frames, bool out_of_distribution);
+double Calibrated(const std::vector<double>& coefficients, const CalibrationInput& features);
 
 nlohmann::json ToJson(const ServingParams& p);
 ServingParams ServingParamsFromJson(const nlohmann::json& j);  // throws nlohmann::json::exception
