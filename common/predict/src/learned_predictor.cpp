@@ -113,6 +113,10 @@ NetworkInput LearnedPredictor::Tokenise(const PredictorInput& input) const {
 
 namespace {
 
+int HorizonCodes(const ForecastModel& m) {
+  return (m.max_horizon_frames + kFramesPerCode - 1) / kFramesPerCode;
+}
+
 // One forecast's networks under way: the encoder has run and the transformer has read the input.
 struct Decoding {
   NetworkMemory* memory = nullptr;  // the device's, or null
@@ -134,10 +138,14 @@ Decoding StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMe
   if (read < 0) {
     d.state = gen.Begin(in.object_features, input_codes, gaze, &d.logits);
   } else if (read < in.codes_in) {
-    d.logits = gen.Extend(std::vector<int>(input_codes.begin() + read, input_codes.end()),
-                          gaze.bottomRows(in.codes_in - read), &d.state);
+    thread_local std::vector<int> unread;  // the codes and gaze rows not yet read; held only in this call
+    thread_local Mat<float> unread_gaze;
+    unread.assign(input_codes.begin() + read, input_codes.end());
+    unread_gaze = gaze.bottomRows(in.codes_in - read);
+    d.logits = gen.Extend(unread, unread_gaze, &d.state);
   }
   if (memory) memory->KeepPrefix(in.object_features, input_codes, gaze, d.state, d.logits);
+  d.out.codes.predicted_codes.reserve(static_cast<size_t>(HorizonCodes(m)));
   d.held.resize(1, kGazeFeatureDims);
   for (int f = 0; f < kFramesPerCode; ++f)
     d.held.block<1, kGazeFrameDims>(0, kGazeFrameDims * f) =
@@ -156,12 +164,12 @@ bool ChooseNext(const ForecastModel& m, Decoding* d) {
     return false;
   }
   codes.predicted_codes.push_back(static_cast<int>(best));
-  const int horizon_codes = (m.max_horizon_frames + kFramesPerCode - 1) / kFramesPerCode;
-  return static_cast<int>(codes.predicted_codes.size()) < horizon_codes;
+  return static_cast<int>(codes.predicted_codes.size()) < HorizonCodes(m);
 }
 
 NetworkOutput FinishDecoding(const ForecastModel& m, Decoding* d) {
-  std::vector<int> all = d->out.codes.input_codes;
+  thread_local std::vector<int> all;  // read only in this call; its capacity is kept for the next
+  all = d->out.codes.input_codes;
   all.insert(all.end(), d->out.codes.predicted_codes.begin(), d->out.codes.predicted_codes.end());
   d->out.decoded = m.normalizer.Denormalise(m.vqvae->Decode(all));
   if (d->memory) d->memory->Recycle(std::move(d->state));
