@@ -151,10 +151,10 @@ TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
 
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
 // sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after
-// stop 35, 30 with the served parts recycled, the goal query, timing and calibration off the heap and the
-// decoding's code lists in buffers of the thread's: a bound a few above today's, not the aim (none); the
-// tests above pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan34Blocks) {
+// stop 35, 25 after stop 36 (the served parts and the canonical window recycled; the goal query, timing and
+// calibration off the heap; the decoding's code lists in buffers of the thread's): a bound a few above
+// today's, not the aim (none); the tests above pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan28Blocks) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
@@ -170,7 +170,7 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan34Blocks)
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
   std::cout << per_forecast << " allocations per forecast\n";
-  EXPECT_LT(per_forecast, 34.0);
+  EXPECT_LT(per_forecast, 28.0);
 }
 
 }  // namespace

@@ -149,6 +149,33 @@ TEST(InputPipeline, PoseFeaturesAreTheWindowsNormalisedPosesAndTrackingFlags) {
   }
 }
 
+// A window made into one that held a longer window of another scene is the fresh window, and so are its
+// features, also where they ask for rows past the window's end (which hold its last row, not the rows kept);
+// a hand never tracked and gaze never valid are zeros there, not what the rows held before.
+TEST(InputPipeline, AWindowMadeIntoAUsedOneEqualsAFreshOne) {
+  const std::vector<Trial> trials = Subject(5);
+  const model::Normalizer& n = TrainedModel()->normalizer;
+  const PredictorInput longer = TrialWindow(trials[0], DetectedOnset(trials[0], OnsetConfig{}), 44);
+  PredictorInput shorter = TrialWindow(trials[1], DetectedOnset(trials[1], OnsetConfig{}), 12);
+  shorter.objects.pop_back();  // another scene, with fewer objects
+  for (Frame& f : shorter.frames) f.tracked[0] = false, f.gaze_valid = false;  // zeros, not the rows kept
+  model::CanonicalWindow into = model::MakeCanonicalWindow(longer.frames, longer.objects);
+  model::MakeCanonicalWindowInto(shorter.frames, shorter.objects, &into);
+  const model::CanonicalWindow fresh = model::MakeCanonicalWindow(shorter.frames, shorter.objects);
+  ASSERT_EQ(into.Frames(), 12);
+  EXPECT_EQ(into.poses.rows(), 44) << "the rows are kept";
+  EXPECT_EQ(into.poses.topRows(12), fresh.poses);
+  EXPECT_EQ(into.gaze.topRows(12), fresh.gaze);
+  EXPECT_EQ(into.tracked.topRows(12), fresh.tracked);
+  EXPECT_EQ(into.gaze_valid.head(12), fresh.gaze_valid);
+  EXPECT_EQ(into.objects, fresh.objects);
+  const Eigen::Vector3d point(0.3, -0.2, 0.9);
+  EXPECT_EQ(into.frame.ToCanonical(point), fresh.frame.ToCanonical(point));
+  EXPECT_EQ(model::PoseFeatures(n, into, 4, 16), model::PoseFeatures(n, fresh, 4, 16));
+  EXPECT_EQ(model::GazeFeatures(n, into, 4, 4), model::GazeFeatures(n, fresh, 4, 4));
+  EXPECT_EQ(model::ObjectFeatures(n, into), model::ObjectFeatures(n, fresh));
+}
+
 TEST(InputPipeline, TheServerSessionCutsAndTokenisesLikeTraining) {
   const auto m = TrainedModel();
   const LearnedPredictor learned(m);

@@ -9,15 +9,30 @@ namespace gazecast::model {
 
 CanonicalWindow MakeCanonicalWindow(const std::vector<Frame>& frames,
                                     const std::vector<SceneObject>& objects) {
+  CanonicalWindow w;
+  MakeCanonicalWindowInto(frames, objects, &w);
+  return w;
+}
+
+void MakeCanonicalWindowInto(const std::vector<Frame>& frames, const std::vector<SceneObject>& objects,
+                             CanonicalWindow* into) {
   const int n = static_cast<int>(frames.size());
   thread_local std::vector<Frame> held;  // read only in this call; its capacity is kept for the next
   HoldLastTrackedInto(frames, &held);
-  CanonicalWindow w;
+  CanonicalWindow& w = *into;
   w.frame = CanonicalFrame::Of(held, objects);
-  w.poses = Eigen::MatrixXd::Zero(n, kPoseDims);
-  w.gaze = Eigen::MatrixXd::Zero(n, 3);
-  w.tracked = Eigen::MatrixXd::Zero(n, 2);
-  w.gaze_valid = Eigen::VectorXd::Zero(n);
+  w.length = n;
+  if (w.poses.rows() < n) {
+    const Eigen::Index rows = std::max<Eigen::Index>(n, 2 * w.poses.rows());
+    w.poses.resize(rows, kPoseDims);
+    w.gaze.resize(rows, 3);
+    w.tracked.resize(rows, 2);
+    w.gaze_valid.resize(rows);
+  }
+  w.poses.topRows(n).setZero();
+  w.gaze.topRows(n).setZero();
+  w.tracked.topRows(n).setZero();
+  w.gaze_valid.head(n).setZero();
   bool seen[2] = {false, false}, gaze_seen = false;
   for (const Frame& f : frames) {
     for (int s = 0; s < 2; ++s) seen[s] |= f.tracked[s];
@@ -43,7 +58,6 @@ CanonicalWindow MakeCanonicalWindow(const std::vector<Frame>& frames,
       w.objects.block<1, 3>(static_cast<int>(o), 3 * k) = w.frame.ToCanonical(p).transpose();
     }
   }
-  return w;
 }
 
 namespace {

@@ -21,6 +21,12 @@ double Probability(const Mat<float>& logits, int index) {
   return 1.0 / (logits.array() - top).exp().sum() * std::exp(logits(0, index) - top);
 }
 
+// A window handed back by Recycle, for the thread's next Tokenise.
+CanonicalWindow& SpareWindow() {
+  thread_local CanonicalWindow spare;
+  return spare;
+}
+
 bool Same(const Mat<float>& a, const Mat<float>& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
 }
@@ -102,7 +108,8 @@ NetworkInput LearnedPredictor::Tokenise(const PredictorInput& input) const {
                                 " input frames, got " + std::to_string(n));
   const ForecastModel& m = *model_;
   NetworkInput in;
-  in.window = MakeCanonicalWindow(input.frames, input.objects);
+  in.window = std::move(SpareWindow());
+  MakeCanonicalWindowInto(input.frames, input.objects, &in.window);
   in.codes_in = std::min(n / kFramesPerCode, m.MaxInputCodes());
   in.begin = (n / kFramesPerCode - in.codes_in) * kFramesPerCode;
   in.pose_features = PoseFeatures(m.normalizer, in.window, in.begin, in.codes_in * kFramesPerCode);
@@ -326,6 +333,10 @@ LearnedForecast LearnedPredictor::Assemble(const PredictorInput& input, NetworkI
   forecast.time_to_contact = static_cast<double>(forecast.frames.size()) / input.frame_rate;
   ChooseTarget(input.objects, &forecast);
   return out;
+}
+
+void LearnedPredictor::Recycle(CanonicalWindow&& window) {
+  SpareWindow() = std::move(window);
 }
 
 double LearnedPredictor::Flops(int input_codes, int predicted_codes) const {

@@ -152,6 +152,7 @@ void ServedPredictor::PartsInto(const PredictorInput& input, LearnedForecast&& l
                             : (learned.forecast.target_object_id == gazed->id ? GazeAgreement::kAgrees
                                                                               : GazeAgreement::kDisagrees);
   forecasts[Index(Component::kLearned)] = std::move(learned.forecast);
+  LearnedPredictor::Recycle(std::move(learned.window));
 }
 
 Forecast ServedPredictor::PredictReusing(const PredictorInput& input, ForecastMemory* memory) const {

@@ -19,6 +19,8 @@
 
 namespace gazecast::model {
 
+// The first Frames() rows of poses, gaze, tracked and gaze_valid are the window's n frames. A window made
+// into a used one keeps any rows beyond them, for the next window made into it.
 struct CanonicalWindow {
   CanonicalFrame frame;
   Eigen::MatrixXd poses;       // (n × 126)
@@ -26,11 +28,16 @@ struct CanonicalWindow {
   Eigen::MatrixXd tracked;     // (n × 2), 1 where the hand was tracked
   Eigen::VectorXd gaze_valid;  // (n), 1 where gaze was valid
   Eigen::MatrixXd objects;     // (m × 12): up to 4 key points, the last repeated to fill
+  int length = 0;              // n
 
-  int Frames() const { return static_cast<int>(poses.rows()); }
+  int Frames() const { return length; }
 };
 CanonicalWindow MakeCanonicalWindow(const std::vector<Frame>& frames,
                                     const std::vector<SceneObject>& objects);
+// The same window, into `w`: its matrices keep their storage when it holds n frames (and the scene's
+// objects), else grow to n rows or twice their rows, whichever is more.
+void MakeCanonicalWindowInto(const std::vector<Frame>& frames, const std::vector<SceneObject>& objects,
+                             CanonicalWindow* w);
 
 struct Normalizer;
 

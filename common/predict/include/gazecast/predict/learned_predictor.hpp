@@ -135,6 +135,9 @@ class LearnedPredictor : public Predictor {
   // FLOPs of one forecast with `input_codes` observed and `predicted_codes` generated.
   double Flops(int input_codes, int predicted_codes) const;
   const model::ForecastModel& Model() const { return *model_; }
+  // Hands a forecast's window back when it is no longer read: the thread's next Tokenise makes its window
+  // into it, keeping its storage (model::MakeCanonicalWindowInto).
+  static void Recycle(model::CanonicalWindow&& window);
 
  private:
   // The forecast in world coordinates from what the networks made of the input.
