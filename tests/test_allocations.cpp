@@ -14,6 +14,7 @@
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/model/conv1d.hpp"
+#include "gazecast/model/generator.hpp"
 #include "gazecast/model/goal_net.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/model/resblock.hpp"
@@ -87,6 +88,27 @@ TEST(Allocations, TheFrozenVqVaeNetworksAllocateOnlyTheirResults) {
   }
 }
 
+// A frozen transformer's decoding step allocates nothing once its thread and its state have taken a step:
+// the tokens are in a matrix of the thread's, the stream and logits in the state's, and the key/value caches
+// grow within what they hold (the served decoding's steps).
+TEST(Allocations, AFrozenDecodingStepAllocatesNothing) {
+  model::GeneratorConfig config;
+  model::Generator<float> gen(config, 64, 3);
+  gen.arena().FreezeForInference();
+  const model::Mat<float> objects = model::Mat<float>::Random(3, model::kObjectFeatureDims);
+  const model::Mat<float> gaze = model::Mat<float>::Random(1, model::kGazeFeatureDims);
+  model::Mat<float> logits;
+  model::DecodeState<float> state =
+      gen.Begin(objects, {1, 2}, model::Mat<float>::Random(2, model::kGazeFeatureDims), &logits);
+  gen.Step(5, gaze, &state);
+  gen.Step(6, gaze, &state);
+  const auto allocations = AllocationsOf([&] { gen.Step(7, gaze, &state); });
+  EXPECT_EQ(state.position, 6);
+  EXPECT_EQ(state.logits.cols(), 65);
+  if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
+  EXPECT_EQ(*allocations, 0u);
+}
+
 // The goal network, frozen, allocates only its output once its thread has applied it to a batch of the same
 // size: its hidden layers are in the thread's matrices, which reallocate when the batch size changes.
 TEST(Allocations, TheFrozenGoalNetworkAllocatesOnlyItsOutput) {
@@ -151,10 +173,10 @@ TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
 
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
 // sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after
-// stop 35, 25 after stop 36 (the served parts and the canonical window recycled; the goal query, timing and
-// calibration off the heap; the decoding's code lists in buffers of the thread's): a bound a few above
-// today's, not the aim (none); the tests above pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan28Blocks) {
+// stop 35, 22 after stop 36 (the served parts and the canonical window recycled; the goal query, timing,
+// calibration and decoding steps off the heap): a bound a few above today's, not the aim (none); the tests
+// above pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan24Blocks) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
@@ -170,7 +192,7 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan28Blocks)
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
   std::cout << per_forecast << " allocations per forecast\n";
-  EXPECT_LT(per_forecast, 28.0);
+  EXPECT_LT(per_forecast, 24.0);
 }
 
 }  // namespace

@@ -100,7 +100,10 @@ Mat<float> GazeFeatures(const Normalizer& n, const CanonicalWindow& w, int begin
 }
 
 Mat<float> ObjectFeatures(const Normalizer& n, const CanonicalWindow& w) {
-  return n.Points(w.objects);
+  Mat<float> out(w.objects.rows(), w.objects.cols());
+  for (Eigen::Index r = 0; r < w.objects.rows(); ++r)
+    for (int c = 0; c < w.objects.cols(); ++c) out(r, c) = n.Point(w.objects(r, c), c % 3);
+  return out;
 }
 
 }  // namespace gazecast::model

@@ -81,13 +81,17 @@ DecodeState<S> Generator<S>::Begin(const Mat<S>& objects, const std::vector<int>
 
 template <class S>
 const Mat<S>& Generator<S>::Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const {
-  return Head(fusion_.Apply({code}, gaze_row), state);
+  thread_local std::vector<int> one(1);  // read only in this call
+  one[0] = code;
+  return Extend(one, gaze_row, state);
 }
 
 template <class S>
 const Mat<S>& Generator<S>::Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows,
                                    DecodeState<S>* state) const {
-  return Head(fusion_.Apply(codes, gaze_rows), state);
+  thread_local Mat<S> tokens;  // read only in this call; Head copies them into the state's stream
+  fusion_.ApplyInto(codes, gaze_rows, &tokens);
+  return Head(tokens, state);
 }
 
 template <class S>

@@ -53,11 +53,4 @@ Eigen::MatrixXd Normalizer::Denormalise(const Eigen::MatrixXf& normalised) const
          pose_mean.transpose();
 }
 
-Eigen::MatrixXf Normalizer::Points(const Eigen::MatrixXd& xyz) const {
-  Eigen::MatrixXf out(xyz.rows(), xyz.cols());
-  for (Eigen::Index r = 0; r < xyz.rows(); ++r)
-    for (int c = 0; c < xyz.cols(); ++c) out(r, c) = Point(xyz(r, c), c % 3);
-  return out;
-}
-
 }  // namespace gazecast::model

@@ -58,6 +58,13 @@ Mat<S> TokenFusion<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> TokenFusion<S>::Apply(const std::vector<int>& codes, const Mat<S>& gaze) const {
+  Mat<S> tokens;
+  ApplyInto(codes, gaze, &tokens);
+  return tokens;
+}
+
+template <class S>
+void TokenFusion<S>::ApplyInto(const std::vector<int>& codes, const Mat<S>& gaze, Mat<S>* tokens) const {
   if (fusion_ == Fusion::kLinear) {
     // code and gaze rows side by side in matrices of the thread's, reallocated only when the row count
     // changes (a step after a step allocates only the tokens)
@@ -67,14 +74,22 @@ Mat<S> TokenFusion<S>::Apply(const std::vector<int>& codes, const Mat<S>& gaze) 
       both.row(static_cast<Eigen::Index>(i)).head(dim_) = code_.Row(codes[i]);
     gaze_.ApplyInto(gaze, &g);
     both.rightCols(dim_) = g;
-    return relu_.Apply(mix_.Apply(both));
+    mix_.ApplyInto(both, tokens);
+    relu_.ApplyInPlace(tokens->data(), static_cast<int>(tokens->rows()), static_cast<int>(tokens->cols()));
+    return;
   }
   const Mat<S> e = code_.Apply(codes);
-  if (fusion_ == Fusion::kNone) return e;
+  if (fusion_ == Fusion::kNone) {
+    *tokens = e;
+    return;
+  }
   const Mat<S> g = gaze_.Apply(gaze);
-  if (fusion_ == Fusion::kSum) return e + g;
+  if (fusion_ == Fusion::kSum) {
+    *tokens = e + g;
+    return;
+  }
   const S* k = static_cast<const ParamArena<S>*>(arena_)->Value(conv_);
-  return (k[0] * e + k[1] * g).array() + k[2];
+  *tokens = (k[0] * e + k[1] * g).array() + k[2];
 }
 
 template <class S>

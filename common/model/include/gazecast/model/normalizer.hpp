@@ -23,8 +23,7 @@ struct Normalizer {
   // One pose normalised, into the kPoseDims values at `out`.
   void PoseInto(const Eigen::Matrix<double, 1, kPoseDims>& pose, float* out) const;
   Eigen::MatrixXd Denormalise(const Eigen::MatrixXf& normalised) const;
-  Eigen::MatrixXf Points(const Eigen::MatrixXd& xyz_columns) const;  // (n × 3k) xyz triples
-  // One coordinate of Points, to the bit.
+  // One coordinate of a point (gaze, object key points) normalised by its axis.
   float Point(double coordinate, int axis) const {
     return static_cast<float>((coordinate - point_mean(axis)) / point_std(axis));
   }
