@@ -20,6 +20,7 @@
 #include "gazecast/model/resblock.hpp"
 #include "gazecast/model/serving.hpp"
 #include "gazecast/model/vq_codec.hpp"
+#include "gazecast/model/vqvae.hpp"
 #include "gazecast/predict/min_jerk_reach.hpp"
 #include "gazecast/predict/reach_timing.hpp"
 #include "gazecast/predict/served_predictor.hpp"
@@ -109,6 +110,28 @@ TEST(Allocations, AFrozenDecodingStepAllocatesNothing) {
   EXPECT_EQ(*allocations, 0u);
 }
 
+// Encoding an input that grows by a code at a time from the trace of the one before, as a device's memory
+// does, allocates only the codes once the trace and the thread's buffers have held a longer input: the
+// trace's layers keep their rows (KeptRows) and the quantizer's products are in buffers of the thread's.
+TEST(Allocations, EncodingAGrowingInputFromItsTraceAllocatesOnlyTheCodes) {
+  model::VqConfig config;
+  model::VqVae<float> vq(config, model::kPoseFeatureDims, kPoseDims, 7);
+  vq.arena().FreezeForInference();
+  const model::Mat<float> frames = model::Mat<float>::Random(44, model::kPoseFeatureDims);
+  model::EncoderTrace<float> trace;
+  vq.EncodeFrom(frames, 0, &trace);  // the trace and the buffers grow to 44 frames
+  int unchanged = 0;
+  for (int n = 8; n <= 44; n += 4) {
+    const model::Mat<float> input = frames.topRows(n);
+    std::vector<int> codes;
+    const auto allocations = AllocationsOf([&] { codes = vq.EncodeFrom(input, unchanged, &trace); });
+    EXPECT_EQ(codes, vq.Encode(input)) << n << " frames";
+    unchanged = n;
+    if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
+    EXPECT_EQ(*allocations, 1u) << n << " frames";
+  }
+}
+
 // The goal network, frozen, allocates only its output once its thread has applied it to a batch of the same
 // size: its hidden layers are in the thread's matrices, which reallocate when the batch size changes.
 TEST(Allocations, TheFrozenGoalNetworkAllocatesOnlyItsOutput) {
@@ -173,10 +196,10 @@ TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
 
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
 // sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after
-// stop 35, 22 after stop 36 (the served parts and the canonical window recycled; the goal query, timing,
-// calibration and decoding steps off the heap): a bound a few above today's, not the aim (none); the tests
-// above pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan24Blocks) {
+// stop 35, 18 after stop 36 (the served parts, the canonical window and the encoder's kept layers keep their
+// storage; the goal query, timing, calibration, quantizer and decoding steps are off the heap): a bound a
+// few above today's, not the aim (none); the tests above pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan20Blocks) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
@@ -192,7 +215,7 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan24Blocks)
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
   std::cout << per_forecast << " allocations per forecast\n";
-  EXPECT_LT(per_forecast, 24.0);
+  EXPECT_LT(per_forecast, 20.0);
 }
 
 }  // namespace

@@ -90,13 +90,11 @@ int Conv1d<S>::FirstOutputSeeing(int row) const {
 }
 
 template <class S>
-int Conv1d<S>::ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const {
-  const int t_out = shape_.OutLength(static_cast<int>(x.rows()));
-  const int first = std::min({FirstOutputSeeing(changed), static_cast<int>(y->rows()), t_out});
-  y->conservativeResize(t_out, shape_.out);
-  if (first < t_out)
-    ApplyInto(x.data(), static_cast<int>(x.rows()), first,
-              y->data() + static_cast<size_t>(first) * shape_.out);
+int Conv1d<S>::ApplyFrom(const S* x, int t_in, int changed, KeptRows<S>* y) const {
+  const int t_out = shape_.OutLength(t_in);
+  const int first = std::min({FirstOutputSeeing(changed), y->RowsOf(shape_.out), t_out});
+  y->Resize(t_out, shape_.out);
+  if (first < t_out) ApplyInto(x, t_in, first, y->values.data() + static_cast<size_t>(first) * shape_.out);
   return first;
 }
 

@@ -1,5 +1,6 @@
 #include "gazecast/model/quantizer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -15,10 +16,15 @@ Quantizer<S>::Quantizer(ParamArena<S>* arena, const std::string& name, const VqC
 }
 
 template <class S>
-std::vector<int> Quantizer<S>::Nearest(const Mat<S>& e) const {
+std::vector<int> Quantizer<S>::Nearest(const Eigen::Ref<const Mat<S>>& e) const {
   const auto book = static_cast<const ParamArena<S>*>(arena_)->ValueMat(w_, k_, d_);
-  const Vec<S> book_sq = book.rowwise().squaredNorm();
-  const Mat<S> cross = e * book.transpose();
+  thread_local Vec<S> book_sq;   // read only in this call; reallocated only for another codebook
+  thread_local Mat<S> products;  // rows kept for a longer input
+  book_sq = book.rowwise().squaredNorm();
+  if (products.rows() < e.rows() || products.cols() != k_)
+    products.resize(std::max(e.rows(), products.rows()), k_);
+  auto cross = products.topRows(e.rows());
+  cross.noalias() = e * book.transpose();
   std::vector<int> codes(e.rows());
   for (Eigen::Index t = 0; t < e.rows(); ++t) {
     Eigen::Index best;

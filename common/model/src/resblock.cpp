@@ -58,11 +58,11 @@ void ResBlock<S>::ApplyInPlace(S* x, int t) const {
 }
 
 template <class S>
-int ResBlock<S>::ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const {
-  const int t = static_cast<int>(x.rows());
-  const int first = std::min({dilated_.FirstOutputSeeing(changed), static_cast<int>(y->rows()), t});
-  y->conservativeResize(t, x.cols());
-  if (first < t) AddBranch(x.data(), t, first, y->data() + static_cast<size_t>(first) * x.cols());
+int ResBlock<S>::ApplyFrom(const S* x, int t, int changed, KeptRows<S>* y) const {
+  const int width = dilated_.shape().in;
+  const int first = std::min({dilated_.FirstOutputSeeing(changed), y->RowsOf(width), t});
+  y->Resize(t, width);
+  if (first < t) AddBranch(x, t, first, y->values.data() + static_cast<size_t>(first) * width);
   return first;
 }
 

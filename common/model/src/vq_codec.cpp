@@ -64,20 +64,25 @@ Mat<S> VqEncoder<S>::Apply(const Mat<S>& x) const {
 }
 
 template <class S>
-const Mat<S>& VqEncoder<S>::ApplyFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const {
+Eigen::Map<const Mat<S>> VqEncoder<S>::ApplyFrom(const Mat<S>& x, int unchanged,
+                                                 EncoderTrace<S>* trace) const {
   const size_t layers = 2 + 2 + res_[0].size() + res_[1].size();
-  std::vector<Mat<S>>& out = trace->layers;
-  if (out.size() != layers) out.assign(layers, Mat<S>());
+  std::vector<KeptRows<S>>& out = trace->layers;
+  if (out.size() != layers) out.assign(layers, KeptRows<S>());
   size_t i = 0;
-  int changed = in_.ApplyFrom(x, unchanged, &out[i]);
-  const Eigen::Index relu_rows = out[i].rows() - changed;
-  out[i].bottomRows(relu_rows) = out[i].bottomRows(relu_rows).cwiseMax(S(0));  // relu_, in place
+  int changed = in_.ApplyFrom(x.data(), static_cast<int>(x.rows()), unchanged, &out[i]);
+  auto relu_rows = out[i].values.middleRows(changed, out[i].rows - changed);
+  relu_rows = relu_rows.cwiseMax(S(0));  // relu_, in place
+  const auto next = [&](const auto& layer) {
+    changed = layer.ApplyFrom(out[i].values.data(), out[i].rows, changed, &out[i + 1]);
+    ++i;
+  };
   for (int level = 0; level < 2; ++level) {
-    changed = down_[level].ApplyFrom(out[i], changed, &out[i + 1]), ++i;
-    for (const auto& block : res_[level]) changed = block.ApplyFrom(out[i], changed, &out[i + 1]), ++i;
+    next(down_[level]);
+    for (const auto& block : res_[level]) next(block);
   }
-  out_.ApplyFrom(out[i], changed, &out[i + 1]);
-  return out[i + 1];
+  next(out_);
+  return out[i].Output();
 }
 
 template <class S>

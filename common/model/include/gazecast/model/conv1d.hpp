@@ -5,6 +5,7 @@
 // The weight is stored (C_out × k × C_in) — PyTorch's (C_out × C_in × k) transposed in its last two axes.
 #pragma once
 
+#include <algorithm>
 #include <string>
 
 #include "gazecast/model/arena.hpp"
@@ -16,6 +17,27 @@ struct ConvShape {
   int pad_right = -1;  // < 0: the same as pad
   int RightPad() const { return pad_right < 0 ? pad : pad_right; }
   int OutLength(int t) const { return (t + pad + RightPad() - dilation * (kernel - 1) - 1) / stride + 1; }
+};
+
+// A layer's output kept from one input to the next: its first `rows` rows are the output; `values` may hold
+// more rows, kept for a longer input, so that a growing input does not reallocate it each time.
+template <class S>
+struct KeptRows {
+  Mat<S> values;
+  int rows = 0;
+
+  // `n` rows of `cols`, the rows held kept (unless `cols` changes); short of rows, it grows to n or twice
+  // its rows, whichever is more.
+  void Resize(int n, int cols) {
+    if (values.cols() != cols)
+      values.resize(std::max<Eigen::Index>(n, values.rows()), cols);
+    else if (values.rows() < n)
+      values.conservativeResize(std::max<Eigen::Index>(n, 2 * values.rows()), cols);
+    rows = n;
+  }
+  // The rows held for `cols`-wide output: none if it was of another width.
+  int RowsOf(int cols) const { return values.cols() == cols ? rows : 0; }
+  Eigen::Map<const Mat<S>> Output() const { return {values.data(), rows, values.cols()}; }
 };
 
 template <class S>
@@ -32,10 +54,11 @@ class Conv1d {
   // ApplyRows of the t_in rows (row-major, C_in wide) at x, written to y, which holds
   // max(0, T_out − first) × C_out values and does not overlap x; returns that row count.
   int ApplyInto(const S* x, int t_in, int first, S* y) const;
-  // Brings y, Apply of an input whose rows before `changed` were x's, up to Apply(x): recomputes the rows
-  // that see row `changed` or a later one (and any y lacks), keeps the others; returns the first row it
-  // recomputed. With a frozen arena every row is Apply's to the bit (the kernel computes rows alone).
-  int ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const;
+  // Brings y, Apply of an input whose rows before `changed` were those of the t_in rows (row-major, C_in
+  // wide) at x, up to Apply of them: recomputes the rows that see row `changed` or a later one (and any y
+  // lacks), keeps the others; returns the first row it recomputed. With a frozen arena every row is
+  // Apply's to the bit (the kernel computes rows alone).
+  int ApplyFrom(const S* x, int t_in, int changed, KeptRows<S>* y) const;
   // The first output row that sees input row `row` or a later one.
   int FirstOutputSeeing(int row) const;
 

@@ -31,7 +31,7 @@ class Quantizer {
   // gradient reaching the quantised output; adds the codebook's gradient (embedding-loss mode) to the arena.
   Mat<S> Backward(const Mat<S>& dquantized, S scale);
 
-  std::vector<int> Nearest(const Mat<S>& e) const;
+  std::vector<int> Nearest(const Eigen::Ref<const Mat<S>>& e) const;
   Mat<S> Lookup(const std::vector<int>& codes) const;
 
   // EMA mode: move every code towards the mean of the rows assigned to it over a batch; codes with no use

@@ -23,7 +23,7 @@ class ResBlock {
   void ApplyInPlace(S* x, int t) const;  // Apply of the t rows (row-major, width wide) at x, there
   // As Conv1d::ApplyFrom: y brought up to Apply(x), recomputing the rows that see row `changed` of x or a
   // later one; returns the first row recomputed.
-  int ApplyFrom(const Mat<S>& x, int changed, Mat<S>* y) const;
+  int ApplyFrom(const S* x, int t, int changed, KeptRows<S>* y) const;
   double Flops(int t) const { return dilated_.Flops(t) + pointwise_.Flops(t); }
 
  private:

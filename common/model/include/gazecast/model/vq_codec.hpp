@@ -12,7 +12,7 @@ namespace gazecast::model {
 // Every layer's output for the input an encoder last saw, kept to encode a longer one (VqEncoder::ApplyFrom).
 template <class S>
 struct EncoderTrace {
-  std::vector<Mat<S>> layers;
+  std::vector<KeptRows<S>> layers;
 };
 
 template <class S>
@@ -26,7 +26,8 @@ class VqEncoder {
   // Apply(x) from the trace of an input whose first `unchanged` rows were x's (an empty trace: none),
   // recomputing only what sees the other rows; the trace becomes x's. For a causal encoder a longer input
   // costs its new frames alone. With a frozen arena the result is Apply's to the bit.
-  const Mat<S>& ApplyFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const;
+  // The result is the trace's: valid until the trace changes.
+  Eigen::Map<const Mat<S>> ApplyFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const;
   double Flops(int t) const;
 
  private:
