@@ -473,8 +473,9 @@ TEST(RuleForecasts, MadeIntoAUsedForecastTheyEqualTheirFreshForecast) {
   }
 }
 
-// The served predictor blends from parts its thread keeps for the next forecast: a forecast made after
-// others, longer and shorter, with and without gaze, equals the one a fresh thread makes, to the bit.
+// The served predictor blends from parts and a window its thread keeps for the next forecast: a forecast made
+// after others, longer and shorter, with and without gaze, alone or through a device's memory, equals the
+// one a fresh thread makes, to the bit.
 TEST(ServedBlend, AForecastAfterOthersEqualsTheOneOfAFreshThread) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
@@ -494,6 +495,36 @@ TEST(ServedBlend, AForecastAfterOthersEqualsTheOneOfAFreshThread) {
     ExpectSameForecast(
         after_others, on_a_fresh_thread,
         "input " + std::to_string(i) + ", " + std::to_string(inputs[i].frames.size()) + " frames");
+  }
+  // A reach through a device's memory, alone and in batches with another device, after all of the above,
+  // against the same reach on a fresh thread with a fresh memory.
+  const int onset = DetectedOnset(trials[5], served.Model().onset);
+  std::vector<PredictorInput> reach;
+  for (int n = 8; n <= 44; n += 2) reach.push_back(TrialWindow(trials[5], onset, n));
+  std::vector<Forecast> alone, batched, fresh;
+  const auto play = [&](std::vector<Forecast>* out, bool in_batches) {
+    const std::unique_ptr<ForecastMemory> memory = served.NewMemory(), other = served.NewMemory();
+    for (const PredictorInput& input : reach) {
+      if (!in_batches) {
+        out->push_back(served.PredictReusing(input, memory.get()));
+        continue;
+      }
+      const std::vector<ForecastRequest> requests = {{&inputs[0], other.get()}, {&input, memory.get()}};
+      served.PredictEach(requests, [&](size_t i, ForecastResult r) {
+        if (i == 1) out->push_back(std::move(r.forecast));
+      });
+    }
+  };
+  play(&alone, false);
+  play(&batched, true);
+  std::thread([&] { play(&fresh, false); }).join();
+  ASSERT_EQ(alone.size(), reach.size());
+  ASSERT_EQ(batched.size(), reach.size());
+  ASSERT_EQ(fresh.size(), reach.size());
+  for (size_t i = 0; i < reach.size(); ++i) {
+    const std::string what = std::to_string(reach[i].frames.size()) + " frames through a memory";
+    ExpectSameForecast(alone[i], fresh[i], what);
+    ExpectSameForecast(batched[i], fresh[i], what + ", in batches");
   }
 }
 

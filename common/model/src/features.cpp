@@ -21,7 +21,7 @@ void MakeCanonicalWindowInto(const std::vector<Frame>& frames, const std::vector
   HoldLastTrackedInto(frames, &held);
   CanonicalWindow& w = *into;
   w.frame = CanonicalFrame::Of(held, objects);
-  w.length = n;
+  w.length = 0;  // until its rows are sized (a resize may throw)
   if (w.poses.rows() < n) {
     const Eigen::Index rows = std::max<Eigen::Index>(n, 2 * w.poses.rows());
     w.poses.resize(rows, kPoseDims);
@@ -33,6 +33,7 @@ void MakeCanonicalWindowInto(const std::vector<Frame>& frames, const std::vector
   w.gaze.topRows(n).setZero();
   w.tracked.topRows(n).setZero();
   w.gaze_valid.head(n).setZero();
+  w.length = n;
   bool seen[2] = {false, false}, gaze_seen = false;
   for (const Frame& f : frames) {
     for (int s = 0; s < 2; ++s) seen[s] |= f.tracked[s];

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "gazecast/core/kinematics.hpp"
 
@@ -39,7 +41,9 @@ GoalQuery MakeGoalQuery(const CanonicalWindow& w, int frames, Side hand, const K
   const int last = frames - 1, back = std::min(kVelocityFrames, last);
   const Side other = hand == Side::kLeft ? Side::kRight : Side::kLeft;
   const Eigen::Vector3d palm = Palm(w, last, hand);
-  std::array<Eigen::Vector3d, 8 + kMaxKeypoints> f;
+  // the palm, its velocity, the wrist, index and thumb tips, the first palm, the other palm, gaze; key points
+  constexpr size_t kVectors = 8 + kMaxKeypoints;
+  std::array<Eigen::Vector3d, kVectors> f;
   size_t filled = 0;
   const auto add = [&](const Eigen::Vector3d& v) { f.at(filled++) = v; };
   add(palm - q.centre);
@@ -56,6 +60,7 @@ GoalQuery MakeGoalQuery(const CanonicalWindow& w, int frames, Side hand, const K
   for (int t = 0; t <= last; ++t)
     if (w.gaze_valid(t) > 0) gaze = w.gaze.row(t).transpose();
   add(gaze - q.centre);
+  if (filled != kVectors) throw std::logic_error("goal query: " + std::to_string(filled) + " vectors");
   int i = 0;
   for (const Eigen::Vector3d& v : f) q.features.segment<3>(3 * i++) = Mirrored(hand, v) / kGoalScale;
   for (int k = 0; k < kMaxKeypoints; ++k) q.features(3 * i + k) = points == k + 1 ? 1.0 : 0.0;

@@ -67,7 +67,7 @@ template <class S>
 void TokenFusion<S>::ApplyInto(const std::vector<int>& codes, const Mat<S>& gaze, Mat<S>* tokens) const {
   if (fusion_ == Fusion::kLinear) {
     // code and gaze rows side by side in matrices of the thread's, reallocated only when the row count
-    // changes (a step after a step allocates only the tokens)
+    // changes
     thread_local Mat<S> both, g;
     both.resize(static_cast<Eigen::Index>(codes.size()), 2 * dim_);
     for (size_t i = 0; i < codes.size(); ++i)

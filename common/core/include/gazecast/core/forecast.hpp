@@ -27,13 +27,10 @@ struct Forecast {
 // Makes `f` a default Forecast with no frames, keeping the capacity of its frames for a forecast made into
 // it.
 inline void ResetKeepingCapacity(Forecast* f) {
-  f->frames.clear();
-  f->end_pose.setZero();
-  f->target_object_id = -1;
-  f->target_probability = 0.0;
-  f->time_to_contact = 0.0;
-  f->moving_hand = Side::kRight;
-  f->out_of_distribution = false;
+  std::vector<Pose> frames = std::move(f->frames);
+  frames.clear();
+  *f = Forecast{};
+  f->frames = std::move(frames);
 }
 
 }  // namespace gazecast

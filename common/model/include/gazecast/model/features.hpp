@@ -23,12 +23,12 @@ namespace gazecast::model {
 // into a used one keeps any rows beyond them, for the next window made into it.
 struct CanonicalWindow {
   CanonicalFrame frame;
-  Eigen::MatrixXd poses;       // (n × 126)
-  Eigen::MatrixXd gaze;        // (n × 3)
-  Eigen::MatrixXd tracked;     // (n × 2), 1 where the hand was tracked
-  Eigen::VectorXd gaze_valid;  // (n), 1 where gaze was valid
+  Eigen::MatrixXd poses;       // (≥ n × 126)
+  Eigen::MatrixXd gaze;        // (≥ n × 3)
+  Eigen::MatrixXd tracked;     // (≥ n × 2), 1 where the hand was tracked
+  Eigen::VectorXd gaze_valid;  // (≥ n), 1 where gaze was valid
   Eigen::MatrixXd objects;     // (m × 12): up to 4 key points, the last repeated to fill
-  int length = 0;              // n
+  int length = 0;              // n; set by MakeCanonicalWindow(Into) only
 
   int Frames() const { return length; }
 };

@@ -61,7 +61,8 @@ class ServedPredictor : public Predictor {
   const model::ForecastModel& Model() const { return learned_.Model(); }
 
  private:
-  // Every field of `parts` made anew; its forecasts' frames keep their capacity.
+  // Every field of `parts` made anew. The rule forecasts' frames keep their capacity; the learned forecast
+  // is moved in.
   void PartsInto(const PredictorInput& input, LearnedForecast&& learned, ServedParts* parts) const;
   Forecast Serve(const PredictorInput& input, const ServedParts& parts) const;  // the blend, calibrated
 
