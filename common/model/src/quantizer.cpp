@@ -1,8 +1,10 @@
 #include "gazecast/model/quantizer.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include "gazecast/model/scratch.hpp"
 
 namespace gazecast::model {
 
@@ -18,12 +20,10 @@ Quantizer<S>::Quantizer(ParamArena<S>* arena, const std::string& name, const VqC
 template <class S>
 std::vector<int> Quantizer<S>::Nearest(const Eigen::Ref<const Mat<S>>& e) const {
   const auto book = static_cast<const ParamArena<S>*>(arena_)->ValueMat(w_, k_, d_);
-  thread_local Vec<S> book_sq;   // read only in this call; reallocated only for another codebook
-  thread_local Mat<S> products;  // rows kept for a longer input
+  thread_local Vec<S> book_sq;  // read only in this call; reallocated only for another codebook
+  thread_local std::vector<S> products;
   book_sq = book.rowwise().squaredNorm();
-  if (products.rows() < e.rows() || products.cols() != k_)
-    products.resize(std::max(e.rows(), products.rows()), k_);
-  auto cross = products.topRows(e.rows());
+  Eigen::Map<Mat<S>> cross(Grown(products, static_cast<size_t>(e.rows()) * k_), e.rows(), k_);
   cross.noalias() = e * book.transpose();
   std::vector<int> codes(e.rows());
   for (Eigen::Index t = 0; t < e.rows(); ++t) {

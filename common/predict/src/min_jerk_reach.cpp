@@ -81,6 +81,17 @@ void MinJerkReachesInto(const std::vector<Frame>& held, double frame_rate, const
   }
 }
 
+void MinJerkForecastInto(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
+                         int horizon, Side moving_hand, const std::vector<SceneObject>& objects,
+                         Forecast* out) {
+  ResetKeepingCapacity(out);
+  out->moving_hand = moving_hand;
+  MinJerkReachesInto(held, frame_rate, goals, horizon, &out->frames);
+  out->end_pose = out->frames.back();
+  out->time_to_contact = out->frames.size() / frame_rate;
+  ChooseTarget(objects, out);
+}
+
 Forecast MinJerkReachPredictor::Predict(const PredictorInput& input) const {
   return PredictHeld(input, HeldLastTracked(input.frames));
 }
@@ -100,29 +111,25 @@ void MinJerkReachPredictor::PredictHeldInto(const PredictorInput& input, const s
   if (held.size() != input.frames.size())
     throw std::invalid_argument("the minimum-jerk reach's held frames are not its input's");
   const Pose& now = held.back().joints;
-  ResetKeepingCapacity(out);
-  Forecast& forecast = *out;
-  forecast.moving_hand = MovingHand(input.frames);
   const SceneObject* target = GazedObject(input.frames, input.objects);
   if (!target) {
-    forecast.frames.push_back(now);
-    forecast.end_pose = now;
-    forecast.time_to_contact = 1.0 / input.frame_rate;
-    ChooseTarget(input.objects, &forecast);
+    ResetKeepingCapacity(out);
+    out->moving_hand = MovingHand(input.frames);
+    out->frames.push_back(now);
+    out->end_pose = now;
+    out->time_to_contact = 1.0 / input.frame_rate;
+    ChooseTarget(input.objects, out);
     return;
   }
   const Side hand = ReachingHand(held, target->Centre());
-  forecast.moving_hand = hand;
   const Eigen::Vector3d goal = grasp_.GraspPoint(*target, PalmPosition(now, hand), hand);
   const double distance = (goal - PalmPosition(now, hand)).norm();
   double duration = std::max(min_duration_, 1.875 * distance / peak_speed_);
   if (observed_timing_)
     if (const auto left = ObservedTimeLeft(held, input.frame_rate, hand, goal, peak_speed_))
       duration = std::max(1.0 / input.frame_rate, *left);
-  MinJerkReachesInto(held, input.frame_rate, ReachGoals({hand, goal, duration}), horizon_, &forecast.frames);
-  forecast.end_pose = forecast.frames.back();
-  forecast.time_to_contact = forecast.frames.size() / input.frame_rate;
-  ChooseTarget(input.objects, &forecast);
+  MinJerkForecastInto(held, input.frame_rate, ReachGoals({hand, goal, duration}), horizon_, hand,
+                      input.objects, out);
 }
 
 }  // namespace gazecast

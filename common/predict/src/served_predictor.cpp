@@ -34,12 +34,7 @@ void LearnedReachInto(const PredictorInput& input, const std::vector<Frame>& hel
     if ((goal - PalmPosition(held.back().joints, side)).norm() > kMovedGoal)
       goals.Add({side, goal, duration});
   }
-  ResetKeepingCapacity(out);
-  out->moving_hand = learned.moving_hand;
-  MinJerkReachesInto(held, input.frame_rate, goals, horizon, &out->frames);
-  out->end_pose = out->frames.back();
-  out->time_to_contact = out->frames.size() / input.frame_rate;
-  ChooseTarget(input.objects, out);
+  MinJerkForecastInto(held, input.frame_rate, goals, horizon, learned.moving_hand, input.objects, out);
 }
 
 // The reaching hand goes where the goal network puts its palm at contact, timed by it; without a goal
@@ -55,15 +50,10 @@ void GoalReachInto(const PredictorInput& input, const std::vector<Frame>& held, 
   net_in = query->features.transpose().cast<float>();
   m.goal_net->ApplyInto(net_in, &net_out);
   const model::Goal goal = model::GoalFromOutput(*query, net_out.cast<double>());
-  ResetKeepingCapacity(out);
-  out->moving_hand = query->hand;
-  MinJerkReachesInto(
+  MinJerkForecastInto(
       held, input.frame_rate,
       ReachGoals({query->hand, w.frame.ToWorld(goal.palm), std::max(kMinReachDuration, goal.seconds)}),
-      horizon, &out->frames);
-  out->end_pose = out->frames.back();
-  out->time_to_contact = out->frames.size() / input.frame_rate;
-  ChooseTarget(input.objects, out);
+      horizon, query->hand, input.objects, out);
 }
 
 // The parts a served forecast is blended from, read only until its blend is made; their frames' capacity is

@@ -52,6 +52,11 @@ std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_ra
 // The same frames, into `frames` (what it held is replaced; its capacity is kept).
 void MinJerkReachesInto(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
                         int horizon, std::vector<Pose>* frames);
+// The forecast of those reaches, into `out` (its frames' capacity kept): it ends at their last frame, after
+// as many frames, and names the object nearest its end (ChooseTarget).
+void MinJerkForecastInto(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
+                         int horizon, Side moving_hand, const std::vector<SceneObject>& objects,
+                         Forecast* out);
 
 class MinJerkReachPredictor : public Predictor {
  public:
