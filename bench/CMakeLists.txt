@@ -16,6 +16,14 @@ if(benchmark_FOUND)
   target_link_libraries(bench_model PRIVATE gazecast_allocation_count gazecast_eval gazecast_data
                                             benchmark::benchmark)
   target_compile_definitions(bench_model PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The same benchmark on glibc's own malloc, for a heap profiler to hook (bench/allocation_sites.sh).
+  add_library(gazecast_allocation_uncounted OBJECT allocation_count.cpp)
+  target_include_directories(gazecast_allocation_uncounted PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(gazecast_allocation_uncounted PRIVATE GAZECAST_ALLOCATIONS_UNCOUNTED)
+  add_executable(bench_model_uncounted bench_model.cpp)
+  target_link_libraries(bench_model_uncounted PRIVATE gazecast_allocation_uncounted gazecast_eval
+                                                      gazecast_data benchmark::benchmark)
+  target_compile_definitions(bench_model_uncounted PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # How long the machine itself pauses a running thread (the floor under latency tails).

@@ -13,7 +13,7 @@
 #define GAZECAST_SANITIZED 1
 #endif
 
-#ifdef GAZECAST_SANITIZED
+#if defined(GAZECAST_SANITIZED) || defined(GAZECAST_ALLOCATIONS_UNCOUNTED)
 
 std::optional<gazecast::bench::AllocationCount> gazecast::bench::AllocationsSoFar() {
   return std::nullopt;

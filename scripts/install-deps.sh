@@ -6,6 +6,7 @@
 # scripts/install-deps.sh --fuzzing     also clang and libFuzzer (scripts/fuzz.sh)
 # scripts/install-deps.sh --stress      also stress (scripts/stress-dds-tests.sh)
 # scripts/install-deps.sh --pytorch     also PyTorch for the PyTorch peer (bench/pytorch_peer.py)
+# scripts/install-deps.sh --profiling   also heaptrack (bench/allocation_sites.sh)
 set -euo pipefail
 
 # file: cpack -G DEB reads the programs' shared libraries with it (dpkg-shlibdeps).
@@ -34,7 +35,8 @@ for option in "$@"; do
     --fuzzing) packages+=("${fuzzing[@]}") ;;
     --stress) packages+=(stress) ;;
     --pytorch) packages+=("${pytorch[@]}") ;;
-    *) echo "install-deps.sh: unknown option $option (--deployment, --fuzzing, --stress, --pytorch)" >&2; exit 2 ;;
+    --profiling) packages+=(heaptrack) ;;
+    *) echo "install-deps.sh: unknown option $option (--deployment, --fuzzing, --stress, --pytorch, --profiling)" >&2; exit 2 ;;
   esac
 done
 
