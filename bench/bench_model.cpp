@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -136,11 +137,12 @@ void BM_EncodeNextCode(benchmark::State& state) {
 BENCHMARK(BM_EncodeNextCode)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // One reach as the server forecasts it: every 2 frames from 8 to 44 input frames, the served predictor,
-// without (0) and with (1) the device's memory of its previous forecast. Time per forecast.
+// without (0) and with (1) the device's memory of its previous forecast, and (2) with the memory through
+// PredictEach, one request a call, as the server's worker calls it for a lone device. Time per forecast.
 void BM_ServedReach(benchmark::State& state) {
   static const ServedPredictor served(
       std::shared_ptr<const model::ForecastModel>(model::LoadModelForInference(g_model_path)));
-  const bool remember = state.range(0) == 1;
+  const bool remember = state.range(0) >= 1, as_the_server = state.range(0) == 2;
   const Trial& trial = Trials()[0];
   const int onset = DetectedOnset(trial, served.Model().onset);
   std::vector<PredictorInput> inputs;
@@ -149,8 +151,16 @@ void BM_ServedReach(benchmark::State& state) {
   const std::optional<bench::AllocationCount> before = bench::AllocationsSoFar();
   for (auto _ : state) {
     memory = remember ? served.NewMemory() : nullptr;  // a new reach of a new device
-    for (const PredictorInput& input : inputs)
-      benchmark::DoNotOptimize(served.PredictReusing(input, memory.get()));
+    for (const PredictorInput& input : inputs) {
+      if (!as_the_server) {
+        benchmark::DoNotOptimize(served.PredictReusing(input, memory.get()));
+        continue;
+      }
+      served.PredictEach({{&input, memory.get()}}, [](size_t, ForecastResult result) {
+        if (!result.error.empty()) throw std::runtime_error(result.error);
+        benchmark::DoNotOptimize(result.forecast);
+      });
+    }
   }
   CountAllocations(state, before);  // per reach
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(inputs.size()));
@@ -161,7 +171,7 @@ void BM_ServedReach(benchmark::State& state) {
         static_cast<double>(kept->PrefixTokensReused()) / static_cast<double>(kept->Computed());
   }
 }
-BENCHMARK(BM_ServedReach)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ServedReach)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The decoding steps of several devices' forecasts, each device's own Step one after another (0) or one
 // StepEach for all (1): five steps after two observed codes, as an 8-frame forecast decodes. Time per

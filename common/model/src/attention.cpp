@@ -107,24 +107,25 @@ void CausalSelfAttention<S>::StepInto(const Mat<S>& x, KvCache<S>* cache, Attent
 }
 
 template <class S>
-Mat<S> CausalSelfAttention<S>::StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const {
+void CausalSelfAttention<S>::StepEachInto(const Mat<S>& x, const std::vector<KvCache<S>*>& caches,
+                                          AttentionBuffers<S>* b, Mat<S>* out) const {
   const int rows = static_cast<int>(x.rows());
   if (rows != static_cast<int>(caches.size()))
     throw std::invalid_argument("attention: " + std::to_string(rows) + " rows for " +
                                 std::to_string(caches.size()) + " caches");
-  const Mat<S> qkv = qkv_.Apply(x);
-  Mat<S> y(rows, dim_);
-  RowVec<S> weights(caches.empty() ? 0 : caches.front()->k.rows());
+  qkv_.ApplyInto(x, &b->qkv);
+  b->heads.resize(rows, dim_);
   for (int i = 0; i < rows; ++i) {
     KvCache<S>& cache = *caches[static_cast<size_t>(i)];
     if (cache.length >= cache.k.rows()) throw std::out_of_range("attention: a key/value cache is full");
-    cache.k.row(cache.length) = qkv.block(i, dim_, 1, dim_);
-    cache.v.row(cache.length) = qkv.block(i, 2 * dim_, 1, dim_);
+    cache.k.row(cache.length) = b->qkv.block(i, dim_, 1, dim_);
+    cache.v.row(cache.length) = b->qkv.block(i, 2 * dim_, 1, dim_);
     ++cache.length;
-    if (weights.size() < cache.length) weights.resize(cache.length);
-    Attend(qkv, i, cache, cache.length, &weights, &y);
+    if (b->weights.size() < cache.length)
+      b->weights.resize(std::max<Eigen::Index>(cache.length, cache.k.rows()));
+    Attend(b->qkv, i, cache, cache.length, &b->weights, &b->heads);
   }
-  return proj_.Apply(y);
+  proj_.ApplyInto(b->heads, out);
 }
 
 template <class S>

@@ -95,27 +95,30 @@ const Mat<S>& Generator<S>::Extend(const std::vector<int>& codes, const Mat<S>& 
 }
 
 template <class S>
-Mat<S> Generator<S>::StepEach(const std::vector<int>& codes, const Mat<S>& gaze_rows,
-                              const std::vector<DecodeState<S>*>& states) const {
+const Mat<S>& Generator<S>::StepEach(const std::vector<int>& codes, const Mat<S>& gaze_rows,
+                                     const std::vector<DecodeState<S>*>& states) const {
   const size_t rows = codes.size();
   if (static_cast<size_t>(gaze_rows.rows()) != rows || states.size() != rows)
     throw std::invalid_argument("generator: " + std::to_string(rows) + " codes, " +
                                 std::to_string(gaze_rows.rows()) + " gaze rows and " +
                                 std::to_string(states.size()) + " decodings");
-  std::vector<int> positions(rows);
-  for (size_t i = 0; i < rows; ++i) {
-    if (states[i]->position + 1 > config_.max_tokens)
-      throw std::out_of_range("decoding past the position table");
-    positions[i] = states[i]->position;
-  }
-  Mat<S> x = fusion_.Apply(codes, gaze_rows) + position_.Apply(positions);
-  std::vector<KvCache<S>*> caches(rows);
+  for (const DecodeState<S>* state : states)
+    if (state->position + 1 > config_.max_tokens) throw std::out_of_range("decoding past the position table");
+  // Read only in this call, but the logits, which stay until the thread's next StepEach.
+  thread_local Mat<S> x, normed, logits;
+  thread_local BlockBuffers<S> block;
+  thread_local std::vector<KvCache<S>*> caches;
+  fusion_.ApplyInto(codes, gaze_rows, &x);
+  for (size_t i = 0; i < rows; ++i) x.row(static_cast<Eigen::Index>(i)) += position_.Row(states[i]->position);
+  caches.resize(rows);
   for (size_t l = 0; l < blocks_.size(); ++l) {
     for (size_t i = 0; i < rows; ++i) caches[i] = &states[i]->caches[l];
-    x = blocks_[l].StepEach(x, caches);
+    blocks_[l].StepEachInPlace(&x, caches, &block);
   }
   for (DecodeState<S>* state : states) ++state->position;
-  return head_.Apply(final_norm_.Apply(x));
+  final_norm_.ApplyInto(x, &normed);
+  head_.ApplyInto(normed, &logits);
+  return logits;
 }
 
 template <class S>

@@ -55,12 +55,12 @@ Mat<S> TransformerBlock<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
 }
 
 template <class S>
-Mat<S> TransformerBlock<S>::StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const {
-  Mat<S> y = x;
-  y += attn_.StepEach(ln1_.Apply(x), caches);
-  BlockBuffers<S> buffers;
-  AddMlp(&y, &buffers);
-  return y;
+void TransformerBlock<S>::StepEachInPlace(Mat<S>* x, const std::vector<KvCache<S>*>& caches,
+                                          BlockBuffers<S>* b) const {
+  ln1_.ApplyInto(*x, &b->normed);
+  attn_.StepEachInto(b->normed, caches, &b->attention, &b->branch);
+  *x += b->branch;
+  AddMlp(x, b);
 }
 
 template class TransformerBlock<float>;

@@ -199,6 +199,7 @@ void LearnedPredictor::RunNetworksEach(const std::vector<const NetworkInput*>& i
   decodings.reserve(ins.size());
   for (size_t i = 0; i < ins.size(); ++i) decodings.push_back(StartDecoding(*model_, *ins[i], memories[i]));
   std::vector<size_t> open;  // the decodings a step must continue; the others are finished at once
+  open.reserve(decodings.size());
   for (size_t i = 0; i < decodings.size(); ++i) {
     if (ChooseNext(*model_, &decodings[i]))
       open.push_back(i);
@@ -206,26 +207,30 @@ void LearnedPredictor::RunNetworksEach(const std::vector<const NetworkInput*>& i
       done(i, FinishDecoding(*model_, &decodings[i]));
   }
   while (!open.empty()) {
-    std::vector<int> codes;
-    std::vector<DecodeState<float>*> states;
-    Mat<float> held(static_cast<Eigen::Index>(open.size()), kGazeFeatureDims);
+    // A step's inputs, read only until its logits are; `done` may take steps of its own on this thread.
+    thread_local std::vector<int> codes;
+    thread_local std::vector<DecodeState<float>*> states;
+    thread_local Mat<float> held;
+    codes.clear();
+    states.clear();
+    held.resize(static_cast<Eigen::Index>(open.size()), kGazeFeatureDims);
     for (size_t row = 0; row < open.size(); ++row) {
       Decoding& d = decodings[open[row]];
       codes.push_back(d.out.codes.predicted_codes.back());
       states.push_back(&d.state);
       held.row(static_cast<Eigen::Index>(row)) = d.held;
     }
-    const Mat<float> logits = model_->generator->StepEach(codes, held, states);
-    std::vector<size_t> still_open;
-    for (size_t row = 0; row < open.size(); ++row) {
-      Decoding& d = decodings[open[row]];
-      d.logits = logits.row(static_cast<Eigen::Index>(row));
-      if (ChooseNext(*model_, &d))
-        still_open.push_back(open[row]);
+    const Mat<float>& logits = model_->generator->StepEach(codes, held, states);
+    for (size_t row = 0; row < open.size(); ++row)
+      decodings[open[row]].logits = logits.row(static_cast<Eigen::Index>(row));
+    size_t still_open = 0;
+    for (size_t i : open) {
+      if (ChooseNext(*model_, &decodings[i]))
+        open[still_open++] = i;
       else
-        done(open[row], FinishDecoding(*model_, &d));
+        done(i, FinishDecoding(*model_, &decodings[i]));
     }
-    open.swap(still_open);
+    open.resize(still_open);
   }
 }
 

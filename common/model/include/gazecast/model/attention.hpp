@@ -44,8 +44,10 @@ class CausalSelfAttention {
   void StepInto(const Mat<S>& x, KvCache<S>* cache, AttentionBuffers<S>* buffers, Mat<S>* out) const;
   // One new position for each of several sequences: row i of x extends caches[i]. Row i comes out as Step
   // of that row alone on caches[i] computes it, to the bit, once the projections are frozen (their kernel
-  // computes each row on its own); several sequences share one pass over the weights.
-  Mat<S> StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const;
+  // computes each row on its own); several sequences share one pass over the weights. Into `out`, with
+  // `buffers` for the intermediates.
+  void StepEachInto(const Mat<S>& x, const std::vector<KvCache<S>*>& caches, AttentionBuffers<S>* buffers,
+                    Mat<S>* out) const;
 
   double Flops(int t) const;
 

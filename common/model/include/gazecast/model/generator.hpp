@@ -63,9 +63,10 @@ class Generator {
   const Mat<S>& Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const;
   const Mat<S>& Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows, DecodeState<S>* state) const;
   // One Step for each of several decodings in one pass over the weights: code i and gaze row i go to
-  // states[i]; row i of the result is that Step's logits, to the bit, once frozen for inference.
-  Mat<S> StepEach(const std::vector<int>& codes, const Mat<S>& gaze_rows,
-                  const std::vector<DecodeState<S>*>& states) const;
+  // states[i]; row i of the result is that Step's logits, to the bit, once frozen for inference. The result
+  // is the calling thread's, valid until its next StepEach.
+  const Mat<S>& StepEach(const std::vector<int>& codes, const Mat<S>& gaze_rows,
+                         const std::vector<DecodeState<S>*>& states) const;
 
   int end_token() const { return codes_; }
   const GeneratorConfig& config() const { return config_; }

@@ -28,8 +28,8 @@ class TransformerBlock {
   // Step on x itself, the intermediates in `buffers`: with buffers kept from a step of as many rows, no
   // allocation. The same numbers as Step, to the bit.
   void StepInPlace(Mat<S>* x, KvCache<S>* cache, BlockBuffers<S>* buffers) const;
-  // Row i of x is the next position of the sequence of caches[i] (CausalSelfAttention::StepEach).
-  Mat<S> StepEach(const Mat<S>& x, const std::vector<KvCache<S>*>& caches) const;
+  // Row i of x is the next position of the sequence of caches[i] (CausalSelfAttention::StepEachInto).
+  void StepEachInPlace(Mat<S>* x, const std::vector<KvCache<S>*>& caches, BlockBuffers<S>* buffers) const;
   double Flops(int t) const { return attn_.Flops(t) + fc_.Flops(t) + proj_.Flops(t); }
 
  private:
