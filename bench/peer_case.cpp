@@ -80,7 +80,7 @@ int WritePeerCase(const PeerCaseArgs& a) {
                      {"input_codes", f.codes.input_codes},
                      {"predicted_codes", f.codes.predicted_codes},
                      {"ended", f.codes.ended},
-                     {"decoded_canonical_m", Rows(f.decoded)},
+                     {"decoded_canonical_m", Rows(predictor->RunNetworks(in).decoded)},
                      {"cpp_networks_median_ms", networks.median_ms},
                      {"cpp_networks_min_ms", networks.min_ms},
                      {"cpp_forecast_median_ms", whole.median_ms},

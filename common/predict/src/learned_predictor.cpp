@@ -82,14 +82,14 @@ std::vector<int> NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<floa
   return codes;
 }
 
-void NetworkMemory::Keep(const NetworkInput& in, const NetworkOutput& out) {
-  has_ = false;  // until what is kept is all of this forecast's (a copy may throw half way)
-  pose_ = in.pose_features;
-  gaze_ = in.gaze_features;
-  objects_ = in.object_features;
-  output_ = out;
+const NetworkOutput& NetworkMemory::Keep(NetworkInput* in, NetworkOutput&& out) {
+  pose_.swap(in->pose_features);
+  gaze_.swap(in->gaze_features);
+  objects_.swap(in->object_features);
+  output_ = std::move(out);
   has_ = true;
   ++computed_;
+  return output_;
 }
 
 LearnedPredictor::LearnedPredictor(std::shared_ptr<const ForecastModel> model) : model_(std::move(model)) {
@@ -235,23 +235,29 @@ void LearnedPredictor::RunNetworksEach(const std::vector<const NetworkInput*>& i
 }
 
 LearnedForecast LearnedPredictor::Run(const PredictorInput& input, ForecastMemory* memory) const {
+  LearnedForecast out;
+  RunInto(input, memory, &out);
+  return out;
+}
+
+void LearnedPredictor::RunInto(const PredictorInput& input, ForecastMemory* memory,
+                               LearnedForecast* out) const {
   NetworkInput in = Tokenise(input);
   auto* kept = dynamic_cast<NetworkMemory*>(memory);
-  if (const NetworkOutput* same = kept ? kept->Reuse(in) : nullptr)
-    return Assemble(input, std::move(in), *same);
-  NetworkOutput networks = RunNetworks(in, kept);
-  if (kept) kept->Keep(in, networks);
-  return Assemble(input, std::move(in), std::move(networks));
+  if (!kept) return Assemble(input, std::move(in), RunNetworks(in), out);
+  const NetworkOutput* networks = kept->Reuse(in);
+  if (!networks) networks = &kept->Keep(&in, RunNetworks(in, kept));
+  Assemble(input, std::move(in), *networks, out);
 }
 
 void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, const LearnedSink& sink) const {
   const size_t n = requests.size();
   std::vector<NetworkInput> ins(n);
   std::vector<NetworkMemory*> kept(n);
-  const auto deliver = [&](size_t i, NetworkOutput networks) {
+  const auto deliver = [&](size_t i, const NetworkOutput& networks) {
     LearnedResult result;
     try {
-      result.learned = Assemble(*requests[i].input, std::move(ins[i]), std::move(networks));
+      Assemble(*requests[i].input, std::move(ins[i]), networks, &result.learned);
     } catch (const std::exception& e) {
       result.error = e.what();
     }
@@ -277,8 +283,8 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, con
   std::vector<bool> delivered(to_run.size(), false);
   const auto computed = [&](size_t j, NetworkOutput networks) {
     delivered[j] = true;
-    if (kept[to_run[j]]) kept[to_run[j]]->Keep(ins[to_run[j]], networks);
-    deliver(to_run[j], std::move(networks));
+    const size_t i = to_run[j];
+    deliver(i, kept[i] ? kept[i]->Keep(&ins[i], std::move(networks)) : networks);
   };
   try {
     RunNetworksEach(run_ins, run_memories, computed);
@@ -304,16 +310,14 @@ void LearnedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
   });
 }
 
-LearnedForecast LearnedPredictor::Assemble(const PredictorInput& input, NetworkInput in,
-                                           NetworkOutput networks) const {
+void LearnedPredictor::Assemble(const PredictorInput& input, NetworkInput&& in, const NetworkOutput& networks,
+                                LearnedForecast* out) const {
   const ForecastModel& m = *model_;
   const int n = static_cast<int>(input.frames.size()), begin = in.begin, codes_in = in.codes_in;
-  LearnedForecast out;
-  out.codes = std::move(networks.codes);
-  out.decoded = std::move(networks.decoded);
-  const Eigen::MatrixXd& decoded = out.decoded;
-  out.window = std::move(in.window);
-  const CanonicalWindow& w = out.window;
+  out->codes = networks.codes;
+  const Eigen::MatrixXd& decoded = networks.decoded;
+  out->window = std::move(in.window);
+  const CanonicalWindow& w = out->window;
   double recon = 0;
   int hands = 0;
   for (int r = 0; r < codes_in * kFramesPerCode; ++r)
@@ -324,9 +328,10 @@ LearnedForecast LearnedPredictor::Assemble(const PredictorInput& input, NetworkI
                      .norm();
         ++hands;
       }
-  out.input_reconstruction_error = hands > 0 ? recon / hands : 0.0;
+  out->input_reconstruction_error = hands > 0 ? recon / hands : 0.0;
 
-  Forecast& forecast = out.forecast;
+  Forecast& forecast = out->forecast;
+  ResetKeepingCapacity(&forecast);
   forecast.moving_hand = MovingHand(input.frames);
   const int first = n - begin;  // the first decoded row after the newest input frame
   const int count = std::min(static_cast<int>(decoded.rows()) - first, m.max_horizon_frames);
@@ -337,7 +342,6 @@ LearnedForecast LearnedPredictor::Assemble(const PredictorInput& input, NetworkI
   forecast.end_pose = forecast.frames.back();
   forecast.time_to_contact = static_cast<double>(forecast.frames.size()) / input.frame_rate;
   ChooseTarget(input.objects, &forecast);
-  return out;
 }
 
 void LearnedPredictor::Recycle(CanonicalWindow&& window) {

@@ -141,13 +141,15 @@ void ServedPredictor::PartsInto(const PredictorInput& input, LearnedForecast&& l
   parts->agreement = !gazed ? GazeAgreement::kNoGaze
                             : (learned.forecast.target_object_id == gazed->id ? GazeAgreement::kAgrees
                                                                               : GazeAgreement::kDisagrees);
-  forecasts[Index(Component::kLearned)] = std::move(learned.forecast);
+  std::swap(forecasts[Index(Component::kLearned)], learned.forecast);  // each keeps the other's capacity
   LearnedPredictor::Recycle(std::move(learned.window));
 }
 
 Forecast ServedPredictor::PredictReusing(const PredictorInput& input, ForecastMemory* memory) const {
+  thread_local LearnedForecast learned;  // read only in this call; its capacity is kept for the next
+  learned_.RunInto(input, memory, &learned);
   ServedParts& parts = PartsOfThisThread();
-  PartsInto(input, learned_.Run(input, memory), &parts);
+  PartsInto(input, std::move(learned), &parts);
   return Serve(input, parts);
 }
 

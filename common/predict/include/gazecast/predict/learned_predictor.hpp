@@ -50,7 +50,8 @@ class NetworkMemory : public ForecastMemory {
  public:
   // The kept output if `in` feeds the networks what the kept input did (counted as reused), else null.
   const NetworkOutput* Reuse(const NetworkInput& in);
-  void Keep(const NetworkInput& in, const NetworkOutput& out);  // counted as computed
+  // Keeps `out`, and the features of `in`, which it takes: `in` holds others after. Counted as computed.
+  const NetworkOutput& Keep(NetworkInput* in, NetworkOutput&& out);
 
   // How many leading tokens of (objects, codes, gaze) the kept transformer state has read, if they are the
   // leading tokens of this input (at most codes.size()), else -1; `state` and `logits` become that state.
@@ -92,7 +93,6 @@ struct LearnedForecast {
   // Mean palm distance between the input frames and the model's decoding of them (m, tracked hands only):
   // how well the model's view reproduces what was seen; large for inputs unlike its training data.
   double input_reconstruction_error = 0;
-  Eigen::MatrixXd decoded;  // every decoded frame from the window's row `begin`, canonical coordinates
 };
 
 // One of RunEach's results: the learned forecast, or why there is none (`error` empty: there is one).
@@ -122,6 +122,8 @@ class LearnedPredictor : public Predictor {
   NetworkInput Tokenise(const PredictorInput& input) const;
   NetworkOutput RunNetworks(const NetworkInput& in, NetworkMemory* memory = nullptr) const;
   LearnedForecast Run(const PredictorInput& input, ForecastMemory* memory = nullptr) const;
+  // Run into `out`, whose frames and codes keep their capacity.
+  void RunInto(const PredictorInput& input, ForecastMemory* memory, LearnedForecast* out) const;
   // RunNetworks for several inputs, their transformer decoding steps taken together (Generator::StepEach);
   // `done(index, output)` as each decoding ends, the output RunNetworks gives, to the bit. The memories (or
   // nulls) must be distinct.
@@ -140,8 +142,10 @@ class LearnedPredictor : public Predictor {
   static void Recycle(model::CanonicalWindow&& window);
 
  private:
-  // The forecast in world coordinates from what the networks made of the input.
-  LearnedForecast Assemble(const PredictorInput& input, NetworkInput in, NetworkOutput networks) const;
+  // The forecast in world coordinates from what the networks made of the input, into `out`; takes the
+  // input's window.
+  void Assemble(const PredictorInput& input, NetworkInput&& in, const NetworkOutput& networks,
+                LearnedForecast* out) const;
 
   std::shared_ptr<const model::ForecastModel> model_;
 };
