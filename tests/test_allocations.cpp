@@ -195,27 +195,68 @@ TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
 }
 
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
-// sees them (BM_ServedReach/1). 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after
-// stop 35, 18 after stop 36 (the served parts, the canonical window and the encoder's kept layers keep their
-// storage; the goal query, timing, calibration, quantizer and decoding steps are off the heap): a bound a
-// few above today's, not the aim (none); the tests above pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan20Blocks) {
-  const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
-      model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
+// sees them: `reach(inputs, memory)` forecasts each input; per forecast, after a first reach has grown the
+// thread's buffers.
+template <class Reach>
+std::optional<double> AllocationsPerServedForecast(const ServedPredictor& served, int devices,
+                                                   Reach&& reach) {
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
   const int onset = DetectedOnset(trial, served.Model().onset);
   std::vector<PredictorInput> inputs;
   for (int n = 8; n <= 44; n += 2) inputs.push_back(TrialWindow(trial, onset, n));
-  const auto reach = [&] {
-    const std::unique_ptr<ForecastMemory> memory = served.NewMemory();
-    for (const PredictorInput& input : inputs) served.PredictReusing(input, memory.get());
+  const auto one_reach = [&] {
+    std::vector<std::unique_ptr<ForecastMemory>> memories;
+    for (int d = 0; d < devices; ++d) memories.push_back(served.NewMemory());
+    reach(inputs, memories);
   };
-  reach();  // the thread's buffers grow to the reach's largest input
-  const auto allocations = AllocationsOf(reach);
-  if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
-  const double per_forecast = static_cast<double>(*allocations) / static_cast<double>(inputs.size());
-  std::cout << per_forecast << " allocations per forecast\n";
-  EXPECT_LT(per_forecast, 20.0);
+  one_reach();
+  const auto allocations = AllocationsOf(one_reach);
+  if (!allocations) return std::nullopt;
+  return static_cast<double>(*allocations) / static_cast<double>(inputs.size() * devices);
+}
+
+const ServedPredictor& Served() {
+  static const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
+      model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
+  return served;
+}
+
+// BM_ServedReach/1 and /2. 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after stop
+// 35, 18 after stop 36, 13.8 after stop 37 (the served parts, the canonical window, the encoder's kept layers
+// and the learned forecast keep their storage; the goal query, timing, calibration, quantizer and decoding
+// steps are off the heap; a device's memory takes what it keeps). Through PredictEach, as the server's worker
+// calls it for a lone device, it was 65.6 until the batched decoding step had buffers of the thread's. A
+// bound a few above today's, not the aim (none); the tests above pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan16Blocks) {
+  const auto alone = AllocationsPerServedForecast(Served(), 1, [](const auto& inputs, const auto& memories) {
+    for (const PredictorInput& input : inputs) Served().PredictReusing(input, memories[0].get());
+  });
+  if (!alone) GTEST_SKIP() << "allocations are not counted in this build";
+  const auto as_the_server =
+      AllocationsPerServedForecast(Served(), 1, [](const auto& inputs, const auto& memories) {
+        for (const PredictorInput& input : inputs)
+          Served().PredictEach({{&input, memories[0].get()}}, [](size_t, ForecastResult result) {
+            ASSERT_TRUE(result.error.empty()) << result.error;
+          });
+      });
+  std::cout << *alone << " allocations per forecast, " << *as_the_server << " through PredictEach\n";
+  EXPECT_LT(*alone, 16.0);
+  EXPECT_LT(*as_the_server, 16.0);
+}
+
+// Two devices' forecasts in each PredictEach, their decoding steps taken together (RunEach): 23.5 per
+// forecast after stop 37, a bound a few above.
+TEST(Allocations, BatchedServedForecastsAllocateFewerThan26BlocksEach) {
+  const auto batched =
+      AllocationsPerServedForecast(Served(), 2, [](const auto& inputs, const auto& memories) {
+        for (const PredictorInput& input : inputs)
+          Served().PredictEach(
+              {{&input, memories[0].get()}, {&input, memories[1].get()}},
+              [](size_t, ForecastResult result) { ASSERT_TRUE(result.error.empty()) << result.error; });
+      });
+  if (!batched) GTEST_SKIP() << "allocations are not counted in this build";
+  std::cout << *batched << " allocations per forecast\n";
+  EXPECT_LT(*batched, 26.0);
 }
 
 }  // namespace

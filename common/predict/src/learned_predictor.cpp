@@ -264,6 +264,7 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, con
     sink(i, std::move(result));
   };
   std::vector<size_t> to_run;
+  to_run.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     try {
       ins[i] = Tokenise(*requests[i].input);
@@ -279,6 +280,8 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, con
   }
   std::vector<const NetworkInput*> run_ins;
   std::vector<NetworkMemory*> run_memories;
+  run_ins.reserve(to_run.size());
+  run_memories.reserve(to_run.size());
   for (size_t i : to_run) run_ins.push_back(&ins[i]), run_memories.push_back(kept[i]);
   std::vector<bool> delivered(to_run.size(), false);
   const auto computed = [&](size_t j, NetworkOutput networks) {

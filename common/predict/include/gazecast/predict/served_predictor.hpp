@@ -47,7 +47,8 @@ class ServedPredictor : public Predictor {
   Forecast Predict(const PredictorInput& input) const override { return PredictReusing(input, nullptr); }
   Forecast PredictReusing(const PredictorInput& input, ForecastMemory* memory) const override;
   std::unique_ptr<ForecastMemory> NewMemory() const override { return learned_.NewMemory(); }
-  // The learned forecasts' decoding steps taken together (LearnedPredictor::RunEach).
+  // The learned forecasts' decoding steps taken together (LearnedPredictor::RunEach); a lone request is
+  // PredictReusing's, which is that to the bit once the model is frozen.
   void PredictEach(const std::vector<ForecastRequest>& requests, const ResultSink& sink) const override;
   std::string ModelId() const override { return learned_.ModelId(); }
   std::string Variant() const override { return "served-" + learned_.Variant(); }
@@ -62,7 +63,7 @@ class ServedPredictor : public Predictor {
 
  private:
   // Every field of `parts` made anew. The rule forecasts' frames keep their capacity; the learned forecast
-  // is moved in.
+  // is swapped in.
   void PartsInto(const PredictorInput& input, LearnedForecast&& learned, ServedParts* parts) const;
   Forecast Serve(const PredictorInput& input, const ServedParts& parts) const;  // the blend, calibrated
 
