@@ -222,12 +222,12 @@ const ServedPredictor& Served() {
 }
 
 // BM_ServedReach/1 and /2. 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after stop
-// 35, 18 after stop 36, 13.8 after stop 37 (the served parts, the canonical window, the encoder's kept layers
-// and the learned forecast keep their storage; the goal query, timing, calibration, quantizer and decoding
-// steps are off the heap; a device's memory takes what it keeps). Through PredictEach, as the server's worker
-// calls it for a lone device, it was 65.6 until the batched decoding step had buffers of the thread's. A
-// bound a few above today's, not the aim (none); the tests above pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan16Blocks) {
+// 35, 18 after stop 36, 11.8 after stop 37 (the served parts, the canonical window, the encoder's kept
+// layers, the learned forecast and the decoding keep their storage; the goal query, timing, calibration,
+// quantizer and decoding steps are off the heap; a device's memory takes what it keeps). Through PredictEach,
+// as the server's worker calls it for a lone device, it was 65.6 until the batched decoding step had buffers
+// of the thread's. A bound a few above today's, not the aim (none); the tests above pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan14Blocks) {
   const auto alone = AllocationsPerServedForecast(Served(), 1, [](const auto& inputs, const auto& memories) {
     for (const PredictorInput& input : inputs) Served().PredictReusing(input, memories[0].get());
   });
@@ -240,13 +240,13 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan16Blocks)
           });
       });
   std::cout << *alone << " allocations per forecast, " << *as_the_server << " through PredictEach\n";
-  EXPECT_LT(*alone, 16.0);
-  EXPECT_LT(*as_the_server, 16.0);
+  EXPECT_LT(*alone, 14.0);
+  EXPECT_LT(*as_the_server, 14.0);
 }
 
-// Two devices' forecasts in each PredictEach, their decoding steps taken together (RunEach): 23.5 per
+// Two devices' forecasts in each PredictEach, their decoding steps taken together (RunEach): 22.4 per
 // forecast after stop 37, a bound a few above.
-TEST(Allocations, BatchedServedForecastsAllocateFewerThan26BlocksEach) {
+TEST(Allocations, BatchedServedForecastsAllocateFewerThan25BlocksEach) {
   const auto batched =
       AllocationsPerServedForecast(Served(), 2, [](const auto& inputs, const auto& memories) {
         for (const PredictorInput& input : inputs)
@@ -256,7 +256,7 @@ TEST(Allocations, BatchedServedForecastsAllocateFewerThan26BlocksEach) {
       });
   if (!batched) GTEST_SKIP() << "allocations are not counted in this build";
   std::cout << *batched << " allocations per forecast\n";
-  EXPECT_LT(*batched, 26.0);
+  EXPECT_LT(*batched, 25.0);
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ int NetworkMemory::ReusePrefix(const Mat<float>& objects, const std::vector<int>
   if (!has_prefix_ || kept > static_cast<int>(codes.size()) || kept > gaze.rows() ||
       !Same(prefix_objects_, objects) ||
       !std::equal(prefix_codes_.begin(), prefix_codes_.end(), codes.begin()) ||
-      prefix_gaze_ != gaze.topRows(kept))
+      prefix_gaze_.Output() != gaze.topRows(kept))
     return -1;
   *state = std::move(spare_state_);
   state->RestoreFrom(prefix_state_);
@@ -62,7 +62,9 @@ void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>
   has_prefix_ = false;  // until the prefix is all of this one's (a copy may throw half way)
   prefix_objects_ = objects;
   prefix_codes_ = codes;
-  prefix_gaze_ = gaze.topRows(static_cast<Eigen::Index>(codes.size()));
+  const int rows = static_cast<int>(codes.size());
+  prefix_gaze_.Resize(rows, static_cast<int>(gaze.cols()));
+  prefix_gaze_.values.topRows(rows) = gaze.topRows(rows);
   prefix_state_.RestoreFrom(state);
   prefix_logits_ = logits;
   has_prefix_ = true;
@@ -70,14 +72,14 @@ void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>
 
 std::vector<int> NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<float>& pose_features) {
   if (!vqvae.arena().Frozen()) return vqvae.Encode(pose_features);  // Eigen computes no row alone
+  const int cols = static_cast<int>(pose_features.cols());
+  const int rows = std::min(encoded_pose_.RowsOf(cols), static_cast<int>(pose_features.rows()));
   int unchanged = 0;
-  if (encoded_pose_.cols() == pose_features.cols()) {
-    const Eigen::Index rows = std::min(encoded_pose_.rows(), pose_features.rows());
-    while (unchanged < rows && encoded_pose_.row(unchanged) == pose_features.row(unchanged)) ++unchanged;
-  }
-  encoded_pose_.resize(0, 0);  // until the trace is all of this input's (an exception may stop it half way)
+  while (unchanged < rows && encoded_pose_.values.row(unchanged) == pose_features.row(unchanged)) ++unchanged;
+  encoded_pose_.rows = 0;  // until the trace is all of this input's (an exception may stop it half way)
   std::vector<int> codes = vqvae.EncodeFrom(pose_features, unchanged, &encoder_trace_);
-  encoded_pose_ = pose_features;
+  encoded_pose_.Resize(static_cast<int>(pose_features.rows()), cols);
+  encoded_pose_.values.topRows(pose_features.rows()) = pose_features;
   encoded_frames_reused_ += static_cast<uint64_t>(unchanged);
   return codes;
 }
@@ -86,6 +88,7 @@ const NetworkOutput& NetworkMemory::Keep(NetworkInput* in, NetworkOutput&& out) 
   pose_.swap(in->pose_features);
   gaze_.swap(in->gaze_features);
   objects_.swap(in->object_features);
+  spare_output_ = std::move(output_);
   output_ = std::move(out);
   has_ = true;
   ++computed_;
@@ -133,10 +136,16 @@ struct Decoding {
   Mat<float> held;    // the gaze row every future token holds: the newest observed frame's
 };
 
-Decoding StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMemory* memory) {
+// Starts `d` anew; with a memory, its output is the memory's spare, whose code lists keep their capacity.
+void StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMemory* memory,
+                   Decoding* decoding) {
   const Mat<float>& gaze = in.gaze_features;
-  Decoding d;
+  Decoding& d = *decoding;
   d.memory = memory;
+  d.out = memory ? memory->TakeSpareOutput() : NetworkOutput{};
+  d.out.codes.predicted_codes.clear();
+  d.out.codes.ended = false;
+  d.out.codes.end_probability = 0;
   std::vector<int>& input_codes = d.out.codes.input_codes;
   input_codes = memory ? memory->Encode(*m.vqvae, in.pose_features) : m.vqvae->Encode(in.pose_features);
   const Generator<float>& gen = *m.generator;
@@ -157,7 +166,6 @@ Decoding StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMe
   for (int f = 0; f < kFramesPerCode; ++f)
     d.held.block<1, kGazeFrameDims>(0, kGazeFrameDims * f) =
         gaze.block<1, kGazeFrameDims>(in.codes_in - 1, kGazeFeatureDims - kGazeFrameDims);
-  return d;
 }
 
 // Takes the argmax of the logits as the next code, or End; true if a step must give the one after.
@@ -186,7 +194,8 @@ NetworkOutput FinishDecoding(const ForecastModel& m, Decoding* d) {
 }  // namespace
 
 NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in, NetworkMemory* memory) const {
-  Decoding d = StartDecoding(*model_, in, memory);
+  thread_local Decoding d;  // read only in this call; its matrices keep their storage for the next
+  StartDecoding(*model_, in, memory, &d);
   while (ChooseNext(*model_, &d))
     d.logits = model_->generator->Step(d.out.codes.predicted_codes.back(), d.held, &d.state);
   return FinishDecoding(*model_, &d);
@@ -197,7 +206,8 @@ void LearnedPredictor::RunNetworksEach(const std::vector<const NetworkInput*>& i
                                        const std::function<void(size_t, NetworkOutput)>& done) const {
   std::vector<Decoding> decodings;
   decodings.reserve(ins.size());
-  for (size_t i = 0; i < ins.size(); ++i) decodings.push_back(StartDecoding(*model_, *ins[i], memories[i]));
+  for (size_t i = 0; i < ins.size(); ++i)
+    StartDecoding(*model_, *ins[i], memories[i], &decodings.emplace_back());
   std::vector<size_t> open;  // the decodings a step must continue; the others are finished at once
   open.reserve(decodings.size());
   for (size_t i = 0; i < decodings.size(); ++i) {

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "gazecast/model/conv1d.hpp"
 #include "gazecast/model/features.hpp"
 #include "gazecast/model/forecast_model.hpp"
 #include "gazecast/predict/predictor.hpp"
@@ -62,6 +63,8 @@ class NetworkMemory : public ForecastMemory {
                   const model::Mat<float>& logits);
   // A finished decoding's state, whose buffers and caches ReusePrefix fills next time instead of new ones.
   void Recycle(model::DecodeState<float>&& state) { spare_state_ = std::move(state); }
+  // The output Keep replaced, for the next decoding to fill: its code lists keep their capacity.
+  NetworkOutput TakeSpareOutput() { return std::move(spare_output_); }
 
   // The codes of these encoder input rows (VqVae::Encode), with a frozen model from the encoder's trace of
   // the last rows encoded here: only the rows after their common leading ones are encoded again.
@@ -75,12 +78,13 @@ class NetworkMemory : public ForecastMemory {
  private:
   bool has_ = false;
   model::Mat<float> pose_, gaze_, objects_;
-  NetworkOutput output_;
+  NetworkOutput output_, spare_output_;
   bool has_prefix_ = false;
-  model::Mat<float> prefix_objects_, prefix_gaze_, prefix_logits_;
+  model::Mat<float> prefix_objects_, prefix_logits_;
+  model::KeptRows<float> prefix_gaze_;  // one row per prefix code
   std::vector<int> prefix_codes_;
   model::DecodeState<float> prefix_state_, spare_state_;
-  model::Mat<float> encoded_pose_;
+  model::KeptRows<float> encoded_pose_;
   model::EncoderTrace<float> encoder_trace_;
   uint64_t reused_ = 0, computed_ = 0, prefix_tokens_reused_ = 0, encoded_frames_reused_ = 0;
 };
