@@ -65,7 +65,7 @@ int WritePeerCase(const PeerCaseArgs& a) {
     const LearnedForecast f = predictor->Run(input);
     const Timing networks = Time(
         [&] {
-          if (predictor->RunNetworks(in).decoded.rows() == 0) throw std::runtime_error("nothing decoded");
+          if (predictor->RunNetworks(in).decoded.rows == 0) throw std::runtime_error("nothing decoded");
         },
         a.repeats);
     const Timing whole = Time(
@@ -80,7 +80,7 @@ int WritePeerCase(const PeerCaseArgs& a) {
                      {"input_codes", f.codes.input_codes},
                      {"predicted_codes", f.codes.predicted_codes},
                      {"ended", f.codes.ended},
-                     {"decoded_canonical_m", Rows(predictor->RunNetworks(in).decoded)},
+                     {"decoded_canonical_m", Rows(predictor->RunNetworks(in).decoded.Output())},
                      {"cpp_networks_median_ms", networks.median_ms},
                      {"cpp_networks_min_ms", networks.min_ms},
                      {"cpp_forecast_median_ms", whole.median_ms},

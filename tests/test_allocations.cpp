@@ -222,12 +222,13 @@ const ServedPredictor& Served() {
 }
 
 // BM_ServedReach/1 and /2. 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after stop
-// 35, 18 after stop 36, 11.8 after stop 37 (the served parts, the canonical window, the encoder's kept
-// layers, the learned forecast and the decoding keep their storage; the goal query, timing, calibration,
-// quantizer and decoding steps are off the heap; a device's memory takes what it keeps). Through PredictEach,
-// as the server's worker calls it for a lone device, it was 65.6 until the batched decoding step had buffers
-// of the thread's. A bound a few above today's, not the aim (none); the tests above pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan14Blocks) {
+// 35, 18 after stop 36, 9.9 after stop 37 (the served parts, the canonical window, the encoder's kept
+// layers, the learned forecast, the decoding and the decoded frames keep their storage; the goal query,
+// timing, calibration, quantizer and decoding steps are off the heap; a device's memory takes what it keeps).
+// Through PredictEach, as the server's worker calls it for a lone device, it was 65.6 until the batched
+// decoding step had buffers of the thread's. A bound a few above today's, not the aim (none); the tests above
+// pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan12Blocks) {
   const auto alone = AllocationsPerServedForecast(Served(), 1, [](const auto& inputs, const auto& memories) {
     for (const PredictorInput& input : inputs) Served().PredictReusing(input, memories[0].get());
   });
@@ -240,13 +241,13 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan14Blocks)
           });
       });
   std::cout << *alone << " allocations per forecast, " << *as_the_server << " through PredictEach\n";
-  EXPECT_LT(*alone, 14.0);
-  EXPECT_LT(*as_the_server, 14.0);
+  EXPECT_LT(*alone, 12.0);
+  EXPECT_LT(*as_the_server, 12.0);
 }
 
-// Two devices' forecasts in each PredictEach, their decoding steps taken together (RunEach): 22.4 per
+// Two devices' forecasts in each PredictEach, their decoding steps taken together (RunEach): 20.5 per
 // forecast after stop 37, a bound a few above.
-TEST(Allocations, BatchedServedForecastsAllocateFewerThan25BlocksEach) {
+TEST(Allocations, BatchedServedForecastsAllocateFewerThan23BlocksEach) {
   const auto batched =
       AllocationsPerServedForecast(Served(), 2, [](const auto& inputs, const auto& memories) {
         for (const PredictorInput& input : inputs)
@@ -256,7 +257,7 @@ TEST(Allocations, BatchedServedForecastsAllocateFewerThan25BlocksEach) {
       });
   if (!batched) GTEST_SKIP() << "allocations are not counted in this build";
   std::cout << *batched << " allocations per forecast\n";
-  EXPECT_LT(*batched, 25.0);
+  EXPECT_LT(*batched, 23.0);
 }
 
 }  // namespace

@@ -53,4 +53,13 @@ Eigen::MatrixXd Normalizer::Denormalise(const Eigen::MatrixXf& normalised) const
          pose_mean.transpose();
 }
 
+void Normalizer::DenormaliseInto(const Eigen::Map<const Mat<float>>& normalised,
+                                 KeptRows<double>* poses) const {
+  const int rows = static_cast<int>(normalised.rows());
+  poses->Resize(rows, static_cast<int>(normalised.cols()));
+  poses->values.topRows(rows) =
+      (normalised.cast<double>().array().rowwise() * pose_std.transpose().array()).matrix().rowwise() +
+      pose_mean.transpose();
+}
+
 }  // namespace gazecast::model

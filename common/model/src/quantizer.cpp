@@ -36,10 +36,16 @@ std::vector<int> Quantizer<S>::Nearest(const Eigen::Ref<const Mat<S>>& e) const 
 
 template <class S>
 Mat<S> Quantizer<S>::Lookup(const std::vector<int>& codes) const {
-  const auto book = static_cast<const ParamArena<S>*>(arena_)->ValueMat(w_, k_, d_);
   Mat<S> q(static_cast<Eigen::Index>(codes.size()), d_);
-  for (size_t t = 0; t < codes.size(); ++t) q.row(static_cast<Eigen::Index>(t)) = book.row(codes[t]);
+  LookupInto(codes, q.data());
   return q;
+}
+
+template <class S>
+void Quantizer<S>::LookupInto(const std::vector<int>& codes, S* q) const {
+  const auto book = static_cast<const ParamArena<S>*>(arena_)->ValueMat(w_, k_, d_);
+  Eigen::Map<Mat<S>> rows(q, static_cast<Eigen::Index>(codes.size()), d_);
+  for (size_t t = 0; t < codes.size(); ++t) rows.row(static_cast<Eigen::Index>(t)) = book.row(codes[t]);
 }
 
 template <class S>

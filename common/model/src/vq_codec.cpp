@@ -130,12 +130,19 @@ Mat<S> VqDecoder<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> VqDecoder<S>::Apply(const Mat<S>& q) const {
-  // Every layer's output goes into the thread's two buffers (scratch.hpp): only the result is allocated.
-  const int width = in_.shape().out, n = static_cast<int>(q.rows());
+  KeptRows<S> y;
+  ApplyInto(q.data(), static_cast<int>(q.rows()), &y);
+  return std::move(y.values);
+}
+
+template <class S>
+void VqDecoder<S>::ApplyInto(const S* q, int n, KeptRows<S>* y) const {
+  // Every layer's output goes into the thread's two buffers (scratch.hpp).
+  const int width = in_.shape().out;
   thread_local std::vector<S> h_buffer, a_buffer;
   S* h = Grown(h_buffer, static_cast<size_t>(4 * n) * width);  // two upsamplings: 4n rows at most
   S* a = Grown(a_buffer, static_cast<size_t>(4 * n) * width);
-  int t = in_.ApplyInto(q.data(), n, 0, h);
+  int t = in_.ApplyInto(q, n, 0, h);
   relu_in_.ApplyInPlace(h, t, width);
   for (int level = 0; level < 2; ++level) {
     for (const auto& block : res_[level]) block.ApplyInPlace(h, t);
@@ -144,9 +151,8 @@ Mat<S> VqDecoder<S>::Apply(const Mat<S>& q) const {
   }
   t = post_.ApplyInto(h, t, 0, a);
   relu_post_.ApplyInPlace(a, t, width);
-  Mat<S> y(out_.shape().OutLength(t), out_.shape().out);
-  out_.ApplyInto(a, t, 0, y.data());
-  return y;
+  y->Resize(out_.shape().OutLength(t), out_.shape().out);
+  out_.ApplyInto(a, t, 0, y->values.data());
 }
 
 template <class S>

@@ -47,6 +47,14 @@ Mat<S> VqVae<S>::Decode(const std::vector<int>& codes) const {
   return decoder_.Apply(quantizer_.Lookup(codes));
 }
 
+template <class S>
+void VqVae<S>::DecodeInto(const std::vector<int>& codes, KeptRows<S>* frames) const {
+  thread_local std::vector<S> quantized;  // read only in this call
+  S* q = Grown(quantized, codes.size() * static_cast<size_t>(quantizer_.dim()));
+  quantizer_.LookupInto(codes, q);
+  decoder_.ApplyInto(q, static_cast<int>(codes.size()), frames);
+}
+
 template class VqVae<float>;
 template class VqVae<double>;
 

@@ -186,7 +186,9 @@ NetworkOutput FinishDecoding(const ForecastModel& m, Decoding* d) {
   thread_local std::vector<int> all;  // read only in this call; its capacity is kept for the next
   all = d->out.codes.input_codes;
   all.insert(all.end(), d->out.codes.predicted_codes.begin(), d->out.codes.predicted_codes.end());
-  d->out.decoded = m.normalizer.Denormalise(m.vqvae->Decode(all));
+  thread_local KeptRows<float> normalised;  // read only in this call
+  m.vqvae->DecodeInto(all, &normalised);
+  m.normalizer.DenormaliseInto(normalised.Output(), &d->out.decoded);
   if (d->memory) d->memory->Recycle(std::move(d->state));
   return std::move(d->out);
 }
@@ -328,7 +330,7 @@ void LearnedPredictor::Assemble(const PredictorInput& input, NetworkInput&& in, 
   const ForecastModel& m = *model_;
   const int n = static_cast<int>(input.frames.size()), begin = in.begin, codes_in = in.codes_in;
   out->codes = networks.codes;
-  const Eigen::MatrixXd& decoded = networks.decoded;
+  const auto decoded = networks.decoded.Output();
   out->window = std::move(in.window);
   const CanonicalWindow& w = out->window;
   double recon = 0;

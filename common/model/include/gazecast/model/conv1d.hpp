@@ -9,6 +9,7 @@
 #include <string>
 
 #include "gazecast/model/arena.hpp"
+#include "gazecast/model/scratch.hpp"
 
 namespace gazecast::model {
 
@@ -17,27 +18,6 @@ struct ConvShape {
   int pad_right = -1;  // < 0: the same as pad
   int RightPad() const { return pad_right < 0 ? pad : pad_right; }
   int OutLength(int t) const { return (t + pad + RightPad() - dilation * (kernel - 1) - 1) / stride + 1; }
-};
-
-// A layer's output kept from one input to the next: its first `rows` rows are the output; `values` may hold
-// more rows, kept for a longer input, so that a growing input does not reallocate it each time.
-template <class S>
-struct KeptRows {
-  Mat<S> values;
-  int rows = 0;
-
-  // `n` rows of `cols`, the rows held kept (unless `cols` changes); short of rows, it grows to n or twice
-  // its rows, whichever is more.
-  void Resize(int n, int cols) {
-    if (values.cols() != cols)
-      values.resize(std::max<Eigen::Index>(n, values.rows()), cols);
-    else if (values.rows() < n)
-      values.conservativeResize(std::max<Eigen::Index>(n, 2 * values.rows()), cols);
-    rows = n;
-  }
-  // The rows held for `cols`-wide output: none if it was of another width.
-  int RowsOf(int cols) const { return values.cols() == cols ? rows : 0; }
-  Eigen::Map<const Mat<S>> Output() const { return {values.data(), rows, values.cols()}; }
 };
 
 template <class S>

@@ -33,6 +33,7 @@ class Quantizer {
 
   std::vector<int> Nearest(const Eigen::Ref<const Mat<S>>& e) const;
   Mat<S> Lookup(const std::vector<int>& codes) const;
+  void LookupInto(const std::vector<int>& codes, S* q) const;  // the codes' rows, one after another
 
   // EMA mode: move every code towards the mean of the rows assigned to it over a batch; codes with no use
   // are replaced by random rows of `encoded`.

@@ -3,8 +3,11 @@
 // caller is using, and nothing in a buffer outlives the call that fills it.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
+
+#include "gazecast/model/arena.hpp"
 
 namespace gazecast::model {
 
@@ -14,5 +17,27 @@ S* Grown(std::vector<S>& buffer, size_t size) {
   if (buffer.size() < size) buffer.resize(size);
   return buffer.data();
 }
+
+// Rows kept from one input to the next (a layer's output, a decoding's frames): its first `rows` rows are the
+// output; `values` may hold more rows, kept for a longer input, so that a growing input does not reallocate
+// it each time.
+template <class S>
+struct KeptRows {
+  Mat<S> values;
+  int rows = 0;
+
+  // `n` rows of `cols`, the rows held kept (unless `cols` changes); short of rows, it grows to n or twice
+  // its rows, whichever is more.
+  void Resize(int n, int cols) {
+    if (values.cols() != cols)
+      values.resize(std::max<Eigen::Index>(n, values.rows()), cols);
+    else if (values.rows() < n)
+      values.conservativeResize(std::max<Eigen::Index>(n, 2 * values.rows()), cols);
+    rows = n;
+  }
+  // The rows held for `cols`-wide output: none if it was of another width.
+  int RowsOf(int cols) const { return values.cols() == cols ? rows : 0; }
+  Eigen::Map<const Mat<S>> Output() const { return {values.data(), rows, values.cols()}; }
+};
 
 }  // namespace gazecast::model

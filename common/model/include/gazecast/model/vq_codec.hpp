@@ -45,6 +45,7 @@ class VqDecoder {
   Mat<S> Forward(const Mat<S>& q);  // (n × D_c) → (4n × output_dims)
   Mat<S> Backward(const Mat<S>& dy);
   Mat<S> Apply(const Mat<S>& q) const;
+  void ApplyInto(const S* q, int n, KeptRows<S>* y) const;  // the n rows at q decoded into y
   double Flops(int n) const;
 
  private:

@@ -36,6 +36,7 @@ class VqVae {
   // Encode through VqEncoder::ApplyFrom: the trace of an input whose first `unchanged` rows were x's.
   std::vector<int> EncodeFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const;
   Mat<S> Decode(const std::vector<int>& codes) const;
+  void DecodeInto(const std::vector<int>& codes, KeptRows<S>* frames) const;
 
   ParamArena<S>& arena() { return arena_; }
   const ParamArena<S>& arena() const { return arena_; }

@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "gazecast/model/conv1d.hpp"
 #include "gazecast/model/features.hpp"
 #include "gazecast/model/forecast_model.hpp"
+#include "gazecast/model/scratch.hpp"
 #include "gazecast/predict/predictor.hpp"
 
 namespace gazecast {
@@ -38,7 +38,7 @@ struct NetworkInput {
 // (canonical coordinates).
 struct NetworkOutput {
   CodeForecast codes;
-  Eigen::MatrixXd decoded;
+  model::KeptRows<double> decoded;  // its `rows` rows of `values`
 };
 
 // One device's network results kept for its next forecast. An input that feeds the networks exactly what
