@@ -48,9 +48,10 @@ void Normalizer::PoseInto(const Eigen::Matrix<double, 1, kPoseDims>& pose, float
   normalised = ((pose - pose_mean.transpose()).array() / pose_std.transpose().array()).cast<float>();
 }
 
-Eigen::MatrixXd Normalizer::Denormalise(const Eigen::MatrixXf& normalised) const {
-  return (normalised.cast<double>().array().rowwise() * pose_std.transpose().array()).matrix().rowwise() +
-         pose_mean.transpose();
+Eigen::MatrixXd Normalizer::Denormalise(const Mat<float>& normalised) const {
+  KeptRows<double> poses;
+  DenormaliseInto({normalised.data(), normalised.rows(), normalised.cols()}, &poses);
+  return poses.values;
 }
 
 void Normalizer::DenormaliseInto(const Eigen::Map<const Mat<float>>& normalised,

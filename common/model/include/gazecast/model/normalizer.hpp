@@ -23,7 +23,7 @@ struct Normalizer {
 
   // One pose normalised, into the kPoseDims values at `out`.
   void PoseInto(const Eigen::Matrix<double, 1, kPoseDims>& pose, float* out) const;
-  Eigen::MatrixXd Denormalise(const Eigen::MatrixXf& normalised) const;
+  Eigen::MatrixXd Denormalise(const Mat<float>& normalised) const;
   void DenormaliseInto(const Eigen::Map<const Mat<float>>& normalised, KeptRows<double>* poses) const;
   // One coordinate of a point (gaze, object key points) normalised by its axis.
   float Point(double coordinate, int axis) const {
