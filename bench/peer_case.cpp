@@ -63,6 +63,7 @@ int WritePeerCase(const PeerCaseArgs& a) {
     const PredictorInput input = TrialWindow(trial, onset, frames);
     const NetworkInput in = predictor->Tokenise(input);
     const LearnedForecast f = predictor->Run(input);
+    const NetworkOutput networks_out = predictor->RunNetworks(in);
     const Timing networks = Time(
         [&] {
           if (predictor->RunNetworks(in).decoded.rows == 0) throw std::runtime_error("nothing decoded");
@@ -80,7 +81,7 @@ int WritePeerCase(const PeerCaseArgs& a) {
                      {"input_codes", f.codes.input_codes},
                      {"predicted_codes", f.codes.predicted_codes},
                      {"ended", f.codes.ended},
-                     {"decoded_canonical_m", Rows(predictor->RunNetworks(in).decoded.Output())},
+                     {"decoded_canonical_m", Rows(networks_out.decoded.Output())},
                      {"cpp_networks_median_ms", networks.median_ms},
                      {"cpp_networks_min_ms", networks.min_ms},
                      {"cpp_forecast_median_ms", whole.median_ms},

@@ -58,9 +58,9 @@ TEST(Allocations, AFrozenConvolutionAllocatesOnlyItsOutput) {
   }
 }
 
-// The VQ-VAE's networks, frozen, allocate only their results, and a residual block applied in place
-// nothing, once their thread has applied them to an input as long: every intermediate is in the thread's
-// buffers (model/scratch.hpp).
+// The VQ-VAE's networks, frozen, allocate only their results, and a residual block applied in place or the
+// decoder into rows it keeps nothing, once their thread has applied them to an input as long: every
+// intermediate is in the thread's buffers (model/scratch.hpp).
 TEST(Allocations, TheFrozenVqVaeNetworksAllocateOnlyTheirResults) {
   for (const bool causal : {true, false}) {
     model::VqConfig config;
@@ -80,10 +80,15 @@ TEST(Allocations, TheFrozenVqVaeNetworksAllocateOnlyTheirResults) {
     const auto encoding = AllocationsOf([&] { encoded = encoder.Apply(frames); });
     const auto decoding = AllocationsOf([&] { decoded = decoder.Apply(codes); });
     const auto residual = AllocationsOf([&] { block.ApplyInPlace(trunk.data(), 22); });
+    model::KeptRows<float> kept;
+    decoder.ApplyInto(codes.data(), 11, &kept);
+    const auto decoding_into_kept_rows = AllocationsOf([&] { decoder.ApplyInto(codes.data(), 11, &kept); });
     if (!encoding) GTEST_SKIP() << "allocations are not counted in this build";
     EXPECT_EQ(*encoding, 1u) << "causal " << causal;
     EXPECT_EQ(*decoding, 1u) << "causal " << causal;
     EXPECT_EQ(*residual, 0u) << "causal " << causal;
+    EXPECT_EQ(*decoding_into_kept_rows, 0u) << "causal " << causal;
+    EXPECT_EQ(kept.Output(), decoded) << "causal " << causal;
     EXPECT_EQ(encoded.rows(), 11);
     EXPECT_EQ(decoded.rows(), 44);
   }

@@ -496,35 +496,51 @@ TEST(ServedBlend, AForecastAfterOthersEqualsTheOneOfAFreshThread) {
         after_others, on_a_fresh_thread,
         "input " + std::to_string(i) + ", " + std::to_string(inputs[i].frames.size()) + " frames");
   }
-  // A reach through a device's memory, alone and in batches with another device, after all of the above,
-  // against the same reach on a fresh thread with a fresh memory.
+  // A reach through a device's memory, alone, in batches with another device, and as a lone request whose
+  // sink forecasts another device on the same thread, after all of the above, against the same reach on a
+  // fresh thread with a fresh memory.
   const int onset = DetectedOnset(trials[5], served.Model().onset);
   std::vector<PredictorInput> reach;
   for (int n = 8; n <= 44; n += 2) reach.push_back(TrialWindow(trials[5], onset, n));
-  std::vector<Forecast> alone, batched, fresh;
-  const auto play = [&](std::vector<Forecast>* out, bool in_batches) {
+  enum class Asked { kAlone, kInBatches, kAsALoneRequest };
+  std::vector<Forecast> alone, batched, lone, fresh, from_the_sink;
+  const auto play = [&](std::vector<Forecast>* out, Asked asked) {
     const std::unique_ptr<ForecastMemory> memory = served.NewMemory(), other = served.NewMemory();
     for (const PredictorInput& input : reach) {
-      if (!in_batches) {
+      if (asked == Asked::kAlone) {
         out->push_back(served.PredictReusing(input, memory.get()));
-        continue;
+      } else if (asked == Asked::kAsALoneRequest) {
+        served.PredictEach({{&input, memory.get()}}, [&](size_t, ForecastResult r) {
+          out->push_back(std::move(r.forecast));
+          from_the_sink.push_back(served.PredictReusing(inputs[0], other.get()));
+        });
+      } else {
+        const std::vector<ForecastRequest> requests = {{&inputs[0], other.get()}, {&input, memory.get()}};
+        served.PredictEach(requests, [&](size_t i, ForecastResult r) {
+          if (i == 1) out->push_back(std::move(r.forecast));
+        });
       }
-      const std::vector<ForecastRequest> requests = {{&inputs[0], other.get()}, {&input, memory.get()}};
-      served.PredictEach(requests, [&](size_t i, ForecastResult r) {
-        if (i == 1) out->push_back(std::move(r.forecast));
-      });
     }
   };
-  play(&alone, false);
-  play(&batched, true);
-  std::thread([&] { play(&fresh, false); }).join();
+  play(&alone, Asked::kAlone);
+  play(&batched, Asked::kInBatches);
+  play(&lone, Asked::kAsALoneRequest);
+  Forecast first_alone;
+  std::thread([&] {
+    play(&fresh, Asked::kAlone);
+    first_alone = served.Predict(inputs[0]);
+  }).join();
   ASSERT_EQ(alone.size(), reach.size());
   ASSERT_EQ(batched.size(), reach.size());
+  ASSERT_EQ(lone.size(), reach.size());
   ASSERT_EQ(fresh.size(), reach.size());
+  ASSERT_EQ(from_the_sink.size(), reach.size());
   for (size_t i = 0; i < reach.size(); ++i) {
     const std::string what = std::to_string(reach[i].frames.size()) + " frames through a memory";
     ExpectSameForecast(alone[i], fresh[i], what);
     ExpectSameForecast(batched[i], fresh[i], what + ", in batches");
+    ExpectSameForecast(lone[i], fresh[i], what + ", as a lone request");
+    ExpectSameForecast(from_the_sink[i], first_alone, what + ", the sink's own forecast");
   }
 }
 

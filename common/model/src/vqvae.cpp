@@ -44,7 +44,9 @@ std::vector<int> VqVae<S>::EncodeFrom(const Mat<S>& x, int unchanged, EncoderTra
 
 template <class S>
 Mat<S> VqVae<S>::Decode(const std::vector<int>& codes) const {
-  return decoder_.Apply(quantizer_.Lookup(codes));
+  KeptRows<S> frames;
+  DecodeInto(codes, &frames);
+  return std::move(frames.values);
 }
 
 template <class S>

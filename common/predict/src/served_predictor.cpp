@@ -155,15 +155,7 @@ Forecast ServedPredictor::PredictReusing(const PredictorInput& input, ForecastMe
 
 void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
                                   const ResultSink& sink) const {
-  if (requests.size() == 1) {  // nothing to step together
-    ForecastResult result;
-    try {
-      result.forecast = PredictReusing(*requests[0].input, requests[0].memory);
-    } catch (const std::exception& e) {
-      result.error = e.what();
-    }
-    return sink(0, std::move(result));
-  }
+  if (requests.size() == 1) return Predictor::PredictEach(requests, sink);  // nothing to step together
   learned_.RunEach(requests, [&](size_t i, LearnedResult learned) {
     ForecastResult result;
     result.error = std::move(learned.error);

@@ -1,6 +1,8 @@
 // Inference keeps its intermediates in buffers of the calling thread that grow to the largest size asked
 // for and keep it. Each layer has its own (a function-local thread_local), so no call uses a buffer that a
-// caller is using, and nothing in a buffer outlives the call that fills it.
+// caller is using, and nothing in a buffer outlives the call that fills it, but what a function says it
+// returns in one (Generator::StepEach's logits, until the thread's next StepEach). KeptRows is storage kept
+// on purpose, by its owner, from one input to the next.
 #pragma once
 
 #include <algorithm>
