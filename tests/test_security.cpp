@@ -10,6 +10,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <regex>
@@ -95,8 +96,9 @@ class SecurityTest : public ::testing::TestWithParam<bool> {
   }
   void SetUp() override {
     ASSERT_TRUE(fs::is_directory(credentials_)) << "no credentials";
-    dir_ = fs::temp_directory_path() / ("gazecast_security_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(test.begin(), test.end(), '/', '_');  // "Name/Open": one folder, not a folder in a folder
+    dir_ = fs::temp_directory_path() / ("gazecast_security_" + std::to_string(::getpid()) + "_" + test);
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     domain_ = std::to_string(UniqueDomain(31));
