@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # Where a served forecast's heap allocations are: heaptrack over BM_ServedReach/1 (a device's memory along
-# one reach of 19 forecasts) of bench_model_uncounted, each allocating function's calls per forecast.
-# Needs heaptrack (scripts/install-deps.sh --profiling) and a Release build (build/release). About 1 min.
-#   bench/allocation_sites.sh [BUILD_DIR]
+# one reach of 19 forecasts, PredictReusing) or another of its arguments (2: through PredictEach, as the
+# server's worker for a lone device) of bench_model_uncounted, each allocating function's calls per forecast.
+# Needs heaptrack (scripts/install-deps.sh --profiling) and a Release build (build/release). About 10 s.
+#   bench/allocation_sites.sh [BUILD_DIR] [ARG]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
+arg=${2:-1}
 command -v heaptrack > /dev/null || { echo "allocation_sites: needs heaptrack (scripts/install-deps.sh --profiling)" >&2; exit 2; }
 ninja -C "$build" bin/bench_model_uncounted > /dev/null
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-heaptrack -o "$out/trace" "$build/bin/bench_model_uncounted" --benchmark_filter='BM_ServedReach/1' \
+heaptrack -o "$out/trace" "$build/bin/bench_model_uncounted" --benchmark_filter="BM_ServedReach/$arg\$" \
   --benchmark_min_time=2 > /dev/null 2>&1
 heaptrack_print -f "$out/trace.zst" -n 60 --print-allocators 1 --print-peaks 0 --print-temporary 0 \
   --print-leaks 0 2> /dev/null > "$out/sites.txt"
