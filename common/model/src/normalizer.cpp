@@ -56,11 +56,9 @@ Eigen::MatrixXd Normalizer::Denormalise(const Mat<float>& normalised) const {
 
 void Normalizer::DenormaliseInto(const Eigen::Map<const Mat<float>>& normalised,
                                  KeptRows<double>* poses) const {
-  const int rows = static_cast<int>(normalised.rows());
-  poses->Resize(rows, static_cast<int>(normalised.cols()));
-  poses->values.topRows(rows) =
+  poses->Assign(
       (normalised.cast<double>().array().rowwise() * pose_std.transpose().array()).matrix().rowwise() +
-      pose_mean.transpose();
+      pose_mean.transpose());
 }
 
 }  // namespace gazecast::model

@@ -62,9 +62,7 @@ void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>
   has_prefix_ = false;  // until the prefix is all of this one's (a copy may throw half way)
   prefix_objects_ = objects;
   prefix_codes_ = codes;
-  const int rows = static_cast<int>(codes.size());
-  prefix_gaze_.Resize(rows, static_cast<int>(gaze.cols()));
-  prefix_gaze_.values.topRows(rows) = gaze.topRows(rows);
+  prefix_gaze_.Assign(gaze.topRows(static_cast<Eigen::Index>(codes.size())));
   prefix_state_.RestoreFrom(state);
   prefix_logits_ = logits;
   has_prefix_ = true;
@@ -78,8 +76,7 @@ std::vector<int> NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<floa
   while (unchanged < rows && encoded_pose_.values.row(unchanged) == pose_features.row(unchanged)) ++unchanged;
   encoded_pose_.rows = 0;  // until the trace is all of this input's (an exception may stop it half way)
   std::vector<int> codes = vqvae.EncodeFrom(pose_features, unchanged, &encoder_trace_);
-  encoded_pose_.Resize(static_cast<int>(pose_features.rows()), cols);
-  encoded_pose_.values.topRows(pose_features.rows()) = pose_features;
+  encoded_pose_.Assign(pose_features);
   encoded_frames_reused_ += static_cast<uint64_t>(unchanged);
   return codes;
 }

@@ -37,6 +37,12 @@ struct KeptRows {
       values.conservativeResize(std::max<Eigen::Index>(n, 2 * values.rows()), cols);
     rows = n;
   }
+  // `m` as the rows held, the storage kept as Resize keeps it.
+  template <class M>
+  void Assign(const Eigen::MatrixBase<M>& m) {
+    Resize(static_cast<int>(m.rows()), static_cast<int>(m.cols()));
+    values.topRows(rows) = m;
+  }
   // The rows held for `cols`-wide output: none if it was of another width.
   int RowsOf(int cols) const { return values.cols() == cols ? rows : 0; }
   Eigen::Map<const Mat<S>> Output() const { return {values.data(), rows, values.cols()}; }
