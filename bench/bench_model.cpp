@@ -66,10 +66,11 @@ LearnedPredictor& UnfrozenPredictor() {
 }
 
 // Heap allocations and bytes per iteration of the timed loop since `before`, where they are counted.
-void CountAllocations(benchmark::State& state, const std::optional<bench::AllocationCount>& before) {
+void CountAllocations(benchmark::State& state, const std::optional<bench::AllocationCount>& before,
+                      double units_per_iteration = 1) {
   const std::optional<bench::AllocationCount> after = bench::AllocationsSoFar();
   if (!before || !after) return;
-  const double iterations = static_cast<double>(state.iterations());
+  const double iterations = static_cast<double>(state.iterations()) * units_per_iteration;
   state.counters["allocations"] = static_cast<double>(after->allocations - before->allocations) / iterations;
   state.counters["kB_allocated"] = static_cast<double>(after->bytes - before->bytes) / 1e3 / iterations;
 }
@@ -137,41 +138,46 @@ void BM_EncodeNextCode(benchmark::State& state) {
 BENCHMARK(BM_EncodeNextCode)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // One reach as the server forecasts it: every 2 frames from 8 to 44 input frames, the served predictor,
-// without (0) and with (1) the device's memory of its previous forecast, and (2) with the memory through
-// PredictEach, one request a call, as the server's worker calls it for a lone device. Time per forecast.
+// without (0) and with (1) the device's memory of its previous forecast, (2) with the memory through
+// PredictEach, one request a call, as the server's worker calls it for a lone device, and (3) two devices'
+// reaches, each with its memory, in one PredictEach a step, as the worker takes two due devices together.
+// Time per forecast.
 void BM_ServedReach(benchmark::State& state) {
   static const ServedPredictor served(
       std::shared_ptr<const model::ForecastModel>(model::LoadModelForInference(g_model_path)));
-  const bool remember = state.range(0) >= 1, as_the_server = state.range(0) == 2;
+  const bool remember = state.range(0) >= 1, through_each = state.range(0) >= 2;
+  const size_t devices = state.range(0) == 3 ? 2 : 1;
   const Trial& trial = Trials()[0];
   const int onset = DetectedOnset(trial, served.Model().onset);
   std::vector<PredictorInput> inputs;
   for (int n = 8; n <= 44; n += 2) inputs.push_back(TrialWindow(trial, onset, n));
-  std::unique_ptr<ForecastMemory> memory;
+  std::vector<std::unique_ptr<ForecastMemory>> memories(devices);
+  std::vector<ForecastRequest> requests(devices);
   const std::optional<bench::AllocationCount> before = bench::AllocationsSoFar();
   for (auto _ : state) {
-    memory = remember ? served.NewMemory() : nullptr;  // a new reach of a new device
+    for (auto& memory : memories) memory = remember ? served.NewMemory() : nullptr;  // a new reach
     for (const PredictorInput& input : inputs) {
-      if (!as_the_server) {
-        benchmark::DoNotOptimize(served.PredictReusing(input, memory.get()));
+      if (!through_each) {
+        benchmark::DoNotOptimize(served.PredictReusing(input, memories[0].get()));
         continue;
       }
-      served.PredictEach({{&input, memory.get()}}, [](size_t, ForecastResult result) {
+      for (size_t d = 0; d < devices; ++d) requests[d] = {&input, memories[d].get()};
+      served.PredictEach(requests, [](size_t, ForecastResult result) {
         if (!result.error.empty()) throw std::runtime_error(result.error);
         benchmark::DoNotOptimize(result.forecast);
       });
     }
   }
-  CountAllocations(state, before);  // per reach
-  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(inputs.size()));
-  if (const auto* kept = dynamic_cast<const NetworkMemory*>(memory.get())) {
+  CountAllocations(state, before, static_cast<double>(devices));  // per reach of a device
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(inputs.size() * devices));
+  if (const auto* kept = dynamic_cast<const NetworkMemory*>(memories[0].get())) {
     state.counters["networks_reused"] =
         static_cast<double>(kept->Reused()) / static_cast<double>(kept->Reused() + kept->Computed());
     state.counters["prefix_tokens_reused_per_computed"] =
         static_cast<double>(kept->PrefixTokensReused()) / static_cast<double>(kept->Computed());
   }
 }
-BENCHMARK(BM_ServedReach)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ServedReach)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 // The decoding steps of several devices' forecasts, each device's own Step one after another (0) or one
 // StepEach for all (1): five steps after two observed codes, as an 8-frame forecast decodes. Time per

@@ -2,12 +2,16 @@
 // Not counted in a sanitizer build, whose runtime owns malloc: the tests skip there.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "allocation_count.hpp"
+#include "gazecast/core/function_ref.hpp"
 #include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/core/rng.hpp"
@@ -18,6 +22,7 @@
 #include "gazecast/model/goal_net.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/model/resblock.hpp"
+#include "gazecast/model/scratch.hpp"
 #include "gazecast/model/serving.hpp"
 #include "gazecast/model/vq_codec.hpp"
 #include "gazecast/model/vqvae.hpp"
@@ -37,6 +42,48 @@ std::optional<uint64_t> AllocationsOf(F&& f) {
   const auto after = bench::AllocationsSoFar();
   if (!before || !after) return std::nullopt;
   return after->allocations - before->allocations;
+}
+
+// A FunctionRef calls the caller's callable itself (what the call changes in it stays changed) and takes a
+// lambda with more captures than std::function holds without allocating, where std::function allocates.
+TEST(Allocations, AFunctionRefCallsTheCallersCallableAndAllocatesNothing) {
+  int calls = 0;
+  const std::array<double, 4> weights = {1, 0, 0, 0};  // more than std::function holds in itself
+  auto count = [&calls, weights](int by) { return calls += by * static_cast<int>(weights[0]); };
+  const auto call = [](FunctionRef<int(int)> f) { return f(2); };
+  const auto by_reference = AllocationsOf([&] { EXPECT_EQ(call(count), 2); });
+  const auto as_function = AllocationsOf([&] {
+    const std::function<int(int)> f = count;
+    EXPECT_EQ(f(2), 4);
+  });
+  if (!by_reference) GTEST_SKIP() << "allocations are not counted in this build";
+  EXPECT_EQ(calls, 4);
+  EXPECT_EQ(*by_reference, 0u);
+  EXPECT_GE(*as_function, 1u) << "std::function held this lambda without allocating: the test shows nothing";
+}
+
+// Each depth of entry has its own T, the same at that depth from call to call, made once.
+struct ScratchOfThisTest {
+  std::vector<int> values;
+};
+TEST(Allocations, NestedScratchKeepsOneTPerDepthOfEntry) {
+  const auto enter = [](int depth, auto& self, std::vector<ScratchOfThisTest*>* seen) -> void {
+    const model::NestedScratch<ScratchOfThisTest> mine;
+    seen->push_back(&*mine);
+    mine->values.assign(64, depth);
+    if (depth < 2) self(depth + 1, self, seen);
+    EXPECT_EQ(std::count(mine->values.begin(), mine->values.end(), depth), 64)
+        << "a deeper entry wrote into depth " << depth;
+  };
+  std::vector<ScratchOfThisTest*> first, second;
+  first.reserve(3), second.reserve(3);
+  enter(0, enter, &first);
+  const auto again = AllocationsOf([&] { enter(0, enter, &second); });
+  EXPECT_EQ(first, second);
+  EXPECT_NE(first[0], first[1]);
+  EXPECT_NE(first[1], first[2]);
+  if (!again) GTEST_SKIP() << "allocations are not counted in this build";
+  EXPECT_EQ(*again, 0u) << "each depth's T and its values kept from the first call";
 }
 
 // A frozen convolution's Apply allocates its output and nothing else once its thread has applied one as
@@ -251,8 +298,10 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan12Blocks)
 }
 
 // Two devices' forecasts in each PredictEach, their decoding steps taken together (RunEach): 20.5 per
-// forecast after stop 37, a bound a few above.
-TEST(Allocations, BatchedServedForecastsAllocateFewerThan23BlocksEach) {
+// forecast after stop 37, 10.8 since RunEach and RunNetworksEach keep their lists, results and decodings
+// for the thread's next call, callbacks are passed by reference (FunctionRef) and a thread keeps a window
+// for each forecast of a batch. As many as a lone device's: the bound is the same.
+TEST(Allocations, BatchedServedForecastsAllocateFewerThan12BlocksEach) {
   const auto batched =
       AllocationsPerServedForecast(Served(), 2, [](const auto& inputs, const auto& memories) {
         for (const PredictorInput& input : inputs)
@@ -262,7 +311,7 @@ TEST(Allocations, BatchedServedForecastsAllocateFewerThan23BlocksEach) {
       });
   if (!batched) GTEST_SKIP() << "allocations are not counted in this build";
   std::cout << *batched << " allocations per forecast\n";
-  EXPECT_LT(*batched, 23.0);
+  EXPECT_LT(*batched, 12.0);
 }
 
 }  // namespace

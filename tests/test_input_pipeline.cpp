@@ -3,6 +3,7 @@
 // forecasts the same, and a rigid motion of the world frame changes no forecast.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -496,16 +497,19 @@ TEST(ServedBlend, AForecastAfterOthersEqualsTheOneOfAFreshThread) {
         after_others, on_a_fresh_thread,
         "input " + std::to_string(i) + ", " + std::to_string(inputs[i].frames.size()) + " frames");
   }
-  // A reach through a device's memory, alone, in batches with another device, and as a lone request whose
-  // sink forecasts another device on the same thread, after all of the above, against the same reach on a
-  // fresh thread with a fresh memory.
+  // A reach through a device's memory, alone, in batches with another device, as a lone request whose sink
+  // forecasts another device on the same thread, and in batches whose sink forecasts a batch of two more
+  // devices on the same thread, after all of the above, against the same reach on a fresh thread with a
+  // fresh memory.
   const int onset = DetectedOnset(trials[5], served.Model().onset);
   std::vector<PredictorInput> reach;
   for (int n = 8; n <= 44; n += 2) reach.push_back(TrialWindow(trials[5], onset, n));
-  enum class Asked { kAlone, kInBatches, kAsALoneRequest };
-  std::vector<Forecast> alone, batched, lone, fresh, from_the_sink;
+  enum class Asked { kAlone, kInBatches, kAsALoneRequest, kInNestedBatches };
+  std::vector<Forecast> alone, batched, lone, nested, fresh, from_the_sink;
+  std::vector<std::array<Forecast, 2>> from_the_nested_batch;
   const auto play = [&](std::vector<Forecast>* out, Asked asked) {
-    const std::unique_ptr<ForecastMemory> memory = served.NewMemory(), other = served.NewMemory();
+    const std::unique_ptr<ForecastMemory> memory = served.NewMemory(), other = served.NewMemory(),
+                                          third = served.NewMemory(), fourth = served.NewMemory();
     for (const PredictorInput& input : reach) {
       if (asked == Asked::kAlone) {
         out->push_back(served.PredictReusing(input, memory.get()));
@@ -518,6 +522,10 @@ TEST(ServedBlend, AForecastAfterOthersEqualsTheOneOfAFreshThread) {
         const std::vector<ForecastRequest> requests = {{&inputs[0], other.get()}, {&input, memory.get()}};
         served.PredictEach(requests, [&](size_t i, ForecastResult r) {
           if (i == 1) out->push_back(std::move(r.forecast));
+          if (i != 0 || asked != Asked::kInNestedBatches) return;
+          std::array<Forecast, 2>& two = from_the_nested_batch.emplace_back();
+          served.PredictEach({{&inputs[1], third.get()}, {&inputs[2], fourth.get()}},
+                             [&](size_t j, ForecastResult s) { two.at(j) = std::move(s.forecast); });
         });
       }
     }
@@ -525,22 +533,29 @@ TEST(ServedBlend, AForecastAfterOthersEqualsTheOneOfAFreshThread) {
   play(&alone, Asked::kAlone);
   play(&batched, Asked::kInBatches);
   play(&lone, Asked::kAsALoneRequest);
-  Forecast first_alone;
+  play(&nested, Asked::kInNestedBatches);
+  std::array<Forecast, 3> first_alone;
   std::thread([&] {
     play(&fresh, Asked::kAlone);
-    first_alone = served.Predict(inputs[0]);
+    for (size_t i = 0; i < first_alone.size(); ++i) first_alone[i] = served.Predict(inputs[i]);
   }).join();
   ASSERT_EQ(alone.size(), reach.size());
   ASSERT_EQ(batched.size(), reach.size());
   ASSERT_EQ(lone.size(), reach.size());
+  ASSERT_EQ(nested.size(), reach.size());
   ASSERT_EQ(fresh.size(), reach.size());
   ASSERT_EQ(from_the_sink.size(), reach.size());
+  ASSERT_EQ(from_the_nested_batch.size(), reach.size());
   for (size_t i = 0; i < reach.size(); ++i) {
     const std::string what = std::to_string(reach[i].frames.size()) + " frames through a memory";
     ExpectSameForecast(alone[i], fresh[i], what);
     ExpectSameForecast(batched[i], fresh[i], what + ", in batches");
     ExpectSameForecast(lone[i], fresh[i], what + ", as a lone request");
-    ExpectSameForecast(from_the_sink[i], first_alone, what + ", the sink's own forecast");
+    ExpectSameForecast(nested[i], fresh[i], what + ", in batches whose sink forecasts a batch");
+    ExpectSameForecast(from_the_sink[i], first_alone[0], what + ", the sink's own forecast");
+    for (size_t j = 0; j < 2; ++j)
+      ExpectSameForecast(from_the_nested_batch[i][j], first_alone[j + 1],
+                         what + ", the sink's batch, device " + std::to_string(j));
   }
 }
 

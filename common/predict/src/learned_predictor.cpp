@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <optional>
 #include <stdexcept>
 
@@ -21,10 +20,12 @@ double Probability(const Mat<float>& logits, int index) {
   return 1.0 / (logits.array() - top).exp().sum() * std::exp(logits(0, index) - top);
 }
 
-// A window handed back by Recycle, for the thread's next Tokenise.
-CanonicalWindow& SpareWindow() {
-  thread_local CanonicalWindow spare;
-  return spare;
+// Windows handed back by Recycle, for the thread's next Tokenise calls: as many as a batch of forecasts
+// holds at once, up to a bound.
+constexpr size_t kMaxSpareWindows = 64;
+std::vector<CanonicalWindow>& SpareWindows() {
+  thread_local std::vector<CanonicalWindow> spares;
+  return spares;
 }
 
 bool Same(const Mat<float>& a, const Mat<float>& b) {
@@ -108,7 +109,10 @@ NetworkInput LearnedPredictor::Tokenise(const PredictorInput& input) const {
                                 " input frames, got " + std::to_string(n));
   const ForecastModel& m = *model_;
   NetworkInput in;
-  in.window = std::move(SpareWindow());
+  if (std::vector<CanonicalWindow>& spares = SpareWindows(); !spares.empty()) {
+    in.window = std::move(spares.back());
+    spares.pop_back();
+  }
   MakeCanonicalWindowInto(input.frames, input.objects, &in.window);
   in.codes_in = std::min(n / kFramesPerCode, m.MaxInputCodes());
   in.begin = (n / kFramesPerCode - in.codes_in) * kFramesPerCode;
@@ -200,16 +204,26 @@ NetworkOutput LearnedPredictor::RunNetworks(const NetworkInput& in, NetworkMemor
   return FinishDecoding(*model_, &d);
 }
 
+namespace {
+
+// RunNetworksEach's decodings, kept with their buffers for the thread's next call.
+struct DecodingsOfOneCall {
+  std::vector<Decoding> decodings;
+  std::vector<size_t> open;  // the decodings a step must continue; the others are finished at once
+};
+
+}  // namespace
+
 void LearnedPredictor::RunNetworksEach(const std::vector<const NetworkInput*>& ins,
                                        const std::vector<NetworkMemory*>& memories,
-                                       const std::function<void(size_t, NetworkOutput)>& done) const {
-  std::vector<Decoding> decodings;
-  decodings.reserve(ins.size());
-  for (size_t i = 0; i < ins.size(); ++i)
-    StartDecoding(*model_, *ins[i], memories[i], &decodings.emplace_back());
-  std::vector<size_t> open;  // the decodings a step must continue; the others are finished at once
-  open.reserve(decodings.size());
-  for (size_t i = 0; i < decodings.size(); ++i) {
+                                       FunctionRef<void(size_t, NetworkOutput)> done) const {
+  const NestedScratch<DecodingsOfOneCall> call;
+  std::vector<Decoding>& decodings = call->decodings;
+  if (decodings.size() < ins.size()) decodings.resize(ins.size());
+  for (size_t i = 0; i < ins.size(); ++i) StartDecoding(*model_, *ins[i], memories[i], &decodings[i]);
+  std::vector<size_t>& open = call->open;
+  open.clear();
+  for (size_t i = 0; i < ins.size(); ++i) {
     if (ChooseNext(*model_, &decodings[i]))
       open.push_back(i);
     else
@@ -259,26 +273,50 @@ void LearnedPredictor::RunInto(const PredictorInput& input, ForecastMemory* memo
   Assemble(input, std::move(in), *networks, out);
 }
 
-void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, const LearnedSink& sink) const {
+namespace {
+
+// RunEach's lists and results, kept with their storage for the thread's next call.
+struct RunOfOneCall {
+  std::vector<NetworkInput> ins;
+  std::vector<NetworkMemory*> kept;
+  std::vector<size_t> to_run;  // the requests whose networks run, in the order RunNetworksEach has them
+  std::vector<const NetworkInput*> run_ins;
+  std::vector<NetworkMemory*> run_memories;
+  std::vector<char> delivered;  // of to_run
+  std::vector<LearnedResult> results;
+};
+
+}  // namespace
+
+void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, LearnedSink sink) const {
   const size_t n = requests.size();
-  std::vector<NetworkInput> ins(n);
-  std::vector<NetworkMemory*> kept(n);
+  const NestedScratch<RunOfOneCall> call;
+  std::vector<NetworkInput>& ins = call->ins;
+  std::vector<LearnedResult>& results = call->results;
+  if (ins.size() < n) ins.resize(n), results.resize(n);
+  std::vector<NetworkMemory*>& kept = call->kept;
+  kept.assign(n, nullptr);
+  const auto fail = [&](size_t i, const char* error) {
+    results[i].error = error;
+    sink(i, results[i]);
+  };
   const auto deliver = [&](size_t i, const NetworkOutput& networks) {
-    LearnedResult result;
+    LearnedResult& result = results[i];
+    result.error.clear();
     try {
       Assemble(*requests[i].input, std::move(ins[i]), networks, &result.learned);
     } catch (const std::exception& e) {
       result.error = e.what();
     }
-    sink(i, std::move(result));
+    sink(i, result);
   };
-  std::vector<size_t> to_run;
-  to_run.reserve(n);
+  std::vector<size_t>& to_run = call->to_run;
+  to_run.clear();
   for (size_t i = 0; i < n; ++i) {
     try {
       ins[i] = Tokenise(*requests[i].input);
     } catch (const std::exception& e) {
-      sink(i, LearnedResult{{}, e.what()});
+      fail(i, e.what());
       continue;
     }
     kept[i] = dynamic_cast<NetworkMemory*>(requests[i].memory);
@@ -287,14 +325,15 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, con
     else
       to_run.push_back(i);
   }
-  std::vector<const NetworkInput*> run_ins;
-  std::vector<NetworkMemory*> run_memories;
-  run_ins.reserve(to_run.size());
-  run_memories.reserve(to_run.size());
+  std::vector<const NetworkInput*>& run_ins = call->run_ins;
+  std::vector<NetworkMemory*>& run_memories = call->run_memories;
+  run_ins.clear();
+  run_memories.clear();
   for (size_t i : to_run) run_ins.push_back(&ins[i]), run_memories.push_back(kept[i]);
-  std::vector<bool> delivered(to_run.size(), false);
+  std::vector<char>& delivered = call->delivered;
+  delivered.assign(to_run.size(), 0);
   const auto computed = [&](size_t j, NetworkOutput networks) {
-    delivered[j] = true;
+    delivered[j] = 1;
     const size_t i = to_run[j];
     deliver(i, kept[i] ? kept[i]->Keep(&ins[i], std::move(networks)) : networks);
   };
@@ -307,7 +346,7 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, con
       try {
         alone = RunNetworks(*run_ins[j], run_memories[j]);
       } catch (const std::exception& e) {
-        sink(to_run[j], LearnedResult{{}, e.what()});
+        fail(to_run[j], e.what());
         continue;
       }
       computed(j, std::move(*alone));
@@ -315,9 +354,8 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, con
   }
 }
 
-void LearnedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
-                                   const ResultSink& sink) const {
-  RunEach(requests, [&](size_t i, LearnedResult r) {
+void LearnedPredictor::PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const {
+  RunEach(requests, [&](size_t i, LearnedResult& r) {
     sink(i, {std::move(r.learned.forecast), std::move(r.error)});
   });
 }
@@ -357,7 +395,8 @@ void LearnedPredictor::Assemble(const PredictorInput& input, NetworkInput&& in, 
 }
 
 void LearnedPredictor::Recycle(CanonicalWindow&& window) {
-  SpareWindow() = std::move(window);
+  if (std::vector<CanonicalWindow>& spares = SpareWindows(); spares.size() < kMaxSpareWindows)
+    spares.push_back(std::move(window));
 }
 
 double LearnedPredictor::Flops(int input_codes, int predicted_codes) const {

@@ -5,7 +5,7 @@
 
 namespace gazecast {
 
-void Predictor::PredictEach(const std::vector<ForecastRequest>& requests, const ResultSink& sink) const {
+void Predictor::PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const {
   for (size_t i = 0; i < requests.size(); ++i) {
     ForecastResult result;
     try {

@@ -153,10 +153,9 @@ Forecast ServedPredictor::PredictReusing(const PredictorInput& input, ForecastMe
   return Serve(input, parts);
 }
 
-void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests,
-                                  const ResultSink& sink) const {
+void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const {
   if (requests.size() == 1) return Predictor::PredictEach(requests, sink);  // nothing to step together
-  learned_.RunEach(requests, [&](size_t i, LearnedResult learned) {
+  learned_.RunEach(requests, [&](size_t i, LearnedResult& learned) {
     ForecastResult result;
     result.error = std::move(learned.error);
     if (result.error.empty()) {

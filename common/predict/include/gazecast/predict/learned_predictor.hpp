@@ -5,12 +5,12 @@
 // all codes back into frames, mapped back to the world; the forecast is the frames after the input.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "gazecast/core/function_ref.hpp"
 #include "gazecast/model/features.hpp"
 #include "gazecast/model/forecast_model.hpp"
 #include "gazecast/model/scratch.hpp"
@@ -114,7 +114,7 @@ class LearnedPredictor : public Predictor {
     return Run(input, memory).forecast;
   }
   std::unique_ptr<ForecastMemory> NewMemory() const override { return std::make_unique<NetworkMemory>(); }
-  void PredictEach(const std::vector<ForecastRequest>& requests, const ResultSink& sink) const override;
+  void PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const override;
   std::string ModelId() const override { return model_->id; }
   std::string Variant() const override;
   int MinInputFrames() const override { return model::kFramesPerCode; }
@@ -133,16 +133,17 @@ class LearnedPredictor : public Predictor {
   // nulls) must be distinct.
   void RunNetworksEach(const std::vector<const NetworkInput*>& ins,
                        const std::vector<NetworkMemory*>& memories,
-                       const std::function<void(size_t, NetworkOutput)>& done) const;
+                       FunctionRef<void(size_t, NetworkOutput)> done) const;
   // Run for each request through RunNetworksEach, each result to `sink` as soon as it is ready; an input Run
-  // throws for gets the error instead.
-  using LearnedSink = std::function<void(size_t index, LearnedResult result)>;
-  void RunEach(const std::vector<ForecastRequest>& requests, const LearnedSink& sink) const;
+  // throws for gets the error instead. The result is RunEach's, the sink's to read or take from during its
+  // call; what the sink leaves in it keeps its storage for the thread's next RunEach.
+  using LearnedSink = FunctionRef<void(size_t index, LearnedResult& result)>;
+  void RunEach(const std::vector<ForecastRequest>& requests, LearnedSink sink) const;
   // FLOPs of one forecast with `input_codes` observed and `predicted_codes` generated.
   double Flops(int input_codes, int predicted_codes) const;
   const model::ForecastModel& Model() const { return *model_; }
-  // Hands a forecast's window back when it is no longer read: the thread's next Tokenise makes its window
-  // into it, keeping its storage (model::MakeCanonicalWindowInto).
+  // Hands a forecast's window back when it is no longer read: a later Tokenise of the thread makes its
+  // window into it, keeping its storage (model::MakeCanonicalWindowInto).
   static void Recycle(model::CanonicalWindow&& window);
 
  private:

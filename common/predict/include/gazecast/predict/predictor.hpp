@@ -1,12 +1,12 @@
 // What the prediction server asks of a forecasting model, learned or baseline.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "gazecast/core/forecast.hpp"
+#include "gazecast/core/function_ref.hpp"
 #include "gazecast/core/reach_tracker.hpp"
 
 namespace gazecast {
@@ -44,8 +44,8 @@ class Predictor {
   // PredictReusing for each request, each result what it alone would give (an input it throws for gets
   // the error), to `sink` once, as soon as it is ready; a predictor may share work between them. The
   // memories must be distinct.
-  using ResultSink = std::function<void(size_t index, ForecastResult result)>;
-  virtual void PredictEach(const std::vector<ForecastRequest>& requests, const ResultSink& sink) const;
+  using ResultSink = FunctionRef<void(size_t index, ForecastResult result)>;
+  virtual void PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const;
   virtual std::string ModelId() const = 0;  // names the model, e.g. "constant-velocity" or a file's id
   virtual std::string Variant() const = 0;  // fusion variant ("linear", "conv", "sum", "none") or "baseline"
   virtual int MinInputFrames() const { return 2; }

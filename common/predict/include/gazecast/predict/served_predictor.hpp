@@ -49,7 +49,7 @@ class ServedPredictor : public Predictor {
   std::unique_ptr<ForecastMemory> NewMemory() const override { return learned_.NewMemory(); }
   // The learned forecasts' decoding steps taken together (LearnedPredictor::RunEach); a lone request is
   // PredictReusing's, which is that to the bit once the model is frozen.
-  void PredictEach(const std::vector<ForecastRequest>& requests, const ResultSink& sink) const override;
+  void PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const override;
   std::string ModelId() const override { return learned_.ModelId(); }
   std::string Variant() const override { return "served-" + learned_.Variant(); }
   int MinInputFrames() const override { return learned_.MinInputFrames(); }
