@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -122,14 +123,16 @@ void BM_EncodeNextCode(benchmark::State& state) {
   const NetworkInput in = Predictor().Tokenise(TrialWindow(trial, DetectedOnset(trial, m.onset), 44));
   const model::Mat<float>& longer = in.pose_features;
   model::EncoderTrace<float> shorter;
-  m.vqvae->EncodeFrom(longer.topRows(40), 0, &shorter);
+  std::vector<int> codes;
+  m.vqvae->EncodeFrom(longer.topRows(40), 0, &shorter, &codes);
   const bool from_trace = state.range(0) == 1;
   for (auto _ : state) {
     if (from_trace) {
       state.PauseTiming();
       model::EncoderTrace<float> trace = shorter;
       state.ResumeTiming();
-      benchmark::DoNotOptimize(m.vqvae->EncodeFrom(longer, 40, &trace));
+      m.vqvae->EncodeFrom(longer, 40, &trace, &codes);
+      benchmark::DoNotOptimize(codes);
     } else {
       benchmark::DoNotOptimize(m.vqvae->Encode(longer));
     }
@@ -139,13 +142,15 @@ BENCHMARK(BM_EncodeNextCode)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // One reach as the server forecasts it: every 2 frames from 8 to 44 input frames, the served predictor,
 // without (0) and with (1) the device's memory of its previous forecast, (2) with the memory through
-// PredictEach, one request a call, as the server's worker calls it for a lone device, and (3) two devices'
-// reaches, each with its memory, in one PredictEach a step, as the worker takes two due devices together.
+// PredictEach, one request a call, as the server's worker calls it for a lone device, (3) two devices'
+// reaches, each with its memory, in one PredictEach a step, as the worker takes two due devices together,
+// and (4) as 2 with one memory from reach to reach, as the worker forecasts a device's reach after reach.
 // Time per forecast.
 void BM_ServedReach(benchmark::State& state) {
   static const ServedPredictor served(
       std::shared_ptr<const model::ForecastModel>(model::LoadModelForInference(g_model_path)));
   const bool remember = state.range(0) >= 1, through_each = state.range(0) >= 2;
+  const bool one_memory = state.range(0) == 4;
   const size_t devices = state.range(0) == 3 ? 2 : 1;
   const Trial& trial = Trials()[0];
   const int onset = DetectedOnset(trial, served.Model().onset);
@@ -155,21 +160,27 @@ void BM_ServedReach(benchmark::State& state) {
   std::vector<ForecastRequest> requests(devices);
   const std::optional<bench::AllocationCount> before = bench::AllocationsSoFar();
   for (auto _ : state) {
-    for (auto& memory : memories) memory = remember ? served.NewMemory() : nullptr;  // a new reach
+    for (auto& memory : memories)
+      if (!one_memory || !memory) memory = remember ? served.NewMemory() : nullptr;  // a new device
     for (const PredictorInput& input : inputs) {
       if (!through_each) {
         benchmark::DoNotOptimize(served.PredictReusing(input, memories[0].get()));
         continue;
       }
       for (size_t d = 0; d < devices; ++d) requests[d] = {&input, memories[d].get()};
-      served.PredictEach(requests, [](size_t, ForecastResult result) {
+      served.PredictEach(requests, [](size_t, const ForecastResult& result) {
         if (!result.error.empty()) throw std::runtime_error(result.error);
         benchmark::DoNotOptimize(result.forecast);
       });
     }
   }
   CountAllocations(state, before, static_cast<double>(devices));  // per reach of a device
-  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(inputs.size() * devices));
+  const int64_t forecasts = state.iterations() * static_cast<int64_t>(inputs.size() * devices);
+  state.SetItemsProcessed(forecasts);
+  // Forecasts made by every run of this argument in this process, the runs that choose the iteration count
+  // included: what bench/allocation_sites.sh divides a heap trace by.
+  static std::map<int64_t, int64_t> made;
+  state.counters["forecasts_in_all_runs"] = static_cast<double>(made[state.range(0)] += forecasts);
   if (const auto* kept = dynamic_cast<const NetworkMemory*>(memories[0].get())) {
     state.counters["networks_reused"] =
         static_cast<double>(kept->Reused()) / static_cast<double>(kept->Reused() + kept->Computed());
@@ -177,7 +188,7 @@ void BM_ServedReach(benchmark::State& state) {
         static_cast<double>(kept->PrefixTokensReused()) / static_cast<double>(kept->Computed());
   }
 }
-BENCHMARK(BM_ServedReach)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ServedReach)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond);
 
 // The decoding steps of several devices' forecasts, each device's own Step one after another (0) or one
 // StepEach for all (1): five steps after two observed codes, as an 8-frame forecast decodes. Time per

@@ -13,6 +13,7 @@
 #include "allocation_count.hpp"
 #include "gazecast/core/function_ref.hpp"
 #include "gazecast/core/held_frames.hpp"
+#include "gazecast/core/nested_scratch.hpp"
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/core/rng.hpp"
 #include "gazecast/core/trial_window.hpp"
@@ -22,7 +23,6 @@
 #include "gazecast/model/goal_net.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/model/resblock.hpp"
-#include "gazecast/model/scratch.hpp"
 #include "gazecast/model/serving.hpp"
 #include "gazecast/model/vq_codec.hpp"
 #include "gazecast/model/vqvae.hpp"
@@ -68,7 +68,7 @@ struct ScratchOfThisTest {
 };
 TEST(Allocations, NestedScratchKeepsOneTPerDepthOfEntry) {
   const auto enter = [](int depth, auto& self, std::vector<ScratchOfThisTest*>* seen) -> void {
-    const model::NestedScratch<ScratchOfThisTest> mine;
+    const NestedScratch<ScratchOfThisTest> mine;
     seen->push_back(&*mine);
     mine->values.assign(64, depth);
     if (depth < 2) self(depth + 1, self, seen);
@@ -163,24 +163,25 @@ TEST(Allocations, AFrozenDecodingStepAllocatesNothing) {
 }
 
 // Encoding an input that grows by a code at a time from the trace of the one before, as a device's memory
-// does, allocates only the codes once the trace and the thread's buffers have held a longer input: the
-// trace's layers keep their rows (KeptRows) and the quantizer's products are in buffers of the thread's.
-TEST(Allocations, EncodingAGrowingInputFromItsTraceAllocatesOnlyTheCodes) {
+// does, allocates nothing once the trace, the thread's buffers and the code list have held a longer input:
+// the trace's layers keep their rows (KeptRows), the quantizer's products are in buffers of the thread's
+// and the codes go into the caller's list.
+TEST(Allocations, EncodingAGrowingInputFromItsTraceAllocatesNothing) {
   model::VqConfig config;
   model::VqVae<float> vq(config, model::kPoseFeatureDims, kPoseDims, 7);
   vq.arena().FreezeForInference();
   const model::Mat<float> frames = model::Mat<float>::Random(44, model::kPoseFeatureDims);
   model::EncoderTrace<float> trace;
-  vq.EncodeFrom(frames, 0, &trace);  // the trace and the buffers grow to 44 frames
+  std::vector<int> codes;
+  vq.EncodeFrom(frames, 0, &trace, &codes);  // the trace, the buffers and the codes grow to 44 frames
   int unchanged = 0;
   for (int n = 8; n <= 44; n += 4) {
     const model::Mat<float> input = frames.topRows(n);
-    std::vector<int> codes;
-    const auto allocations = AllocationsOf([&] { codes = vq.EncodeFrom(input, unchanged, &trace); });
+    const auto allocations = AllocationsOf([&] { vq.EncodeFrom(input, unchanged, &trace, &codes); });
     EXPECT_EQ(codes, vq.Encode(input)) << n << " frames";
     unchanged = n;
     if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
-    EXPECT_EQ(*allocations, 1u) << n << " frames";
+    EXPECT_EQ(*allocations, 0u) << n << " frames";
   }
 }
 
@@ -246,19 +247,25 @@ TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
   EXPECT_EQ(*allocations_into, 0u);
 }
 
+// Whether a reach's devices are new (their memories too) or made the reach before.
+enum class Devices { kNew, kFromTheReachBefore };
+
 // The shipped model's served forecasts along one reach, every 2 frames from 8 to 44, as a device's memory
 // sees them: `reach(inputs, memory)` forecasts each input; per forecast, after a first reach has grown the
 // thread's buffers.
 template <class Reach>
-std::optional<double> AllocationsPerServedForecast(const ServedPredictor& served, int devices,
-                                                   Reach&& reach) {
+std::optional<double> AllocationsPerServedForecast(const ServedPredictor& served, int devices, Reach&& reach,
+                                                   Devices which = Devices::kNew) {
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
   const int onset = DetectedOnset(trial, served.Model().onset);
   std::vector<PredictorInput> inputs;
   for (int n = 8; n <= 44; n += 2) inputs.push_back(TrialWindow(trial, onset, n));
+  std::vector<std::unique_ptr<ForecastMemory>> memories;
   const auto one_reach = [&] {
-    std::vector<std::unique_ptr<ForecastMemory>> memories;
-    for (int d = 0; d < devices; ++d) memories.push_back(served.NewMemory());
+    if (which == Devices::kNew || memories.empty()) {
+      memories.clear();
+      for (int d = 0; d < devices; ++d) memories.push_back(served.NewMemory());
+    }
     reach(inputs, memories);
   };
   one_reach();
@@ -273,45 +280,62 @@ const ServedPredictor& Served() {
   return served;
 }
 
+// The devices' forecasts as the server's worker asks for them: each input for every device in one
+// PredictEach (a lone device: one request a call), the request list made once, as the worker keeps its own.
+void AsTheServer(const std::vector<PredictorInput>& inputs,
+                 const std::vector<std::unique_ptr<ForecastMemory>>& memories) {
+  std::vector<ForecastRequest> requests(memories.size());
+  for (const PredictorInput& input : inputs) {
+    for (size_t d = 0; d < memories.size(); ++d) requests[d] = {&input, memories[d].get()};
+    Served().PredictEach(requests, [](size_t, const ForecastResult& result) {
+      ASSERT_TRUE(result.error.empty()) << result.error;
+    });
+  }
+}
+
 // BM_ServedReach/1 and /2. 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after stop
 // 35, 18 after stop 36, 9.9 after stop 37 (the served parts, the canonical window, the encoder's kept
 // layers, the learned forecast, the decoding and the decoded frames keep their storage; the goal query,
-// timing, calibration, quantizer and decoding steps are off the heap; a device's memory takes what it keeps).
-// Through PredictEach, as the server's worker calls it for a lone device, it was 65.6 until the batched
-// decoding step had buffers of the thread's. A bound a few above today's, not the aim (none); the tests above
+// timing, calibration, quantizer and decoding steps are off the heap; a device's memory takes what it keeps),
+// 8.2 after stop 38 (the object features, the codes, the decoding's start). Through PredictEach, as the
+// server's worker calls it for a lone device, it was 65.6 until the batched decoding step had buffers of the
+// thread's; since stop 38, 7.2: it also blends into a result of the thread's. Most of what is left is a new
+// device's memory growing its kept rows. A bound a few above today's, not the aim (none); the tests above
 // pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan12Blocks) {
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan10Blocks) {
   const auto alone = AllocationsPerServedForecast(Served(), 1, [](const auto& inputs, const auto& memories) {
     for (const PredictorInput& input : inputs) Served().PredictReusing(input, memories[0].get());
   });
   if (!alone) GTEST_SKIP() << "allocations are not counted in this build";
-  const auto as_the_server =
-      AllocationsPerServedForecast(Served(), 1, [](const auto& inputs, const auto& memories) {
-        for (const PredictorInput& input : inputs)
-          Served().PredictEach({{&input, memories[0].get()}}, [](size_t, ForecastResult result) {
-            ASSERT_TRUE(result.error.empty()) << result.error;
-          });
-      });
+  const auto as_the_server = AllocationsPerServedForecast(Served(), 1, AsTheServer);
   std::cout << *alone << " allocations per forecast, " << *as_the_server << " through PredictEach\n";
-  EXPECT_LT(*alone, 12.0);
-  EXPECT_LT(*as_the_server, 12.0);
+  EXPECT_LT(*alone, 10.0);
+  EXPECT_LT(*as_the_server, 10.0);
 }
 
-// Two devices' forecasts in each PredictEach, their decoding steps taken together (RunEach): 20.5 per
-// forecast after stop 37, 10.8 since RunEach and RunNetworksEach keep their lists, results and decodings
-// for the thread's next call, callbacks are passed by reference (FunctionRef) and a thread keeps a window
-// for each forecast of a batch. As many as a lone device's: the bound is the same.
-TEST(Allocations, BatchedServedForecastsAllocateFewerThan12BlocksEach) {
-  const auto batched =
-      AllocationsPerServedForecast(Served(), 2, [](const auto& inputs, const auto& memories) {
-        for (const PredictorInput& input : inputs)
-          Served().PredictEach(
-              {{&input, memories[0].get()}, {&input, memories[1].get()}},
-              [](size_t, ForecastResult result) { ASSERT_TRUE(result.error.empty()) << result.error; });
-      });
+// Two devices a PredictEach: 20.5 per forecast after stop 37, 7.6 since RunEach and RunNetworksEach keep
+// their lists, results and decodings for the thread's next call, callbacks are passed by reference
+// (FunctionRef) and a thread keeps a window for each forecast of a batch: as many as a lone device's.
+TEST(Allocations, BatchedServedForecastsAllocateFewerThan10BlocksEach) {
+  const auto batched = AllocationsPerServedForecast(Served(), 2, AsTheServer);
   if (!batched) GTEST_SKIP() << "allocations are not counted in this build";
   std::cout << *batched << " allocations per forecast\n";
-  EXPECT_LT(*batched, 12.0);
+  EXPECT_LT(*batched, 10.0);
+}
+
+// A server's device makes reach after reach with one memory, whose kept rows have grown in the first: on
+// its next reach, through the server's path, a forecast allocates 2.3 blocks alone and 2.7 two devices at
+// once. The pose and gaze feature matrices are 1 each: Eigen reallocates a matrix whose size changes, and
+// the input grows by a code every other forecast. The rest are the token fusion's buffers of the thread's,
+// reallocated when a call has another row count than the one before: a decoding's start, its first step,
+// and in a batch each device's extension by its new code (one row) between steps of two rows.
+TEST(Allocations, ADevicesNextReachAllocatesLittleMoreThanItsFeatureMatrices) {
+  const auto lone = AllocationsPerServedForecast(Served(), 1, AsTheServer, Devices::kFromTheReachBefore);
+  if (!lone) GTEST_SKIP() << "allocations are not counted in this build";
+  const auto two = AllocationsPerServedForecast(Served(), 2, AsTheServer, Devices::kFromTheReachBefore);
+  std::cout << *lone << " allocations per forecast, " << *two << " two devices at once\n";
+  EXPECT_LT(*lone, 3.0);
+  EXPECT_LT(*two, 3.0);
 }
 
 }  // namespace

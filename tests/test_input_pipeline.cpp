@@ -313,7 +313,7 @@ TEST(InputPipeline, SeveralDevicesForecastTogetherExactlyAsEachAlone) {
       std::vector<ForecastResult> results(requests.size());
       std::vector<int> given(requests.size(), 0);
       served.PredictEach(requests,
-                         [&](size_t i, ForecastResult r) { results.at(i) = std::move(r), ++given.at(i); });
+                         [&](size_t i, ForecastResult& r) { results.at(i) = std::move(r), ++given.at(i); });
       ASSERT_EQ(given, std::vector<int>(requests.size(), 1)) << "each result once";
       for (size_t r = 0, i = 0; r < results.size(); ++r) {
         if (requests[r].input == &too_short) {
@@ -514,18 +514,18 @@ TEST(ServedBlend, AForecastAfterOthersEqualsTheOneOfAFreshThread) {
       if (asked == Asked::kAlone) {
         out->push_back(served.PredictReusing(input, memory.get()));
       } else if (asked == Asked::kAsALoneRequest) {
-        served.PredictEach({{&input, memory.get()}}, [&](size_t, ForecastResult r) {
+        served.PredictEach({{&input, memory.get()}}, [&](size_t, ForecastResult& r) {
           out->push_back(std::move(r.forecast));
           from_the_sink.push_back(served.PredictReusing(inputs[0], other.get()));
         });
       } else {
         const std::vector<ForecastRequest> requests = {{&inputs[0], other.get()}, {&input, memory.get()}};
-        served.PredictEach(requests, [&](size_t i, ForecastResult r) {
+        served.PredictEach(requests, [&](size_t i, ForecastResult& r) {
           if (i == 1) out->push_back(std::move(r.forecast));
           if (i != 0 || asked != Asked::kInNestedBatches) return;
           std::array<Forecast, 2>& two = from_the_nested_batch.emplace_back();
           served.PredictEach({{&inputs[1], third.get()}, {&inputs[2], fourth.get()}},
-                             [&](size_t j, ForecastResult s) { two.at(j) = std::move(s.forecast); });
+                             [&](size_t j, ForecastResult& s) { two.at(j) = std::move(s.forecast); });
         });
       }
     }

@@ -133,6 +133,32 @@ TEST(ModelGeneratorCache, BeginningWithThePrefixEqualsBeginThenExtendToTheBit) {
   }
 }
 
+// A decoding begun into a state another decoding has used (its caches filled, its position on) is a fresh
+// Begin's, to the bit, and so are its steps.
+TEST(ModelGeneratorCache, BeginningIntoAUsedStateEqualsAFreshBeginToTheBit) {
+  Rng rng(28);
+  const std::unique_ptr<Generator<float>> frozen = FrozenServedSizeGenerator(27, rng);
+  const Generator<float>& gen = *frozen;
+  Mat<float> used_logits;
+  const GeneratorInput<double> before = RandomInput(rng, 11, 4);
+  DecodeState<float> used =
+      gen.Begin(before.objects.cast<float>(), before.codes, before.gaze.cast<float>(), &used_logits);
+  gen.Step(5, before.gaze.topRows(1).cast<float>(), &used);
+  for (int observed : {2, 1, 7}) {
+    const GeneratorInput<double> in = RandomInput(rng, observed, 2);
+    const Mat<float> objects = in.objects.cast<float>(), gaze = in.gaze.cast<float>();
+    Mat<float> fresh_logits, into_logits;
+    DecodeState<float> fresh = gen.Begin(objects, in.codes, gaze, &fresh_logits);
+    gen.BeginInto(objects, in.codes, gaze, &used, &into_logits);
+    EXPECT_TRUE(into_logits == fresh_logits) << observed << " codes";
+    for (int code : {3, 9}) {
+      const Mat<float> fresh_step = gen.Step(code, gaze.bottomRows(1), &fresh);
+      EXPECT_TRUE(gen.Step(code, gaze.bottomRows(1), &used) == fresh_step) << observed << " codes, step";
+    }
+    EXPECT_EQ(used.position, fresh.position);
+  }
+}
+
 // Several devices' decoding steps in one pass over the weights must each be what the device's own Step
 // computes, as devices come and go between steps (a decoding ends when it predicts End).
 TEST(ModelGeneratorCache, StepsOfSeveralDecodingsAtOnceEqualEachAloneToTheBit) {

@@ -105,7 +105,9 @@ TEST(ModelVqVae, EncodingFromATraceIsApplyToTheBit) {
       const Mat<float> fresh = vq.encoder().Apply(input);
       ASSERT_EQ(from_trace.rows(), fresh.rows()) << what;
       EXPECT_TRUE(from_trace == fresh) << what << (causal ? ", causal" : ", not causal");
-      EXPECT_EQ(vq.EncodeFrom(input, static_cast<int>(input.rows()), &trace), vq.Encode(input)) << what;
+      std::vector<int> codes = {99};  // what was in the list before goes
+      vq.EncodeFrom(input, static_cast<int>(input.rows()), &trace, &codes);
+      EXPECT_EQ(codes, vq.Encode(input)) << what;
       last = input;
     };
     for (int frames = 8; frames <= 44; frames += 4) expect_apply(x.topRows(frames), std::to_string(frames));

@@ -211,7 +211,7 @@ void PredictionServer::ComputeForecasts(const std::vector<ForecastJob>& batch) {
     computed.push_back(&job);
     requests.push_back({&job.input, job.memory.get()});
   }
-  predictor_->PredictEach(requests, [&](size_t i, ForecastResult result) {
+  predictor_->PredictEach(requests, [&](size_t i, const ForecastResult& result) {
     const ForecastJob& job = *computed[i];
     if (result.error.empty()) return PublishForecast(job, result.forecast);
     ++job.counters->failed;

@@ -82,28 +82,44 @@ Mat<float> PoseTargets(const Normalizer& n, const CanonicalWindow& w, int begin,
   return out;
 }
 
+void PoseFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int count, Mat<float>* out) {
+  out->resize(count, kPoseFeatureDims);
+  NormalisedPoses(n, w, begin, count, out);
+  for (int i = 0; i < count; ++i) out->row(i).tail<2>() = w.tracked.row(Row(w, begin + i)).cast<float>();
+}
+
+void GazeFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int codes, Mat<float>* out) {
+  out->resize(codes, kGazeFeatureDims);
+  for (int c = 0; c < codes; ++c)
+    for (int f = 0; f < kFramesPerCode; ++f) {
+      const int r = Row(w, begin + c * kFramesPerCode + f);
+      for (int axis = 0; axis < 3; ++axis)
+        (*out)(c, kGazeFrameDims * f + axis) = n.Point(w.gaze(r, axis), axis);
+      (*out)(c, kGazeFrameDims * f + 3) = static_cast<float>(w.gaze_valid(r));
+    }
+}
+
+void ObjectFeaturesInto(const Normalizer& n, const CanonicalWindow& w, Mat<float>* out) {
+  out->resize(w.objects.rows(), w.objects.cols());
+  for (Eigen::Index r = 0; r < w.objects.rows(); ++r)
+    for (int c = 0; c < w.objects.cols(); ++c) (*out)(r, c) = n.Point(w.objects(r, c), c % 3);
+}
+
 Mat<float> PoseFeatures(const Normalizer& n, const CanonicalWindow& w, int begin, int count) {
-  Mat<float> out(count, kPoseFeatureDims);
-  NormalisedPoses(n, w, begin, count, &out);
-  for (int i = 0; i < count; ++i) out.row(i).tail<2>() = w.tracked.row(Row(w, begin + i)).cast<float>();
+  Mat<float> out;
+  PoseFeaturesInto(n, w, begin, count, &out);
   return out;
 }
 
 Mat<float> GazeFeatures(const Normalizer& n, const CanonicalWindow& w, int begin, int codes) {
-  Mat<float> out(codes, kGazeFeatureDims);
-  for (int c = 0; c < codes; ++c)
-    for (int f = 0; f < kFramesPerCode; ++f) {
-      const int r = Row(w, begin + c * kFramesPerCode + f);
-      for (int axis = 0; axis < 3; ++axis) out(c, kGazeFrameDims * f + axis) = n.Point(w.gaze(r, axis), axis);
-      out(c, kGazeFrameDims * f + 3) = static_cast<float>(w.gaze_valid(r));
-    }
+  Mat<float> out;
+  GazeFeaturesInto(n, w, begin, codes, &out);
   return out;
 }
 
 Mat<float> ObjectFeatures(const Normalizer& n, const CanonicalWindow& w) {
-  Mat<float> out(w.objects.rows(), w.objects.cols());
-  for (Eigen::Index r = 0; r < w.objects.rows(); ++r)
-    for (int c = 0; c < w.objects.cols(); ++c) out(r, c) = n.Point(w.objects(r, c), c % 3);
+  Mat<float> out;
+  ObjectFeaturesInto(n, w, &out);
   return out;
 }
 

@@ -49,10 +49,15 @@ const Mat<S>& Generator<S>::Head(const Mat<S>& tokens, DecodeState<S>* state) co
   const int rows = static_cast<int>(tokens.rows());
   if (state->position + rows > config_.max_tokens)
     throw std::out_of_range("decoding past the position table");
-  Mat<S>& x = state->stream;
+  // Several tokens at once (a decoding's start) go through buffers of the thread's, so that the state's
+  // stay the size of one step's.
+  thread_local Mat<S> many_stream;
+  thread_local BlockBuffers<S> many_block;
+  Mat<S>& x = rows == 1 ? state->stream : many_stream;
+  BlockBuffers<S>& block = rows == 1 ? state->block : many_block;
   x = tokens;
   for (int r = 0; r < rows; ++r) x.row(r) += position_.Row(state->position + r);
-  for (size_t l = 0; l < blocks_.size(); ++l) blocks_[l].StepInPlace(&x, &state->caches[l], &state->block);
+  for (size_t l = 0; l < blocks_.size(); ++l) blocks_[l].StepInPlace(&x, &state->caches[l], &block);
   state->position += rows;
   state->last = x.bottomRows(1);
   final_norm_.ApplyInto(state->last, &state->normed);
@@ -69,14 +74,26 @@ template <class S>
 DecodeState<S> Generator<S>::Begin(const Mat<S>& objects, const std::vector<int>& codes,
                                    const Mat<S>& gaze_rows, Mat<S>* logits) const {
   DecodeState<S> state;
-  state.caches.resize(blocks_.size());
-  for (auto& cache : state.caches) cache.Reset(config_.max_tokens, config_.dim);
-  const Eigen::Index observed = static_cast<Eigen::Index>(codes.size());
-  Mat<S> tokens(1 + observed, config_.dim);
-  tokens.row(0) = objects_.Apply(objects);
-  if (observed > 0) tokens.bottomRows(observed) = fusion_.Apply(codes, gaze_rows);
-  *logits = Head(tokens, &state);
+  BeginInto(objects, codes, gaze_rows, &state, logits);
   return state;
+}
+
+template <class S>
+void Generator<S>::BeginInto(const Mat<S>& objects, const std::vector<int>& codes, const Mat<S>& gaze_rows,
+                             DecodeState<S>* state, Mat<S>* logits) const {
+  state->caches.resize(blocks_.size());
+  for (auto& cache : state->caches) cache.Reset(config_.max_tokens, config_.dim);
+  state->position = 0;
+  thread_local Mat<S> tokens, object_token, code_tokens;  // read only in this call
+  const Eigen::Index observed = static_cast<Eigen::Index>(codes.size());
+  tokens.resize(1 + observed, config_.dim);
+  objects_.ApplyInto(objects, &object_token);
+  tokens.row(0) = object_token;
+  if (observed > 0) {
+    fusion_.ApplyInto(codes, gaze_rows, &code_tokens);
+    tokens.bottomRows(observed) = code_tokens;
+  }
+  *logits = Head(tokens, state);
 }
 
 template <class S>

@@ -10,14 +10,13 @@ ObjectEncoder<S>::ObjectEncoder(ParamArena<S>* arena, const std::string& name, i
 }
 
 template <class S>
-Mat<S> ObjectEncoder<S>::Pool(const Mat<S>& h, std::vector<int>* argmax) const {
-  Mat<S> pooled = Mat<S>::Zero(1, dim_);
+void ObjectEncoder<S>::Pool(const Mat<S>& h, std::vector<int>* argmax, Mat<S>* pooled) const {
+  pooled->setZero(1, dim_);
   argmax->assign(dim_, -1);
   for (int c = 0; c < dim_; ++c)
     for (Eigen::Index o = 0; o < h.rows(); ++o)
-      if ((*argmax)[c] < 0 || h(o, c) > pooled(0, c))
-        pooled(0, c) = h(o, c), (*argmax)[c] = static_cast<int>(o);
-  return pooled;
+      if ((*argmax)[c] < 0 || h(o, c) > (*pooled)(0, c))
+        (*pooled)(0, c) = h(o, c), (*argmax)[c] = static_cast<int>(o);
 }
 
 template <class S>
@@ -27,7 +26,9 @@ Mat<S> ObjectEncoder<S>::Forward(const Mat<S>& objects) {
     argmax_.assign(dim_, -1);
     return out_.Forward(Mat<S>::Zero(1, dim_));
   }
-  return out_.Forward(Pool(relu_.Forward(per_object_.Forward(objects)), &argmax_));
+  Mat<S> pooled;
+  Pool(relu_.Forward(per_object_.Forward(objects)), &argmax_, &pooled);
+  return out_.Forward(pooled);
 }
 
 template <class S>
@@ -41,9 +42,23 @@ Mat<S> ObjectEncoder<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> ObjectEncoder<S>::Apply(const Mat<S>& objects) const {
-  if (objects.rows() == 0) return out_.Apply(Mat<S>::Zero(1, dim_));
-  std::vector<int> argmax;
-  return out_.Apply(Pool(relu_.Apply(per_object_.Apply(objects)), &argmax));
+  Mat<S> token;
+  ApplyInto(objects, &token);
+  return token;
+}
+
+template <class S>
+void ObjectEncoder<S>::ApplyInto(const Mat<S>& objects, Mat<S>* token) const {
+  thread_local Mat<S> hidden, pooled;  // read only in this call
+  thread_local std::vector<int> argmax;
+  if (objects.rows() == 0) {
+    pooled.setZero(1, dim_);
+  } else {
+    per_object_.ApplyInto(objects, &hidden);
+    relu_.ApplyInPlace(hidden.data(), static_cast<int>(hidden.rows()), static_cast<int>(hidden.cols()));
+    Pool(hidden, &argmax, &pooled);
+  }
+  out_.ApplyInto(pooled, token);
 }
 
 template class ObjectEncoder<float>;

@@ -19,19 +19,25 @@ Quantizer<S>::Quantizer(ParamArena<S>* arena, const std::string& name, const VqC
 
 template <class S>
 std::vector<int> Quantizer<S>::Nearest(const Eigen::Ref<const Mat<S>>& e) const {
+  std::vector<int> codes;
+  NearestInto(e, &codes);
+  return codes;
+}
+
+template <class S>
+void Quantizer<S>::NearestInto(const Eigen::Ref<const Mat<S>>& e, std::vector<int>* codes) const {
   const auto book = static_cast<const ParamArena<S>*>(arena_)->ValueMat(w_, k_, d_);
   thread_local Vec<S> book_sq;  // read only in this call; reallocated only for another codebook
   thread_local std::vector<S> products;
   book_sq = book.rowwise().squaredNorm();
   Eigen::Map<Mat<S>> cross(Grown(products, static_cast<size_t>(e.rows()) * k_), e.rows(), k_);
   cross.noalias() = e * book.transpose();
-  std::vector<int> codes(e.rows());
+  codes->resize(static_cast<size_t>(e.rows()));
   for (Eigen::Index t = 0; t < e.rows(); ++t) {
     Eigen::Index best;
     (book_sq.transpose() - S(2) * cross.row(t)).minCoeff(&best);
-    codes[t] = static_cast<int>(best);
+    (*codes)[static_cast<size_t>(t)] = static_cast<int>(best);
   }
-  return codes;
 }
 
 template <class S>

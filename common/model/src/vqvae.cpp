@@ -38,8 +38,9 @@ std::vector<int> VqVae<S>::Encode(const Mat<S>& x) const {
 }
 
 template <class S>
-std::vector<int> VqVae<S>::EncodeFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const {
-  return quantizer_.Nearest(encoder_.ApplyFrom(x, unchanged, trace));
+void VqVae<S>::EncodeFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace,
+                          std::vector<int>* codes) const {
+  quantizer_.NearestInto(encoder_.ApplyFrom(x, unchanged, trace), codes);
 }
 
 template <class S>

@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "gazecast/core/nested_scratch.hpp"
 #include "gazecast/model/features.hpp"
 #include "gazecast/model/model_file.hpp"
 
@@ -44,13 +45,13 @@ const NetworkOutput* NetworkMemory::Reuse(const NetworkInput& in) {
 
 int NetworkMemory::ReusePrefix(const Mat<float>& objects, const std::vector<int>& codes,
                                const Mat<float>& gaze, DecodeState<float>* state, Mat<float>* logits) {
+  *state = std::move(spare_state_);
   const int kept = static_cast<int>(prefix_codes_.size());
   if (!has_prefix_ || kept > static_cast<int>(codes.size()) || kept > gaze.rows() ||
       !Same(prefix_objects_, objects) ||
       !std::equal(prefix_codes_.begin(), prefix_codes_.end(), codes.begin()) ||
       prefix_gaze_.Output() != gaze.topRows(kept))
     return -1;
-  *state = std::move(spare_state_);
   state->RestoreFrom(prefix_state_);
   *logits = prefix_logits_;
   prefix_tokens_reused_ += static_cast<uint64_t>(kept);
@@ -69,17 +70,20 @@ void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>
   has_prefix_ = true;
 }
 
-std::vector<int> NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<float>& pose_features) {
-  if (!vqvae.arena().Frozen()) return vqvae.Encode(pose_features);  // Eigen computes no row alone
+void NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<float>& pose_features,
+                           std::vector<int>* codes) {
+  if (!vqvae.arena().Frozen()) {  // Eigen computes no row alone
+    *codes = vqvae.Encode(pose_features);
+    return;
+  }
   const int cols = static_cast<int>(pose_features.cols());
   const int rows = std::min(encoded_pose_.RowsOf(cols), static_cast<int>(pose_features.rows()));
   int unchanged = 0;
   while (unchanged < rows && encoded_pose_.values.row(unchanged) == pose_features.row(unchanged)) ++unchanged;
   encoded_pose_.rows = 0;  // until the trace is all of this input's (an exception may stop it half way)
-  std::vector<int> codes = vqvae.EncodeFrom(pose_features, unchanged, &encoder_trace_);
+  vqvae.EncodeFrom(pose_features, unchanged, &encoder_trace_, codes);
   encoded_pose_.Assign(pose_features);
   encoded_frames_reused_ += static_cast<uint64_t>(unchanged);
-  return codes;
 }
 
 const NetworkOutput& NetworkMemory::Keep(NetworkInput* in, NetworkOutput&& out) {
@@ -103,23 +107,27 @@ std::string LearnedPredictor::Variant() const {
 }
 
 NetworkInput LearnedPredictor::Tokenise(const PredictorInput& input) const {
+  NetworkInput in;
+  TokeniseInto(input, &in);
+  return in;
+}
+
+void LearnedPredictor::TokeniseInto(const PredictorInput& input, NetworkInput* in) const {
   const int n = static_cast<int>(input.frames.size());
   if (n < MinInputFrames())
     throw std::invalid_argument("learned predictor needs at least " + std::to_string(MinInputFrames()) +
                                 " input frames, got " + std::to_string(n));
   const ForecastModel& m = *model_;
-  NetworkInput in;
   if (std::vector<CanonicalWindow>& spares = SpareWindows(); !spares.empty()) {
-    in.window = std::move(spares.back());
+    in->window = std::move(spares.back());
     spares.pop_back();
   }
-  MakeCanonicalWindowInto(input.frames, input.objects, &in.window);
-  in.codes_in = std::min(n / kFramesPerCode, m.MaxInputCodes());
-  in.begin = (n / kFramesPerCode - in.codes_in) * kFramesPerCode;
-  in.pose_features = PoseFeatures(m.normalizer, in.window, in.begin, in.codes_in * kFramesPerCode);
-  in.gaze_features = GazeFeatures(m.normalizer, in.window, in.begin, in.codes_in);
-  in.object_features = ObjectFeatures(m.normalizer, in.window);
-  return in;
+  MakeCanonicalWindowInto(input.frames, input.objects, &in->window);
+  in->codes_in = std::min(n / kFramesPerCode, m.MaxInputCodes());
+  in->begin = (n / kFramesPerCode - in->codes_in) * kFramesPerCode;
+  PoseFeaturesInto(m.normalizer, in->window, in->begin, in->codes_in * kFramesPerCode, &in->pose_features);
+  GazeFeaturesInto(m.normalizer, in->window, in->begin, in->codes_in, &in->gaze_features);
+  ObjectFeaturesInto(m.normalizer, in->window, &in->object_features);
 }
 
 namespace {
@@ -148,12 +156,15 @@ void StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMemory
   d.out.codes.ended = false;
   d.out.codes.end_probability = 0;
   std::vector<int>& input_codes = d.out.codes.input_codes;
-  input_codes = memory ? memory->Encode(*m.vqvae, in.pose_features) : m.vqvae->Encode(in.pose_features);
+  if (memory)
+    memory->Encode(*m.vqvae, in.pose_features, &input_codes);
+  else
+    input_codes = m.vqvae->Encode(in.pose_features);
   const Generator<float>& gen = *m.generator;
   const int read =
       memory ? memory->ReusePrefix(in.object_features, input_codes, gaze, &d.state, &d.logits) : -1;
   if (read < 0) {
-    d.state = gen.Begin(in.object_features, input_codes, gaze, &d.logits);
+    gen.BeginInto(in.object_features, input_codes, gaze, &d.state, &d.logits);
   } else if (read < in.codes_in) {
     thread_local std::vector<int> unread;  // the codes and gaze rows not yet read; held only in this call
     thread_local Mat<float> unread_gaze;
@@ -265,7 +276,8 @@ LearnedForecast LearnedPredictor::Run(const PredictorInput& input, ForecastMemor
 
 void LearnedPredictor::RunInto(const PredictorInput& input, ForecastMemory* memory,
                                LearnedForecast* out) const {
-  NetworkInput in = Tokenise(input);
+  thread_local NetworkInput in;  // its features keep their storage while their size does
+  TokeniseInto(input, &in);
   auto* kept = dynamic_cast<NetworkMemory*>(memory);
   if (!kept) return Assemble(input, std::move(in), RunNetworks(in), out);
   const NetworkOutput* networks = kept->Reuse(in);
@@ -314,7 +326,7 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, Lea
   to_run.clear();
   for (size_t i = 0; i < n; ++i) {
     try {
-      ins[i] = Tokenise(*requests[i].input);
+      TokeniseInto(*requests[i].input, &ins[i]);
     } catch (const std::exception& e) {
       fail(i, e.what());
       continue;
@@ -355,8 +367,11 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, Lea
 }
 
 void LearnedPredictor::PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const {
+  ForecastResult result;
   RunEach(requests, [&](size_t i, LearnedResult& r) {
-    sink(i, {std::move(r.learned.forecast), std::move(r.error)});
+    std::swap(result.forecast, r.learned.forecast);
+    result.error.assign(r.error);
+    sink(i, result);
   });
 }
 

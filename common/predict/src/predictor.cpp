@@ -3,17 +3,30 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "gazecast/core/nested_scratch.hpp"
+
 namespace gazecast {
 
+namespace {
+
+// The result PredictEach hands its sink, kept for the thread's next one at the same depth.
+struct ResultOfOneCall {
+  ForecastResult result;
+};
+
+}  // namespace
+
 void Predictor::PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const {
+  const NestedScratch<ResultOfOneCall> call;
+  ForecastResult& result = call->result;
   for (size_t i = 0; i < requests.size(); ++i) {
-    ForecastResult result;
+    result.error.clear();
     try {
-      result.forecast = PredictReusing(*requests[i].input, requests[i].memory);
+      PredictInto(*requests[i].input, requests[i].memory, &result.forecast);
     } catch (const std::exception& e) {
       result.error = e.what();
     }
-    sink(i, std::move(result));
+    sink(i, result);
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/kinematics.hpp"
+#include "gazecast/core/nested_scratch.hpp"
 
 namespace gazecast {
 
@@ -63,6 +64,11 @@ ServedParts& PartsOfThisThread() {
   return parts;
 }
 
+// The result PredictEach hands its sink, kept for the thread's next one at the same depth.
+struct ResultOfOneCall {
+  ForecastResult result;
+};
+
 bool Usable(const BlendWeights& w) {
   double sum = 0;
   for (double x : w) sum += x;
@@ -73,6 +79,13 @@ bool Usable(const BlendWeights& w) {
 
 Forecast Blend(const ServedParts& parts, const BlendSchedule& schedule,
                const std::vector<SceneObject>& objects, double frame_rate) {
+  Forecast out;
+  BlendInto(parts, schedule, objects, frame_rate, &out);
+  return out;
+}
+
+void BlendInto(const ServedParts& parts, const BlendSchedule& schedule,
+               const std::vector<SceneObject>& objects, double frame_rate, Forecast* forecast) {
   double total = 0, mean_length = 0;
   size_t length = 1;
   int heaviest = 0;
@@ -83,7 +96,8 @@ Forecast Blend(const ServedParts& parts, const BlendSchedule& schedule,
     mean_length += schedule.far[c] * parts.forecasts[c].frames.size();
     if (schedule.far[c] > schedule.far[heaviest]) heaviest = c;
   }
-  Forecast out;
+  ResetKeepingCapacity(forecast);
+  Forecast& out = *forecast;
   out.frames.assign(length, Pose::Zero());
   for (size_t k = 0; k < length; ++k) {
     const BlendWeights weights = schedule.At(k);
@@ -100,7 +114,6 @@ Forecast Blend(const ServedParts& parts, const BlendSchedule& schedule,
   out.moving_hand = parts.forecasts[heaviest].moving_hand;
   out.out_of_distribution = parts.out_of_distribution;
   ChooseTarget(objects, &out);
-  return out;
 }
 
 ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> model)
@@ -146,32 +159,39 @@ void ServedPredictor::PartsInto(const PredictorInput& input, LearnedForecast&& l
 }
 
 Forecast ServedPredictor::PredictReusing(const PredictorInput& input, ForecastMemory* memory) const {
+  Forecast forecast;
+  PredictInto(input, memory, &forecast);
+  return forecast;
+}
+
+void ServedPredictor::PredictInto(const PredictorInput& input, ForecastMemory* memory, Forecast* out) const {
   thread_local LearnedForecast learned;  // read only in this call; its capacity is kept for the next
   learned_.RunInto(input, memory, &learned);
   ServedParts& parts = PartsOfThisThread();
   PartsInto(input, std::move(learned), &parts);
-  return Serve(input, parts);
+  ServeInto(input, parts, out);
 }
 
 void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const {
   if (requests.size() == 1) return Predictor::PredictEach(requests, sink);  // nothing to step together
+  const NestedScratch<ResultOfOneCall> call;
   learned_.RunEach(requests, [&](size_t i, LearnedResult& learned) {
-    ForecastResult result;
-    result.error = std::move(learned.error);
+    ForecastResult& result = call->result;
+    result.error.assign(learned.error);
     if (result.error.empty()) {
       try {
         ServedParts& parts = PartsOfThisThread();
         PartsInto(*requests[i].input, std::move(learned.learned), &parts);
-        result.forecast = Serve(*requests[i].input, parts);
+        ServeInto(*requests[i].input, parts, &result.forecast);
       } catch (const std::exception& e) {
         result.error = e.what();
       }
     }
-    sink(i, std::move(result));
+    sink(i, result);
   });
 }
 
-Forecast ServedPredictor::Serve(const PredictorInput& input, const ServedParts& parts) const {
+void ServedPredictor::ServeInto(const PredictorInput& input, const ServedParts& parts, Forecast* out) const {
   const model::ServingParams& serving = learned_.Model().serving;
   BlendSchedule schedule = model::RuleSchedule(parts.agreement);
   if (serving.fitted) {
@@ -179,14 +199,13 @@ Forecast ServedPredictor::Serve(const PredictorInput& input, const ServedParts& 
                                                    parts.out_of_distribution, parts.gazed_label_known);
     if (Usable(fitted.near) && Usable(fitted.far)) schedule = fitted;
   }
-  Forecast f = Blend(parts, schedule, input.objects, input.frame_rate);
-  if (!serving.calibration.empty() && f.target_object_id >= 0)
-    f.target_probability = model::Calibrated(
+  BlendInto(parts, schedule, input.objects, input.frame_rate, out);
+  if (!serving.calibration.empty() && out->target_object_id >= 0)
+    out->target_probability = model::Calibrated(
         serving.calibration,
-        model::CalibrationFeatures(f.target_probability, f.target_object_id == parts.gazed_object_id,
+        model::CalibrationFeatures(out->target_probability, out->target_object_id == parts.gazed_object_id,
                                    parts.agreement != GazeAgreement::kNoGaze, parts.input_frames,
                                    parts.out_of_distribution));
-  return f;
 }
 
 }  // namespace gazecast

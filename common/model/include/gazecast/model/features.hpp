@@ -49,5 +49,9 @@ Mat<float> PoseTargets(const Normalizer& n, const CanonicalWindow& w, int begin,
 // four frames of code t in row t.
 Mat<float> GazeFeatures(const Normalizer& n, const CanonicalWindow& w, int begin, int codes);
 Mat<float> ObjectFeatures(const Normalizer& n, const CanonicalWindow& w);  // (m × kObjectFeatureDims)
+// The same into `out`, resized (Eigen keeps its storage when the size is the one it had).
+void PoseFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int count, Mat<float>* out);
+void GazeFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int codes, Mat<float>* out);
+void ObjectFeaturesInto(const Normalizer& n, const CanonicalWindow& w, Mat<float>* out);
 
 }  // namespace gazecast::model

@@ -60,6 +60,9 @@ class Generator {
   DecodeState<S> Begin(const Mat<S>& objects, Mat<S>* logits) const;
   DecodeState<S> Begin(const Mat<S>& objects, const std::vector<int>& codes, const Mat<S>& gaze_rows,
                        Mat<S>* logits) const;
+  // Begin into `state`, whose caches and buffers keep their storage.
+  void BeginInto(const Mat<S>& objects, const std::vector<int>& codes, const Mat<S>& gaze_rows,
+                 DecodeState<S>* state, Mat<S>* logits) const;
   const Mat<S>& Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const;
   const Mat<S>& Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows, DecodeState<S>* state) const;
   // One Step for each of several decodings in one pass over the weights: code i and gaze row i go to

@@ -19,9 +19,10 @@ class ObjectEncoder {
   Mat<S> Forward(const Mat<S>& objects);  // (objects × in) → (1 × dim)
   Mat<S> Backward(const Mat<S>& dy);      // → gradient per object row
   Mat<S> Apply(const Mat<S>& objects) const;
+  void ApplyInto(const Mat<S>& objects, Mat<S>* token) const;  // the intermediates in the thread's buffers
 
  private:
-  Mat<S> Pool(const Mat<S>& h, std::vector<int>* argmax) const;
+  void Pool(const Mat<S>& h, std::vector<int>* argmax, Mat<S>* pooled) const;
 
   Linear<S> per_object_, out_;
   Relu<S> relu_;

@@ -32,6 +32,7 @@ class Quantizer {
   Mat<S> Backward(const Mat<S>& dquantized, S scale);
 
   std::vector<int> Nearest(const Eigen::Ref<const Mat<S>>& e) const;
+  void NearestInto(const Eigen::Ref<const Mat<S>>& e, std::vector<int>* codes) const;  // keeps its capacity
   Mat<S> Lookup(const std::vector<int>& codes) const;
   void LookupInto(const std::vector<int>& codes, S* q) const;  // the codes' rows, one after another
 

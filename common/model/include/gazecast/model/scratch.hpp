@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <memory>
 #include <vector>
 
 #include "gazecast/model/arena.hpp"
@@ -47,36 +46,6 @@ struct KeptRows {
   // The rows held for `cols`-wide output: none if it was of another width.
   int RowsOf(int cols) const { return values.cols() == cols ? rows : 0; }
   Eigen::Map<const Mat<S>> Output() const { return {values.data(), rows, values.cols()}; }
-};
-
-// The calling thread's T for a function that a callback it calls may enter again on the same thread (a
-// result sink forecasting another device): each depth of entry has its own T, kept with its storage for the
-// thread's next call at that depth. Hold one for the whole call; T must be a type of that function alone.
-template <class T>
-class NestedScratch {
- public:
-  NestedScratch() {
-    std::vector<std::unique_ptr<T>>& kept = Kept();
-    if (kept.size() <= Depth()) kept.push_back(std::make_unique<T>());
-    mine_ = kept[Depth()++].get();
-  }
-  ~NestedScratch() { --Depth(); }
-  NestedScratch(const NestedScratch&) = delete;
-  NestedScratch& operator=(const NestedScratch&) = delete;
-
-  T& operator*() const { return *mine_; }
-  T* operator->() const { return mine_; }
-
- private:
-  static std::vector<std::unique_ptr<T>>& Kept() {
-    thread_local std::vector<std::unique_ptr<T>> kept;
-    return kept;
-  }
-  static size_t& Depth() {
-    thread_local size_t depth = 0;
-    return depth;
-  }
-  T* mine_;
 };
 
 }  // namespace gazecast::model

@@ -33,8 +33,9 @@ class VqVae {
   Mat<S> Backward(S loss_scale);
 
   std::vector<int> Encode(const Mat<S>& x) const;  // 4n frames → n codes
-  // Encode through VqEncoder::ApplyFrom: the trace of an input whose first `unchanged` rows were x's.
-  std::vector<int> EncodeFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const;
+  // Encode into `codes` through VqEncoder::ApplyFrom: the trace of an input whose first `unchanged` rows
+  // were x's.
+  void EncodeFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace, std::vector<int>* codes) const;
   Mat<S> Decode(const std::vector<int>& codes) const;
   void DecodeInto(const std::vector<int>& codes, KeptRows<S>* frames) const;
 

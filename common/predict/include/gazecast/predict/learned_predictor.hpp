@@ -55,7 +55,8 @@ class NetworkMemory : public ForecastMemory {
   const NetworkOutput& Keep(NetworkInput* in, NetworkOutput&& out);
 
   // How many leading tokens of (objects, codes, gaze) the kept transformer state has read, if they are the
-  // leading tokens of this input (at most codes.size()), else -1; `state` and `logits` become that state.
+  // leading tokens of this input (at most codes.size()), else -1. `state` takes the state Recycle kept,
+  // for its buffers; if the tokens are this input's, it and `logits` become the kept state.
   int ReusePrefix(const model::Mat<float>& objects, const std::vector<int>& codes,
                   const model::Mat<float>& gaze, model::DecodeState<float>* state, model::Mat<float>* logits);
   void KeepPrefix(const model::Mat<float>& objects, const std::vector<int>& codes,
@@ -66,9 +67,11 @@ class NetworkMemory : public ForecastMemory {
   // The output Keep replaced, for the next decoding to fill: its code lists keep their capacity.
   NetworkOutput TakeSpareOutput() { return std::move(spare_output_); }
 
-  // The codes of these encoder input rows (VqVae::Encode), with a frozen model from the encoder's trace of
-  // the last rows encoded here: only the rows after their common leading ones are encoded again.
-  std::vector<int> Encode(const model::VqVae<float>& vqvae, const model::Mat<float>& pose_features);
+  // The codes of these encoder input rows (VqVae::Encode) into `codes`, with a frozen model from the
+  // encoder's trace of the last rows encoded here: only the rows after their common leading ones are
+  // encoded again.
+  void Encode(const model::VqVae<float>& vqvae, const model::Mat<float>& pose_features,
+              std::vector<int>* codes);
 
   uint64_t Reused() const { return reused_; }
   uint64_t Computed() const { return computed_; }
@@ -124,6 +127,8 @@ class LearnedPredictor : public Predictor {
   // Run is Tokenise, RunNetworks (encoder, transformer, decoder) unless `memory` (a NetworkMemory, or
   // null) holds their output for this input, then the forecast in world coordinates.
   NetworkInput Tokenise(const PredictorInput& input) const;
+  // Tokenise into `in`, whose features keep their storage where their sizes stay.
+  void TokeniseInto(const PredictorInput& input, NetworkInput* in) const;
   NetworkOutput RunNetworks(const NetworkInput& in, NetworkMemory* memory = nullptr) const;
   LearnedForecast Run(const PredictorInput& input, ForecastMemory* memory = nullptr) const;
   // Run into `out`, whose frames and codes keep their capacity.

@@ -40,11 +40,16 @@ class Predictor {
   virtual Forecast PredictReusing(const PredictorInput& input, ForecastMemory* /*memory*/) const {
     return Predict(input);
   }
+  // PredictReusing into `out`, whose frames a predictor may fill without reallocating them.
+  virtual void PredictInto(const PredictorInput& input, ForecastMemory* memory, Forecast* out) const {
+    *out = PredictReusing(input, memory);
+  }
   virtual std::unique_ptr<ForecastMemory> NewMemory() const { return nullptr; }
   // PredictReusing for each request, each result what it alone would give (an input it throws for gets
   // the error), to `sink` once, as soon as it is ready; a predictor may share work between them. The
-  // memories must be distinct.
-  using ResultSink = FunctionRef<void(size_t index, ForecastResult result)>;
+  // memories must be distinct. The result is the predictor's, the sink's to read or take from during its
+  // call; what the sink leaves in it keeps its storage for the next.
+  using ResultSink = FunctionRef<void(size_t index, ForecastResult& result)>;
   virtual void PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const;
   virtual std::string ModelId() const = 0;  // names the model, e.g. "constant-velocity" or a file's id
   virtual std::string Variant() const = 0;  // fusion variant ("linear", "conv", "sum", "none") or "baseline"

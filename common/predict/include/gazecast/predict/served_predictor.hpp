@@ -37,6 +37,9 @@ struct ServedParts {
 // its time to contact the mean of their lengths by those weights.
 Forecast Blend(const ServedParts& parts, const model::BlendSchedule& schedule,
                const std::vector<SceneObject>& objects, double frame_rate);
+// Blend into `out`, whose frames keep their capacity.
+void BlendInto(const ServedParts& parts, const model::BlendSchedule& schedule,
+               const std::vector<SceneObject>& objects, double frame_rate, Forecast* out);
 
 class ServedPredictor : public Predictor {
  public:
@@ -46,6 +49,7 @@ class ServedPredictor : public Predictor {
 
   Forecast Predict(const PredictorInput& input) const override { return PredictReusing(input, nullptr); }
   Forecast PredictReusing(const PredictorInput& input, ForecastMemory* memory) const override;
+  void PredictInto(const PredictorInput& input, ForecastMemory* memory, Forecast* out) const override;
   std::unique_ptr<ForecastMemory> NewMemory() const override { return learned_.NewMemory(); }
   // The learned forecasts' decoding steps taken together (LearnedPredictor::RunEach); a lone request is
   // PredictReusing's, which is that to the bit once the model is frozen.
@@ -65,7 +69,8 @@ class ServedPredictor : public Predictor {
   // Every field of `parts` made anew. The rule forecasts' frames keep their capacity; the learned forecast
   // is swapped in.
   void PartsInto(const PredictorInput& input, LearnedForecast&& learned, ServedParts* parts) const;
-  Forecast Serve(const PredictorInput& input, const ServedParts& parts) const;  // the blend, calibrated
+  // The blend, calibrated, into `out`.
+  void ServeInto(const PredictorInput& input, const ServedParts& parts, Forecast* out) const;
 
   LearnedPredictor learned_;
   ConstantVelocityPredictor constant_velocity_;
