@@ -276,7 +276,7 @@ TEST(InputPipeline, ADevicesMemoryChangesNoForecastOfTheShippedModel) {
 
 // Several devices' forecasts asked at once, as a server worker asks for a batch, each device with its own
 // memory: every one equals the forecast that device gets alone to the bit, while devices' reaches end at
-// different times, and an input too short to forecast fails alone.
+// different times, and an input too short to forecast fails alone, with no frames.
 TEST(InputPipeline, SeveralDevicesForecastTogetherExactlyAsEachAlone) {
   const ServedPredictor served(std::shared_ptr<const model::ForecastModel>(
       model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors")));
@@ -312,12 +312,14 @@ TEST(InputPipeline, SeveralDevicesForecastTogetherExactlyAsEachAlone) {
       requests.insert(requests.begin() + static_cast<long>(n / 2), {&too_short, nullptr});
       std::vector<ForecastResult> results(requests.size());
       std::vector<int> given(requests.size(), 0);
+      // Copied, not taken: what a result leaves in the predictor's storage must not reach another.
       served.PredictEach(requests,
-                         [&](size_t i, ForecastResult& r) { results.at(i) = std::move(r), ++given.at(i); });
+                         [&](size_t i, const ForecastResult& r) { results.at(i) = r, ++given.at(i); });
       ASSERT_EQ(given, std::vector<int>(requests.size(), 1)) << "each result once";
       for (size_t r = 0, i = 0; r < results.size(); ++r) {
         if (requests[r].input == &too_short) {
           EXPECT_NE(results[r].error.find("input frames"), std::string::npos) << results[r].error;
+          EXPECT_TRUE(results[r].forecast.frames.empty()) << "a failed result with another's frames";
           continue;
         }
         ASSERT_EQ(results[r].error, "");

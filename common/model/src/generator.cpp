@@ -49,8 +49,8 @@ const Mat<S>& Generator<S>::Head(const Mat<S>& tokens, DecodeState<S>* state) co
   const int rows = static_cast<int>(tokens.rows());
   if (state->position + rows > config_.max_tokens)
     throw std::out_of_range("decoding past the position table");
-  // Several tokens at once (a decoding's start) go through buffers of the thread's, so that the state's
-  // stay the size of one step's.
+  // Several tokens at once (a decoding's start, an extension by several codes) go through buffers of the
+  // thread's, so that the state's stay the size of one step's.
   thread_local Mat<S> many_stream;
   thread_local BlockBuffers<S> many_block;
   Mat<S>& x = rows == 1 ? state->stream : many_stream;

@@ -309,18 +309,23 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, Lea
   std::vector<NetworkMemory*>& kept = call->kept;
   kept.assign(n, nullptr);
   const auto fail = [&](size_t i, const char* error) {
+    LearnedForecast& learned = results[i].learned;  // nothing of another request's
+    ResetKeepingCapacity(&learned.forecast);
+    learned.codes.input_codes.clear();
+    learned.codes.predicted_codes.clear();
+    learned.codes.ended = false;
+    learned.codes.end_probability = learned.input_reconstruction_error = 0;
     results[i].error = error;
     sink(i, results[i]);
   };
   const auto deliver = [&](size_t i, const NetworkOutput& networks) {
-    LearnedResult& result = results[i];
-    result.error.clear();
+    results[i].error.clear();
     try {
-      Assemble(*requests[i].input, std::move(ins[i]), networks, &result.learned);
+      Assemble(*requests[i].input, std::move(ins[i]), networks, &results[i].learned);
     } catch (const std::exception& e) {
-      result.error = e.what();
+      return fail(i, e.what());
     }
-    sink(i, result);
+    sink(i, results[i]);
   };
   std::vector<size_t>& to_run = call->to_run;
   to_run.clear();

@@ -10,20 +10,21 @@ namespace gazecast {
 namespace {
 
 // The result PredictEach hands its sink, kept for the thread's next one at the same depth.
-struct ResultOfOneCall {
+struct ResultOfEachRequest {
   ForecastResult result;
 };
 
 }  // namespace
 
 void Predictor::PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const {
-  const NestedScratch<ResultOfOneCall> call;
+  const NestedScratch<ResultOfEachRequest> call;
   ForecastResult& result = call->result;
   for (size_t i = 0; i < requests.size(); ++i) {
     result.error.clear();
     try {
       PredictInto(*requests[i].input, requests[i].memory, &result.forecast);
     } catch (const std::exception& e) {
+      ResetKeepingCapacity(&result.forecast);  // no frames of the request before, nor half of this one's
       result.error = e.what();
     }
     sink(i, result);

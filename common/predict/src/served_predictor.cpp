@@ -64,8 +64,8 @@ ServedParts& PartsOfThisThread() {
   return parts;
 }
 
-// The result PredictEach hands its sink, kept for the thread's next one at the same depth.
-struct ResultOfOneCall {
+// The result the served PredictEach hands its sink, kept for the thread's next one at the same depth.
+struct ServedResultOfEachRequest {
   ForecastResult result;
 };
 
@@ -174,7 +174,7 @@ void ServedPredictor::PredictInto(const PredictorInput& input, ForecastMemory* m
 
 void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const {
   if (requests.size() == 1) return Predictor::PredictEach(requests, sink);  // nothing to step together
-  const NestedScratch<ResultOfOneCall> call;
+  const NestedScratch<ServedResultOfEachRequest> call;
   learned_.RunEach(requests, [&](size_t i, LearnedResult& learned) {
     ForecastResult& result = call->result;
     result.error.assign(learned.error);
@@ -187,6 +187,7 @@ void ServedPredictor::PredictEach(const std::vector<ForecastRequest>& requests, 
         result.error = e.what();
       }
     }
+    if (!result.error.empty()) ResetKeepingCapacity(&result.forecast);  // nothing of another request's
     sink(i, result);
   });
 }

@@ -9,7 +9,8 @@ namespace gazecast {
 
 // The calling thread's T for a function that a callback it calls may enter again on the same thread (a
 // result sink forecasting another device): each depth of entry has its own T, kept with its storage for the
-// thread's next call at that depth. Hold one for the whole call; T must be a type of that function alone.
+// thread's next call at that depth, with what that call left in it. Hold one for the whole call; give each
+// function its own T, so that no other function's call finds its contents.
 template <class T>
 class NestedScratch {
  public:

@@ -28,8 +28,9 @@ template <class S>
 struct DecodeState {
   std::vector<KvCache<S>> caches;
   int position = 0;
-  // Kept from step to step, so that a step of as many rows as the last allocates only its token: the
-  // residual stream, the blocks' intermediates, the last row, its norm and logits.
+  // Kept from step to step, so that a one-token step allocates nothing: the residual stream and the blocks'
+  // intermediates of one-token reads (reads of several tokens use the thread's), the last row, its norm
+  // and logits.
   Mat<S> stream, last, normed, logits;
   BlockBuffers<S> block;
 
