@@ -315,8 +315,8 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan10Blocks)
 
 // Two devices a PredictEach: 20.5 per forecast after stop 37, 10.8 since RunEach and RunNetworksEach keep
 // their lists, results and decodings for the thread's next call, callbacks are passed by reference
-// (FunctionRef) and a thread keeps a window for each forecast of a batch, as many as a lone device's then;
-// 7.6 since the features, codes, a decoding's start and the blend go into kept storage (stop 38).
+// (FunctionRef) and a thread keeps the windows of a batch's first 2 requests, as many as a lone device's
+// then; 7.6 since the features, codes, a decoding's start and the blend go into kept storage (stop 38).
 TEST(Allocations, BatchedServedForecastsAllocateFewerThan10BlocksEach) {
   const auto batched = AllocationsPerServedForecast(Served(), 2, AsTheServer);
   if (!batched) GTEST_SKIP() << "allocations are not counted in this build";

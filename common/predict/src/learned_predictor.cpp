@@ -21,9 +21,14 @@ double Probability(const Mat<float>& logits, int index) {
   return 1.0 / (logits.array() - top).exp().sum() * std::exp(logits(0, index) - top);
 }
 
-// Windows handed back by Recycle, for the thread's next Tokenise calls: as many as a batch of forecasts
-// holds at once, up to a bound.
-constexpr size_t kMaxSpareWindows = 64;
+// How many requests of a batch keep their storage (input, result, decoding, window) for the thread's next
+// batch. Each holds about 0.2 MB; a larger batch's other requests allocate theirs each time, so that a
+// thread's memory does not stay at the largest batch it once had (the soak's RSS check: 8 kept gave
+// +4.4 % after warm-up, 2 gave +3.6 and +4.0 %, 46871dd +3.2 %).
+constexpr size_t kKeptRequests = 2;
+
+// Windows handed back by Recycle, for the thread's next Tokenise calls.
+constexpr size_t kMaxSpareWindows = kKeptRequests;
 std::vector<CanonicalWindow>& SpareWindows() {
   thread_local std::vector<CanonicalWindow> spares;
   return spares;
@@ -266,6 +271,7 @@ void LearnedPredictor::RunNetworksEach(const std::vector<const NetworkInput*>& i
     }
     open.resize(still_open);
   }
+  if (decodings.size() > kKeptRequests) decodings.resize(kKeptRequests);
 }
 
 LearnedForecast LearnedPredictor::Run(const PredictorInput& input, ForecastMemory* memory) const {
@@ -369,6 +375,7 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, Lea
       computed(j, std::move(*alone));
     }
   }
+  if (ins.size() > kKeptRequests) ins.resize(kKeptRequests), results.resize(kKeptRequests);
 }
 
 void LearnedPredictor::PredictEach(const std::vector<ForecastRequest>& requests, ResultSink sink) const {
