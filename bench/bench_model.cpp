@@ -121,7 +121,7 @@ void BM_EncodeNextCode(benchmark::State& state) {
   const model::ForecastModel& m = Predictor().Model();
   const Trial& trial = Trials()[0];
   const NetworkInput in = Predictor().Tokenise(TrialWindow(trial, DetectedOnset(trial, m.onset), 44));
-  const model::Mat<float>& longer = in.pose_features;
+  const model::ConstMatMap<float> longer = in.pose_features.Output();
   model::EncoderTrace<float> shorter;
   std::vector<int> codes;
   m.vqvae->EncodeFrom(longer.topRows(40), 0, &shorter, &codes);
@@ -200,12 +200,12 @@ void BM_DecodingSteps(benchmark::State& state) {
   const Trial& trial = Trials()[0];
   const NetworkInput in =
       Predictor().Tokenise(TrialWindow(trial, DetectedOnset(trial, Predictor().Model().onset), 8));
-  const std::vector<int> observed = Predictor().Model().vqvae->Encode(in.pose_features);
-  const model::Mat<float> held = in.gaze_features.bottomRows(1);
+  const std::vector<int> observed = Predictor().Model().vqvae->Encode(in.pose_features.Output());
+  const model::Mat<float> held = in.gaze_features.Output().bottomRows(1);
   const std::vector<int> codes = {3, 14, 15, 92, 65};
   model::Mat<float> logits;
   model::DecodeState<float> prefix = gen.Begin(in.object_features, &logits);
-  gen.Extend(observed, in.gaze_features, &prefix);
+  gen.Extend(observed, in.gaze_features.Output(), &prefix);
   for (auto _ : state) {
     state.PauseTiming();
     std::vector<model::DecodeState<float>> decodings(static_cast<size_t>(devices), prefix);

@@ -75,8 +75,8 @@ int WritePeerCase(const PeerCaseArgs& a) {
         },
         a.repeats);
     cases.push_back({{"frames", static_cast<int>(input.frames.size())},
-                     {"pose_features", Rows(in.pose_features)},
-                     {"gaze_features", Rows(in.gaze_features)},
+                     {"pose_features", Rows(in.pose_features.Output())},
+                     {"gaze_features", Rows(in.gaze_features.Output())},
                      {"object_features", Rows(in.object_features)},
                      {"input_codes", f.codes.input_codes},
                      {"predicted_codes", f.codes.predicted_codes},

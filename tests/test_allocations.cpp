@@ -269,6 +269,7 @@ std::optional<double> AllocationsPerServedForecast(const ServedPredictor& served
     reach(inputs, memories);
   };
   one_reach();
+  if (which == Devices::kFromTheReachBefore) one_reach();  // buffers that take turns have seen every size
   const auto allocations = AllocationsOf(one_reach);
   if (!allocations) return std::nullopt;
   return static_cast<double>(*allocations) / static_cast<double>(inputs.size() * devices);
@@ -281,10 +282,12 @@ const ServedPredictor& Served() {
 }
 
 // The devices' forecasts as the server's worker asks for them: each input for every device in one
-// PredictEach (a lone device: one request a call), the request list made once, as the worker keeps its own.
+// PredictEach (a lone device: one request a call), the request list kept from call to call, as the worker
+// keeps its own.
 void AsTheServer(const std::vector<PredictorInput>& inputs,
                  const std::vector<std::unique_ptr<ForecastMemory>>& memories) {
-  std::vector<ForecastRequest> requests(memories.size());
+  static std::vector<ForecastRequest> requests;
+  requests.resize(memories.size());
   for (const PredictorInput& input : inputs) {
     for (size_t d = 0; d < memories.size(); ++d) requests[d] = {&input, memories[d].get()};
     Served().PredictEach(requests, [](size_t, const ForecastResult& result) {
@@ -299,44 +302,48 @@ void AsTheServer(const std::vector<PredictorInput>& inputs,
 // timing, calibration, quantizer and decoding steps are off the heap; a device's memory takes what it keeps),
 // 8.2 after stop 38 (the object features, the codes, the decoding's start). Through PredictEach, as the
 // server's worker calls it for a lone device, it was 65.6 until the batched decoding step had buffers of the
-// thread's; since stop 38, 7.2: it also blends into a result of the thread's. Most of what is left is a new
-// device's memory growing its kept rows. A bound a few above today's, not the aim (none); the tests above
-// pin the parts'.
-TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan10Blocks) {
+// thread's; since stop 38, 7.2: it also blends into a result of the thread's. Since stop 39 6.4 and 5.3: the
+// feature rows and the token fusion's buffers keep their storage. What is left is a new device's memory
+// growing its kept rows (none on its next reach, below). A bound a few above today's, not the aim (none);
+// the tests above pin the parts'.
+TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan8Blocks) {
   const auto alone = AllocationsPerServedForecast(Served(), 1, [](const auto& inputs, const auto& memories) {
     for (const PredictorInput& input : inputs) Served().PredictReusing(input, memories[0].get());
   });
   if (!alone) GTEST_SKIP() << "allocations are not counted in this build";
   const auto as_the_server = AllocationsPerServedForecast(Served(), 1, AsTheServer);
   std::cout << *alone << " allocations per forecast, " << *as_the_server << " through PredictEach\n";
-  EXPECT_LT(*alone, 10.0);
-  EXPECT_LT(*as_the_server, 10.0);
+  EXPECT_LT(*alone, 8.0);
+  EXPECT_LT(*as_the_server, 8.0);
 }
 
 // Two devices a PredictEach: 20.5 per forecast after stop 37, 10.8 since RunEach and RunNetworksEach keep
 // their lists, results and decodings for the thread's next call, callbacks are passed by reference
 // (FunctionRef) and a thread keeps the windows of a batch's first 2 requests, as many as a lone device's
-// then; 7.6 since the features, codes, a decoding's start and the blend go into kept storage (stop 38).
-TEST(Allocations, BatchedServedForecastsAllocateFewerThan10BlocksEach) {
+// then; 7.6 since the features, codes, a decoding's start and the blend go into kept storage (stop 38); 5.3
+// since the feature rows and the token fusion's buffers keep theirs (stop 39).
+TEST(Allocations, BatchedServedForecastsAllocateFewerThan8BlocksEach) {
   const auto batched = AllocationsPerServedForecast(Served(), 2, AsTheServer);
   if (!batched) GTEST_SKIP() << "allocations are not counted in this build";
   std::cout << *batched << " allocations per forecast\n";
-  EXPECT_LT(*batched, 10.0);
+  EXPECT_LT(*batched, 8.0);
 }
 
-// A server's device makes reach after reach with one memory, whose kept rows have grown in the first: on
-// its next reach, through the server's path, a forecast allocates 2.3 blocks alone and 2.7 two devices at
-// once. The pose and gaze feature matrices are 1 each: Eigen reallocates a matrix whose size changes, and
-// the input grows by a code every other forecast. The rest are the token fusion's buffers of the thread's,
-// reallocated when a call has another row count than the one before: a decoding's start, its first step,
-// and in a batch each device's extension by its new code (one row) between steps of two rows.
-TEST(Allocations, ADevicesNextReachAllocatesLittleMoreThanItsFeatureMatrices) {
+// A server's device makes reach after reach with one memory, whose kept rows have grown in the first two
+// (storage that takes turns between the memory and the thread, such as the forecast's frames, sees its
+// largest size in the second): its next reach, through the server's path, allocates nothing, alone or two
+// devices at once. Until stop 39 a
+// forecast allocated 2.3 blocks alone and 2.7 two at once: the pose and gaze feature matrices, 1 each,
+// which Eigen reallocated as the input grew by a code every other forecast (now kept rows, read through
+// views), and the token fusion's buffers, reallocated as calls alternated between one row and several (now
+// one set for each).
+TEST(Allocations, ADevicesNextReachAllocatesNothing) {
   const auto lone = AllocationsPerServedForecast(Served(), 1, AsTheServer, Devices::kFromTheReachBefore);
   if (!lone) GTEST_SKIP() << "allocations are not counted in this build";
   const auto two = AllocationsPerServedForecast(Served(), 2, AsTheServer, Devices::kFromTheReachBefore);
   std::cout << *lone << " allocations per forecast, " << *two << " two devices at once\n";
-  EXPECT_LT(*lone, 3.0);
-  EXPECT_LT(*two, 3.0);
+  EXPECT_EQ(*lone, 0.0);
+  EXPECT_EQ(*two, 0.0);
 }
 
 }  // namespace

@@ -291,5 +291,22 @@ TEST(Kernels, AFrozenArenaServesTransposedWeightsAndIsReadOnly) {
   EXPECT_THROW(arena.Fill(w, 1, 0.0f), std::logic_error);
 }
 
+// Inference reads rows through views (RowsRef): a block of whole rows is read where it lies and gives the
+// copy's output to the bit; a block of some columns, whose rows do not follow one another, is refused.
+TEST(Kernels, InferenceReadsWholeRowsInPlaceAndRefusesPartialOnes) {
+  Rng rng(6);
+  ParamArena<float> arena;
+  Linear<float> layer(&arena, "fc", 12, 40, rng);
+  arena.FreezeForInference();
+  const Mat<float> x = RandomMat(6, 16, rng).cast<float>();
+  const Mat<float> rows = x.leftCols(12).middleRows(1, 4);
+  Mat<float> from_copy, in_place;
+  layer.ApplyInto(rows, &from_copy);
+  const Mat<float> whole = x.leftCols(12);
+  layer.ApplyInto(whole.middleRows(1, 4), &in_place);
+  EXPECT_EQ(in_place, from_copy);
+  EXPECT_THROW(layer.ApplyInto(x.leftCols(12), &in_place), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace gazecast::model

@@ -1,6 +1,7 @@
 #include "gazecast/model/features.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "gazecast/core/held_frames.hpp"
 #include "gazecast/model/normalizer.hpp"
@@ -82,20 +83,24 @@ Mat<float> PoseTargets(const Normalizer& n, const CanonicalWindow& w, int begin,
   return out;
 }
 
-void PoseFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int count, Mat<float>* out) {
-  out->resize(count, kPoseFeatureDims);
-  NormalisedPoses(n, w, begin, count, out);
-  for (int i = 0; i < count; ++i) out->row(i).tail<2>() = w.tracked.row(Row(w, begin + i)).cast<float>();
+void PoseFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int count,
+                      KeptRows<float>* out) {
+  out->Resize(count, kPoseFeatureDims);
+  Mat<float>& rows = out->values;
+  NormalisedPoses(n, w, begin, count, &rows);
+  for (int i = 0; i < count; ++i) rows.row(i).tail<2>() = w.tracked.row(Row(w, begin + i)).cast<float>();
 }
 
-void GazeFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int codes, Mat<float>* out) {
-  out->resize(codes, kGazeFeatureDims);
+void GazeFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int codes,
+                      KeptRows<float>* out) {
+  out->Resize(codes, kGazeFeatureDims);
+  Mat<float>& rows = out->values;
   for (int c = 0; c < codes; ++c)
     for (int f = 0; f < kFramesPerCode; ++f) {
       const int r = Row(w, begin + c * kFramesPerCode + f);
       for (int axis = 0; axis < 3; ++axis)
-        (*out)(c, kGazeFrameDims * f + axis) = n.Point(w.gaze(r, axis), axis);
-      (*out)(c, kGazeFrameDims * f + 3) = static_cast<float>(w.gaze_valid(r));
+        rows(c, kGazeFrameDims * f + axis) = n.Point(w.gaze(r, axis), axis);
+      rows(c, kGazeFrameDims * f + 3) = static_cast<float>(w.gaze_valid(r));
     }
 }
 
@@ -106,15 +111,15 @@ void ObjectFeaturesInto(const Normalizer& n, const CanonicalWindow& w, Mat<float
 }
 
 Mat<float> PoseFeatures(const Normalizer& n, const CanonicalWindow& w, int begin, int count) {
-  Mat<float> out;
+  KeptRows<float> out;  // new: exactly `count` rows
   PoseFeaturesInto(n, w, begin, count, &out);
-  return out;
+  return std::move(out.values);
 }
 
 Mat<float> GazeFeatures(const Normalizer& n, const CanonicalWindow& w, int begin, int codes) {
-  Mat<float> out;
+  KeptRows<float> out;  // new: exactly `codes` rows
   GazeFeaturesInto(n, w, begin, codes, &out);
-  return out;
+  return std::move(out.values);
 }
 
 Mat<float> ObjectFeatures(const Normalizer& n, const CanonicalWindow& w) {

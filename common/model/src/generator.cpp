@@ -72,15 +72,15 @@ DecodeState<S> Generator<S>::Begin(const Mat<S>& objects, Mat<S>* logits) const 
 
 template <class S>
 DecodeState<S> Generator<S>::Begin(const Mat<S>& objects, const std::vector<int>& codes,
-                                   const Mat<S>& gaze_rows, Mat<S>* logits) const {
+                                   const RowsRef<S>& gaze_rows, Mat<S>* logits) const {
   DecodeState<S> state;
   BeginInto(objects, codes, gaze_rows, &state, logits);
   return state;
 }
 
 template <class S>
-void Generator<S>::BeginInto(const Mat<S>& objects, const std::vector<int>& codes, const Mat<S>& gaze_rows,
-                             DecodeState<S>* state, Mat<S>* logits) const {
+void Generator<S>::BeginInto(const Mat<S>& objects, const std::vector<int>& codes,
+                             const RowsRef<S>& gaze_rows, DecodeState<S>* state, Mat<S>* logits) const {
   state->caches.resize(blocks_.size());
   for (auto& cache : state->caches) cache.Reset(config_.max_tokens, config_.dim);
   state->position = 0;
@@ -97,22 +97,25 @@ void Generator<S>::BeginInto(const Mat<S>& objects, const std::vector<int>& code
 }
 
 template <class S>
-const Mat<S>& Generator<S>::Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const {
+const Mat<S>& Generator<S>::Step(int code, const RowsRef<S>& gaze_row, DecodeState<S>* state) const {
   thread_local std::vector<int> one(1);  // read only in this call
   one[0] = code;
   return Extend(one, gaze_row, state);
 }
 
 template <class S>
-const Mat<S>& Generator<S>::Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows,
+const Mat<S>& Generator<S>::Extend(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
                                    DecodeState<S>* state) const {
-  thread_local Mat<S> tokens;  // read only in this call; Head copies them into the state's stream
+  // Read only in this call; Head copies them into the state's stream. One for a single code, one for several,
+  // so that neither is reallocated as calls alternate.
+  thread_local Mat<S> one_token, many_tokens;
+  Mat<S>& tokens = codes.size() == 1 ? one_token : many_tokens;
   fusion_.ApplyInto(codes, gaze_rows, &tokens);
   return Head(tokens, state);
 }
 
 template <class S>
-const Mat<S>& Generator<S>::StepEach(const std::vector<int>& codes, const Mat<S>& gaze_rows,
+const Mat<S>& Generator<S>::StepEach(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
                                      const std::vector<DecodeState<S>*>& states) const {
   const size_t rows = codes.size();
   if (static_cast<size_t>(gaze_rows.rows()) != rows || states.size() != rows)

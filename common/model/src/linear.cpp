@@ -21,12 +21,12 @@ Mat<S> Linear<S>::Apply(const Mat<S>& x) const {
 }
 
 template <class S>
-void Linear<S>::ApplyInto(const Mat<S>& x, Mat<S>* y) const {
+void Linear<S>::ApplyInto(const RowsRef<S>& x, Mat<S>* y) const {
   const ParamArena<S>* a = arena_;
   y->resize(x.rows(), out_);
   if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernels
-    ArenaAffine(*a, w_, x.data(), static_cast<int>(x.rows()), in_, out_, bias_ ? a->Value(b_) : nullptr,
-                y->data());
+    ArenaAffine(*a, w_, ContiguousData(x), static_cast<int>(x.rows()), in_, out_,
+                bias_ ? a->Value(b_) : nullptr, y->data());
   } else {
     y->noalias() = x * a->ValueMat(w_, out_, in_).transpose();
     if (bias_) y->rowwise() += a->ValueRow(b_, out_);

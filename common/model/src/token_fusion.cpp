@@ -64,11 +64,14 @@ Mat<S> TokenFusion<S>::Apply(const std::vector<int>& codes, const Mat<S>& gaze) 
 }
 
 template <class S>
-void TokenFusion<S>::ApplyInto(const std::vector<int>& codes, const Mat<S>& gaze, Mat<S>* tokens) const {
+void TokenFusion<S>::ApplyInto(const std::vector<int>& codes, const RowsRef<S>& gaze, Mat<S>* tokens) const {
   if (fusion_ == Fusion::kLinear) {
-    // code and gaze rows side by side in matrices of the thread's, reallocated only when the row count
-    // changes
-    thread_local Mat<S> both, g;
+    // Code and gaze rows side by side in matrices of the thread's, reallocated only when the row count
+    // changes; one pair for single rows (a decoding's steps), one for several (its start).
+    thread_local Mat<S> both_one, g_one, both_many, g_many;
+    const bool one = codes.size() == 1;
+    Mat<S>& both = one ? both_one : both_many;
+    Mat<S>& g = one ? g_one : g_many;
     both.resize(static_cast<Eigen::Index>(codes.size()), 2 * dim_);
     for (size_t i = 0; i < codes.size(); ++i)
       both.row(static_cast<Eigen::Index>(i)).head(dim_) = code_.Row(codes[i]);

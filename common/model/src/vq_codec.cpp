@@ -45,13 +45,13 @@ Mat<S> VqEncoder<S>::Backward(const Mat<S>& de) {
 }
 
 template <class S>
-Mat<S> VqEncoder<S>::Apply(const Mat<S>& x) const {
+Mat<S> VqEncoder<S>::Apply(const RowsRef<S>& x) const {
   // Every layer's output goes into the thread's two buffers (scratch.hpp): only the result is allocated.
   const int width = in_.shape().out, rows = in_.shape().OutLength(static_cast<int>(x.rows()));
   thread_local std::vector<S> h_buffer, a_buffer;
   S* h = Grown(h_buffer, static_cast<size_t>(rows) * width);
   S* a = Grown(a_buffer, static_cast<size_t>(rows) * width);
-  int t = in_.ApplyInto(x.data(), static_cast<int>(x.rows()), 0, h);
+  int t = in_.ApplyInto(ContiguousData(x), static_cast<int>(x.rows()), 0, h);
   relu_.ApplyInPlace(h, t, width);
   for (int level = 0; level < 2; ++level) {
     t = down_[level].ApplyInto(h, t, 0, a);
@@ -64,13 +64,13 @@ Mat<S> VqEncoder<S>::Apply(const Mat<S>& x) const {
 }
 
 template <class S>
-Eigen::Map<const Mat<S>> VqEncoder<S>::ApplyFrom(const Mat<S>& x, int unchanged,
+Eigen::Map<const Mat<S>> VqEncoder<S>::ApplyFrom(const RowsRef<S>& x, int unchanged,
                                                  EncoderTrace<S>* trace) const {
   const size_t layers = 2 + 2 + res_[0].size() + res_[1].size();
   std::vector<KeptRows<S>>& out = trace->layers;
   if (out.size() != layers) out.assign(layers, KeptRows<S>());
   size_t i = 0;
-  int changed = in_.ApplyFrom(x.data(), static_cast<int>(x.rows()), unchanged, &out[i]);
+  int changed = in_.ApplyFrom(ContiguousData(x), static_cast<int>(x.rows()), unchanged, &out[i]);
   auto relu_rows = out[i].values.middleRows(changed, out[i].rows - changed);
   relu_rows = relu_rows.cwiseMax(S(0));  // relu_, in place
   const auto next = [&](const auto& layer) {

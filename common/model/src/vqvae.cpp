@@ -33,12 +33,12 @@ Mat<S> VqVae<S>::Backward(S loss_scale) {
 }
 
 template <class S>
-std::vector<int> VqVae<S>::Encode(const Mat<S>& x) const {
+std::vector<int> VqVae<S>::Encode(const RowsRef<S>& x) const {
   return quantizer_.Nearest(encoder_.Apply(x));
 }
 
 template <class S>
-void VqVae<S>::EncodeFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace,
+void VqVae<S>::EncodeFrom(const RowsRef<S>& x, int unchanged, EncoderTrace<S>* trace,
                           std::vector<int>* codes) const {
   quantizer_.NearestInto(encoder_.ApplyFrom(x, unchanged, trace), codes);
 }

@@ -34,22 +34,22 @@ std::vector<CanonicalWindow>& SpareWindows() {
   return spares;
 }
 
-bool Same(const Mat<float>& a, const Mat<float>& b) {
+bool Same(const RowsRef<float>& a, const RowsRef<float>& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
 }
 
 }  // namespace
 
 const NetworkOutput* NetworkMemory::Reuse(const NetworkInput& in) {
-  if (!has_ || !Same(pose_, in.pose_features) || !Same(gaze_, in.gaze_features) ||
-      !Same(objects_, in.object_features))
+  if (!has_ || !Same(pose_.Output(), in.pose_features.Output()) ||
+      !Same(gaze_.Output(), in.gaze_features.Output()) || !Same(objects_, in.object_features))
     return nullptr;
   ++reused_;
   return &output_;
 }
 
 int NetworkMemory::ReusePrefix(const Mat<float>& objects, const std::vector<int>& codes,
-                               const Mat<float>& gaze, DecodeState<float>* state, Mat<float>* logits) {
+                               const RowsRef<float>& gaze, DecodeState<float>* state, Mat<float>* logits) {
   *state = std::move(spare_state_);
   const int kept = static_cast<int>(prefix_codes_.size());
   if (!has_prefix_ || kept > static_cast<int>(codes.size()) || kept > gaze.rows() ||
@@ -64,7 +64,7 @@ int NetworkMemory::ReusePrefix(const Mat<float>& objects, const std::vector<int>
 }
 
 void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>& codes,
-                               const Mat<float>& gaze, const DecodeState<float>& state,
+                               const RowsRef<float>& gaze, const DecodeState<float>& state,
                                const Mat<float>& logits) {
   has_prefix_ = false;  // until the prefix is all of this one's (a copy may throw half way)
   prefix_objects_ = objects;
@@ -75,7 +75,7 @@ void NetworkMemory::KeepPrefix(const Mat<float>& objects, const std::vector<int>
   has_prefix_ = true;
 }
 
-void NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<float>& pose_features,
+void NetworkMemory::Encode(const VqVae<float>& vqvae, const RowsRef<float>& pose_features,
                            std::vector<int>* codes) {
   if (!vqvae.arena().Frozen()) {  // Eigen computes no row alone
     *codes = vqvae.Encode(pose_features);
@@ -92,8 +92,8 @@ void NetworkMemory::Encode(const VqVae<float>& vqvae, const Mat<float>& pose_fea
 }
 
 const NetworkOutput& NetworkMemory::Keep(NetworkInput* in, NetworkOutput&& out) {
-  pose_.swap(in->pose_features);
-  gaze_.swap(in->gaze_features);
+  std::swap(pose_, in->pose_features);
+  std::swap(gaze_, in->gaze_features);
   objects_.swap(in->object_features);
   spare_output_ = std::move(output_);
   output_ = std::move(out);
@@ -153,7 +153,7 @@ struct Decoding {
 // Starts `d` anew; with a memory, its output is the memory's spare, whose code lists keep their capacity.
 void StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMemory* memory,
                    Decoding* decoding) {
-  const Mat<float>& gaze = in.gaze_features;
+  const ConstMatMap<float> gaze = in.gaze_features.Output();
   Decoding& d = *decoding;
   d.memory = memory;
   d.out = memory ? memory->TakeSpareOutput() : NetworkOutput{};
@@ -162,20 +162,18 @@ void StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMemory
   d.out.codes.end_probability = 0;
   std::vector<int>& input_codes = d.out.codes.input_codes;
   if (memory)
-    memory->Encode(*m.vqvae, in.pose_features, &input_codes);
+    memory->Encode(*m.vqvae, in.pose_features.Output(), &input_codes);
   else
-    input_codes = m.vqvae->Encode(in.pose_features);
+    input_codes = m.vqvae->Encode(in.pose_features.Output());
   const Generator<float>& gen = *m.generator;
   const int read =
       memory ? memory->ReusePrefix(in.object_features, input_codes, gaze, &d.state, &d.logits) : -1;
   if (read < 0) {
     gen.BeginInto(in.object_features, input_codes, gaze, &d.state, &d.logits);
   } else if (read < in.codes_in) {
-    thread_local std::vector<int> unread;  // the codes and gaze rows not yet read; held only in this call
-    thread_local Mat<float> unread_gaze;
+    thread_local std::vector<int> unread;  // the codes not yet read; held only in this call
     unread.assign(input_codes.begin() + read, input_codes.end());
-    unread_gaze = gaze.bottomRows(in.codes_in - read);
-    d.logits = gen.Extend(unread, unread_gaze, &d.state);
+    d.logits = gen.Extend(unread, gaze.bottomRows(in.codes_in - read), &d.state);
   }
   if (memory) memory->KeepPrefix(in.object_features, input_codes, gaze, d.state, d.logits);
   d.out.codes.predicted_codes.reserve(static_cast<size_t>(HorizonCodes(m)));

@@ -28,6 +28,18 @@ template <class S>
 using ConstMatMap = Eigen::Map<const Mat<S>>;
 template <class S>
 using ConstRowVecMap = Eigen::Map<const RowVec<S>>;
+// Rows an inference call reads: a Mat, a Map or a block of whole rows of either, bound without a copy.
+template <class S>
+using RowsRef = Eigen::Ref<const Mat<S>>;
+
+// The first value of rows that lie one after another in memory, as the kernels read them.
+template <class S>
+const S* ContiguousData(const RowsRef<S>& rows) {
+  if (rows.rows() > 1 && rows.outerStride() != rows.cols())
+    throw std::invalid_argument("rows of " + std::to_string(rows.cols()) + " values, " +
+                                std::to_string(rows.outerStride()) + " apart: not contiguous");
+  return rows.data();
+}
 
 struct ParamInfo {
   std::string name;

@@ -16,6 +16,7 @@
 #include "gazecast/core/trial.hpp"
 #include "gazecast/model/arena.hpp"
 #include "gazecast/model/config.hpp"
+#include "gazecast/model/scratch.hpp"
 
 namespace gazecast::model {
 
@@ -49,9 +50,12 @@ Mat<float> PoseTargets(const Normalizer& n, const CanonicalWindow& w, int begin,
 // four frames of code t in row t.
 Mat<float> GazeFeatures(const Normalizer& n, const CanonicalWindow& w, int begin, int codes);
 Mat<float> ObjectFeatures(const Normalizer& n, const CanonicalWindow& w);  // (m × kObjectFeatureDims)
-// The same into `out`, resized (Eigen keeps its storage when the size is the one it had).
-void PoseFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int count, Mat<float>* out);
-void GazeFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int codes, Mat<float>* out);
+// The same into `out`: pose and gaze rows into kept rows, which keep their storage as the window grows;
+// objects resized (Eigen keeps its storage when the size is the one it had).
+void PoseFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int count,
+                      KeptRows<float>* out);
+void GazeFeaturesInto(const Normalizer& n, const CanonicalWindow& w, int begin, int codes,
+                      KeptRows<float>* out);
 void ObjectFeaturesInto(const Normalizer& n, const CanonicalWindow& w, Mat<float>* out);
 
 }  // namespace gazecast::model

@@ -59,17 +59,18 @@ class Generator {
   // feeds the object token and them in one pass over the weights; once frozen for inference that is Begin
   // then Extend to the bit.
   DecodeState<S> Begin(const Mat<S>& objects, Mat<S>* logits) const;
-  DecodeState<S> Begin(const Mat<S>& objects, const std::vector<int>& codes, const Mat<S>& gaze_rows,
+  DecodeState<S> Begin(const Mat<S>& objects, const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
                        Mat<S>* logits) const;
   // Begin into `state`, whose caches and buffers keep their storage.
-  void BeginInto(const Mat<S>& objects, const std::vector<int>& codes, const Mat<S>& gaze_rows,
+  void BeginInto(const Mat<S>& objects, const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
                  DecodeState<S>* state, Mat<S>* logits) const;
-  const Mat<S>& Step(int code, const Mat<S>& gaze_row, DecodeState<S>* state) const;
-  const Mat<S>& Extend(const std::vector<int>& codes, const Mat<S>& gaze_rows, DecodeState<S>* state) const;
+  const Mat<S>& Step(int code, const RowsRef<S>& gaze_row, DecodeState<S>* state) const;
+  const Mat<S>& Extend(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
+                       DecodeState<S>* state) const;
   // One Step for each of several decodings in one pass over the weights: code i and gaze row i go to
   // states[i]; row i of the result is that Step's logits, to the bit, once frozen for inference. The result
   // is the calling thread's, valid until its next StepEach.
-  const Mat<S>& StepEach(const std::vector<int>& codes, const Mat<S>& gaze_rows,
+  const Mat<S>& StepEach(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
                          const std::vector<DecodeState<S>*>& states) const;
 
   int end_token() const { return codes_; }

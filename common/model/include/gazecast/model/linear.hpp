@@ -18,7 +18,7 @@ class Linear {
   // Forward without keeping the input, for inference steps.
   Mat<S> Apply(const Mat<S>& x) const;
   // Apply into y, resized to (rows × out): a y kept from a step of the same rows allocates nothing. y ≠ x.
-  void ApplyInto(const Mat<S>& x, Mat<S>* y) const;
+  void ApplyInto(const RowsRef<S>& x, Mat<S>* y) const;
 
   int in() const { return in_; }
   int out() const { return out_; }

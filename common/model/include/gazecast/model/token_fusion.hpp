@@ -24,7 +24,7 @@ class TokenFusion {
   Mat<S> Forward(const std::vector<int>& codes, const Mat<S>& gaze);  // gaze (T × 12) → (T × D_x)
   Mat<S> Backward(const Mat<S>& dy);                                  // → gradient w.r.t. gaze
   Mat<S> Apply(const std::vector<int>& codes, const Mat<S>& gaze) const;
-  void ApplyInto(const std::vector<int>& codes, const Mat<S>& gaze, Mat<S>* tokens) const;
+  void ApplyInto(const std::vector<int>& codes, const RowsRef<S>& gaze, Mat<S>* tokens) const;
   double Flops(int t) const;
 
  private:

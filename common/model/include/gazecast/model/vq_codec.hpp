@@ -22,12 +22,12 @@ class VqEncoder {
   VqEncoder(ParamArena<S>* arena, const VqConfig& c, int input_dims, Rng& rng);
   Mat<S> Forward(const Mat<S>& x);  // (4n × input_dims) → (n × D_c)
   Mat<S> Backward(const Mat<S>& de);
-  Mat<S> Apply(const Mat<S>& x) const;
+  Mat<S> Apply(const RowsRef<S>& x) const;
   // Apply(x) from the trace of an input whose first `unchanged` rows were x's (an empty trace: none),
   // recomputing only what sees the other rows; the trace becomes x's. For a causal encoder a longer input
   // costs its new frames alone. With a frozen arena the result is Apply's to the bit.
   // The result is the trace's: valid until the trace changes.
-  Eigen::Map<const Mat<S>> ApplyFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace) const;
+  Eigen::Map<const Mat<S>> ApplyFrom(const RowsRef<S>& x, int unchanged, EncoderTrace<S>* trace) const;
   double Flops(int t) const;
 
  private:

@@ -32,10 +32,10 @@ class VqVae {
   // gradient with respect to x.
   Mat<S> Backward(S loss_scale);
 
-  std::vector<int> Encode(const Mat<S>& x) const;  // 4n frames → n codes
+  std::vector<int> Encode(const RowsRef<S>& x) const;  // 4n frames → n codes
   // Encode into `codes` through VqEncoder::ApplyFrom: the trace of an input whose first `unchanged` rows
   // were x's.
-  void EncodeFrom(const Mat<S>& x, int unchanged, EncoderTrace<S>* trace, std::vector<int>* codes) const;
+  void EncodeFrom(const RowsRef<S>& x, int unchanged, EncoderTrace<S>* trace, std::vector<int>* codes) const;
   Mat<S> Decode(const std::vector<int>& codes) const;
   void DecodeInto(const std::vector<int>& codes, KeptRows<S>* frames) const;
 

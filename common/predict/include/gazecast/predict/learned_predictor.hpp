@@ -29,9 +29,10 @@ struct NetworkInput {
   model::CanonicalWindow window;
   int begin = 0;     // the window row of the first encoded frame
   int codes_in = 0;  // input codes: the newest whole codes of the window, at most MaxInputCodes
-  model::Mat<float> pose_features;    // codes_in × 4 rows from `begin`, the encoder's input
-  model::Mat<float> gaze_features;    // one row per input code
-  model::Mat<float> object_features;  // one row per object
+  // Kept rows, whose storage stays as the window grows: use their Output().
+  model::KeptRows<float> pose_features;  // codes_in × 4 rows from `begin`, the encoder's input
+  model::KeptRows<float> gaze_features;  // one row per input code
+  model::Mat<float> object_features;     // one row per object
 };
 
 // What the networks make of it: the codes and every decoded frame from the window's row `begin`
@@ -58,9 +59,10 @@ class NetworkMemory : public ForecastMemory {
   // leading tokens of this input (at most codes.size()), else -1. `state` takes the state Recycle kept,
   // for its buffers; if the tokens are this input's, it and `logits` become the kept state.
   int ReusePrefix(const model::Mat<float>& objects, const std::vector<int>& codes,
-                  const model::Mat<float>& gaze, model::DecodeState<float>* state, model::Mat<float>* logits);
+                  const model::RowsRef<float>& gaze, model::DecodeState<float>* state,
+                  model::Mat<float>* logits);
   void KeepPrefix(const model::Mat<float>& objects, const std::vector<int>& codes,
-                  const model::Mat<float>& gaze, const model::DecodeState<float>& state,
+                  const model::RowsRef<float>& gaze, const model::DecodeState<float>& state,
                   const model::Mat<float>& logits);
   // A finished decoding's state, whose buffers and caches ReusePrefix fills next time instead of new ones.
   void Recycle(model::DecodeState<float>&& state) { spare_state_ = std::move(state); }
@@ -70,7 +72,7 @@ class NetworkMemory : public ForecastMemory {
   // The codes of these encoder input rows (VqVae::Encode) into `codes`, with a frozen model from the
   // encoder's trace of the last rows encoded here: only the rows after their common leading ones are
   // encoded again.
-  void Encode(const model::VqVae<float>& vqvae, const model::Mat<float>& pose_features,
+  void Encode(const model::VqVae<float>& vqvae, const model::RowsRef<float>& pose_features,
               std::vector<int>* codes);
 
   uint64_t Reused() const { return reused_; }
@@ -80,7 +82,8 @@ class NetworkMemory : public ForecastMemory {
 
  private:
   bool has_ = false;
-  model::Mat<float> pose_, gaze_, objects_;
+  model::KeptRows<float> pose_, gaze_;
+  model::Mat<float> objects_;
   NetworkOutput output_, spare_output_;
   bool has_prefix_ = false;
   model::Mat<float> prefix_objects_, prefix_logits_;
