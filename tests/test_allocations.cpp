@@ -302,10 +302,10 @@ void AsTheServer(const std::vector<PredictorInput>& inputs,
 // timing, calibration, quantizer and decoding steps are off the heap; a device's memory takes what it keeps),
 // 8.2 after stop 38 (the object features, the codes, the decoding's start). Through PredictEach, as the
 // server's worker calls it for a lone device, it was 65.6 until the batched decoding step had buffers of the
-// thread's; since stop 38, 7.2: it also blends into a result of the thread's. Since stop 39 6.4 and 5.3: the
-// feature rows and the token fusion's buffers keep their storage. What is left is a new device's memory
-// growing its kept rows (none on its next reach, below). A bound a few above today's, not the aim (none);
-// the tests above pin the parts'.
+// thread's; since stop 38, 7.2: it also blends into a result of the thread's. Since stop 39 6.1 and 5.0: the
+// feature rows and the token fusion's buffers keep their storage, and the input codes are reserved. What is
+// left is a new device's memory growing its kept rows (none on its next reach, below). A bound a few above
+// today's, not the aim (none); the tests above pin the parts'.
 TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan8Blocks) {
   const auto alone = AllocationsPerServedForecast(Served(), 1, [](const auto& inputs, const auto& memories) {
     for (const PredictorInput& input : inputs) Served().PredictReusing(input, memories[0].get());
@@ -320,8 +320,9 @@ TEST(Allocations, AServedForecastWithTheDevicesMemoryAllocatesFewerThan8Blocks) 
 // Two devices a PredictEach: 20.5 per forecast after stop 37, 10.8 since RunEach and RunNetworksEach keep
 // their lists, results and decodings for the thread's next call, callbacks are passed by reference
 // (FunctionRef) and a thread keeps the windows of a batch's first 2 requests, as many as a lone device's
-// then; 7.6 since the features, codes, a decoding's start and the blend go into kept storage (stop 38); 5.3
-// since the feature rows and the token fusion's buffers keep theirs (stop 39).
+// then; 7.6 since the features, codes, a decoding's start and the blend go into kept storage (stop 38); 5.0
+// since the feature rows and the token fusion's buffers keep theirs and the input codes are reserved
+// (stop 39).
 TEST(Allocations, BatchedServedForecastsAllocateFewerThan8BlocksEach) {
   const auto batched = AllocationsPerServedForecast(Served(), 2, AsTheServer);
   if (!batched) GTEST_SKIP() << "allocations are not counted in this build";

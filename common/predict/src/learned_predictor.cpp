@@ -157,14 +157,14 @@ void StartDecoding(const ForecastModel& m, const NetworkInput& in, NetworkMemory
   Decoding& d = *decoding;
   d.memory = memory;
   d.out = memory ? memory->TakeSpareOutput() : NetworkOutput{};
-  d.out.codes.predicted_codes.clear();
-  d.out.codes.ended = false;
-  d.out.codes.end_probability = 0;
+  d.out.codes.Clear();
   std::vector<int>& input_codes = d.out.codes.input_codes;
-  if (memory)
+  if (memory) {
+    input_codes.reserve(static_cast<size_t>(m.MaxInputCodes()));
     memory->Encode(*m.vqvae, in.pose_features.Output(), &input_codes);
-  else
+  } else {
     input_codes = m.vqvae->Encode(in.pose_features.Output());
+  }
   const Generator<float>& gen = *m.generator;
   const int read =
       memory ? memory->ReusePrefix(in.object_features, input_codes, gaze, &d.state, &d.logits) : -1;
@@ -315,10 +315,8 @@ void LearnedPredictor::RunEach(const std::vector<ForecastRequest>& requests, Lea
   const auto fail = [&](size_t i, const char* error) {
     LearnedForecast& learned = results[i].learned;  // nothing of another request's
     ResetKeepingCapacity(&learned.forecast);
-    learned.codes.input_codes.clear();
-    learned.codes.predicted_codes.clear();
-    learned.codes.ended = false;
-    learned.codes.end_probability = learned.input_reconstruction_error = 0;
+    learned.codes.Clear();
+    learned.input_reconstruction_error = 0;
     results[i].error = error;
     sink(i, results[i]);
   };

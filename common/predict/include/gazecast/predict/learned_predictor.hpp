@@ -22,6 +22,14 @@ struct CodeForecast {
   std::vector<int> input_codes, predicted_codes;
   bool ended = false;  // End was predicted before the horizon
   double end_probability = 0;
+
+  // As a new one, the lists keeping their capacity.
+  void Clear() {
+    input_codes.clear();
+    predicted_codes.clear();
+    ended = false;
+    end_probability = 0;
+  }
 };
 
 // What the networks are fed for one forecast: the model's input pipeline applied to a PredictorInput.
