@@ -333,11 +333,11 @@ TEST(Allocations, BatchedServedForecastsAllocateFewerThan8BlocksEach) {
 // A server's device makes reach after reach with one memory, whose kept rows have grown in the first two
 // (storage that takes turns between the memory and the thread, such as the forecast's frames, sees its
 // largest size in the second): its next reach, through the server's path, allocates nothing, alone or two
-// devices at once. Until stop 39 a
-// forecast allocated 2.3 blocks alone and 2.7 two at once: the pose and gaze feature matrices, 1 each,
-// which Eigen reallocated as the input grew by a code every other forecast (now kept rows, read through
-// views), and the token fusion's buffers, reallocated as calls alternated between one row and several (now
-// one set for each).
+// devices at once. The two make the same reach in step: batches whose number of open decodings changes
+// still reallocate the buffers sized to it. Until stop 39 a forecast allocated 2.3 blocks alone and 2.7 two
+// at once: the pose and gaze feature matrices, 1 each, which Eigen reallocated as the input grew by a code
+// every other forecast (now kept rows, read through views), and the token fusion's buffers, reallocated as
+// calls alternated between one row and several (now one set for each).
 TEST(Allocations, ADevicesNextReachAllocatesNothing) {
   const auto lone = AllocationsPerServedForecast(Served(), 1, AsTheServer, Devices::kFromTheReachBefore);
   if (!lone) GTEST_SKIP() << "allocations are not counted in this build";

@@ -204,8 +204,10 @@ void PredictionServer::SubmitForecast(DeviceSession& session) {
 }
 
 void PredictionServer::ComputeForecasts(const std::vector<ForecastJob>& batch) {
-  std::vector<const ForecastJob*> computed;
-  std::vector<ForecastRequest> requests;
+  thread_local std::vector<const ForecastJob*> computed;  // the worker's, kept for its next batch
+  thread_local std::vector<ForecastRequest> requests;
+  computed.clear();
+  requests.clear();
   for (const ForecastJob& job : batch) {
     if (static_cast<int>(job.input.frames.size()) < predictor_->MinInputFrames()) continue;
     computed.push_back(&job);

@@ -16,7 +16,7 @@ class Linear {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
   // Forward without keeping the input, for inference steps.
-  Mat<S> Apply(const Mat<S>& x) const;
+  Mat<S> Apply(const RowsRef<S>& x) const;
   // Apply into y, resized to (rows × out): a y kept from a step of the same rows allocates nothing. y ≠ x.
   void ApplyInto(const RowsRef<S>& x, Mat<S>* y) const;
 
