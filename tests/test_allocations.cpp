@@ -281,19 +281,27 @@ const ServedPredictor& Served() {
   return served;
 }
 
-// The devices' forecasts as the server's worker asks for them: each input for every device in one
-// PredictEach (a lone device: one request a call), the request list kept from call to call, as the worker
-// keeps its own.
-void AsTheServer(const std::vector<PredictorInput>& inputs,
-                 const std::vector<std::unique_ptr<ForecastMemory>>& memories) {
+// The devices' forecasts as the server's worker asks for them: in each PredictEach every device's next input
+// (a lone device: one request a call), device d `apart`·d inputs ahead of device 0 along the reach (wrapping
+// round to its start, a new reach for its memory), the request list kept from call to call, as the worker
+// keeps its own. Devices apart start their decodings at different lengths and end them at different steps,
+// so the number of open decodings changes within a batch and from one batch to the next.
+void AsTheServerApart(size_t apart, const std::vector<PredictorInput>& inputs,
+                      const std::vector<std::unique_ptr<ForecastMemory>>& memories) {
   static std::vector<ForecastRequest> requests;
   requests.resize(memories.size());
-  for (const PredictorInput& input : inputs) {
-    for (size_t d = 0; d < memories.size(); ++d) requests[d] = {&input, memories[d].get()};
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    for (size_t d = 0; d < memories.size(); ++d)
+      requests[d] = {&inputs[(i + apart * d) % inputs.size()], memories[d].get()};
     Served().PredictEach(requests, [](size_t, const ForecastResult& result) {
       ASSERT_TRUE(result.error.empty()) << result.error;
     });
   }
+}
+
+void AsTheServer(const std::vector<PredictorInput>& inputs,
+                 const std::vector<std::unique_ptr<ForecastMemory>>& memories) {
+  AsTheServerApart(0, inputs, memories);
 }
 
 // BM_ServedReach/1 and /2. 200 allocations per forecast before 2026-12-20, 62 after stop 34, 44 after stop
@@ -332,19 +340,25 @@ TEST(Allocations, BatchedServedForecastsAllocateFewerThan8BlocksEach) {
 
 // A server's device makes reach after reach with one memory, whose kept rows have grown in the first two
 // (storage that takes turns between the memory and the thread, such as the forecast's frames, sees its
-// largest size in the second): its next reach, through the server's path, allocates nothing, alone or two
-// devices at once. The two make the same reach in step: batches whose number of open decodings changes
-// still reallocate the buffers sized to it. Until stop 39 a forecast allocated 2.3 blocks alone and 2.7 two
-// at once: the pose and gaze feature matrices, 1 each, which Eigen reallocated as the input grew by a code
-// every other forecast (now kept rows, read through views), and the token fusion's buffers, reallocated as
-// calls alternated between one row and several (now one set for each).
+// largest size in the second): its next reach, through the server's path, allocates nothing, alone, two
+// devices in step, or two at different points of their reaches. Until stop 39 a forecast allocated 2.3
+// blocks alone and 2.7 two at once: the pose and gaze feature matrices, 1 each, which Eigen reallocated as
+// the input grew by a code every other forecast (now kept rows, read through views), and the token fusion's
+// buffers, reallocated as calls alternated between one row and several. Until stop 40 two devices at
+// different points allocated 1.4: the buffers sized to a batch's decodings were reallocated whenever one
+// ended (now KeptRows, which grow only).
 TEST(Allocations, ADevicesNextReachAllocatesNothing) {
   const auto lone = AllocationsPerServedForecast(Served(), 1, AsTheServer, Devices::kFromTheReachBefore);
   if (!lone) GTEST_SKIP() << "allocations are not counted in this build";
   const auto two = AllocationsPerServedForecast(Served(), 2, AsTheServer, Devices::kFromTheReachBefore);
-  std::cout << *lone << " allocations per forecast, " << *two << " two devices at once\n";
+  const auto apart = AllocationsPerServedForecast(
+      Served(), 2, [](const auto& inputs, const auto& memories) { AsTheServerApart(6, inputs, memories); },
+      Devices::kFromTheReachBefore);  // 12 frames apart
+  std::cout << *lone << " allocations per forecast, " << *two << " two devices at once, " << *apart
+            << " two at different points\n";
   EXPECT_EQ(*lone, 0.0);
   EXPECT_EQ(*two, 0.0);
+  EXPECT_EQ(*apart, 0.0);
 }
 
 }  // namespace

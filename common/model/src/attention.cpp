@@ -67,8 +67,8 @@ Mat<S> CausalSelfAttention<S>::Backward(const Mat<S>& dy) {
 }
 
 template <class S>
-void CausalSelfAttention<S>::Attend(const Mat<S>& qkv, int row, const KvCache<S>& cache, int seen,
-                                    RowVec<S>* weights, Mat<S>* y) const {
+void CausalSelfAttention<S>::Attend(const RowsRef<S>& qkv, int row, const KvCache<S>& cache, int seen,
+                                    RowVec<S>* weights, Eigen::Map<Mat<S>> y) const {
   const int hd = dim_ / heads_;
   const S scale = S(1) / std::sqrt(static_cast<S>(hd));
   auto w = weights->head(seen);
@@ -78,54 +78,56 @@ void CausalSelfAttention<S>::Attend(const Mat<S>& qkv, int row, const KvCache<S>
     w.noalias() = qkv.block(row, h * hd, 1, hd).lazyProduct(k.transpose()) * scale;
     w = (w.array() - w.maxCoeff()).exp();
     w /= w.sum();
-    y->block(row, h * hd, 1, hd).noalias() = w.lazyProduct(v);
+    y.block(row, h * hd, 1, hd).noalias() = w.lazyProduct(v);
   }
 }
 
 template <class S>
 Mat<S> CausalSelfAttention<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
   AttentionBuffers<S> buffers;
-  Mat<S> out;
+  KeptRows<S> out;
   StepInto(x, cache, &buffers, &out);
-  return out;
+  return out.Output();
 }
 
 template <class S>
-void CausalSelfAttention<S>::StepInto(const Mat<S>& x, KvCache<S>* cache, AttentionBuffers<S>* b,
-                                      Mat<S>* out) const {
+void CausalSelfAttention<S>::StepInto(const RowsRef<S>& x, KvCache<S>* cache, AttentionBuffers<S>* b,
+                                      KeptRows<S>* out) const {
   const int rows = static_cast<int>(x.rows()), start = cache->length, n = start + rows;
   qkv_.ApplyInto(x, &b->qkv);
-  cache->k.middleRows(start, rows) = b->qkv.middleCols(dim_, dim_);
-  cache->v.middleRows(start, rows) = b->qkv.middleCols(2 * dim_, dim_);
+  const auto qkv = b->qkv.Output();
+  cache->k.middleRows(start, rows) = qkv.middleCols(dim_, dim_);
+  cache->v.middleRows(start, rows) = qkv.middleCols(2 * dim_, dim_);
   cache->length = n;
-  b->heads.resize(rows, dim_);
+  Eigen::Map<Mat<S>> heads = Shaped(&b->heads, rows, dim_);
   if (b->weights.size() < n) b->weights.resize(std::max<Eigen::Index>(n, cache->k.rows()));
   // Row i sees the cache and itself, not the rows after it, and is computed with the same products as a
   // Step of that row alone: extending by several rows gives what stepping through them does, to the bit.
-  for (int i = 0; i < rows; ++i) Attend(b->qkv, i, *cache, start + i + 1, &b->weights, &b->heads);
-  proj_.ApplyInto(b->heads, out);
+  for (int i = 0; i < rows; ++i) Attend(qkv, i, *cache, start + i + 1, &b->weights, heads);
+  proj_.ApplyInto(b->heads.Output(), out);
 }
 
 template <class S>
-void CausalSelfAttention<S>::StepEachInto(const Mat<S>& x, const std::vector<KvCache<S>*>& caches,
-                                          AttentionBuffers<S>* b, Mat<S>* out) const {
+void CausalSelfAttention<S>::StepEachInto(const RowsRef<S>& x, const std::vector<KvCache<S>*>& caches,
+                                          AttentionBuffers<S>* b, KeptRows<S>* out) const {
   const int rows = static_cast<int>(x.rows());
   if (rows != static_cast<int>(caches.size()))
     throw std::invalid_argument("attention: " + std::to_string(rows) + " rows for " +
                                 std::to_string(caches.size()) + " caches");
   qkv_.ApplyInto(x, &b->qkv);
-  b->heads.resize(rows, dim_);
+  const auto qkv = b->qkv.Output();
+  Eigen::Map<Mat<S>> heads = Shaped(&b->heads, rows, dim_);
   for (int i = 0; i < rows; ++i) {
     KvCache<S>& cache = *caches[static_cast<size_t>(i)];
     if (cache.length >= cache.k.rows()) throw std::out_of_range("attention: a key/value cache is full");
-    cache.k.row(cache.length) = b->qkv.block(i, dim_, 1, dim_);
-    cache.v.row(cache.length) = b->qkv.block(i, 2 * dim_, 1, dim_);
+    cache.k.row(cache.length) = qkv.block(i, dim_, 1, dim_);
+    cache.v.row(cache.length) = qkv.block(i, 2 * dim_, 1, dim_);
     ++cache.length;
     if (b->weights.size() < cache.length)
       b->weights.resize(std::max<Eigen::Index>(cache.length, cache.k.rows()));
-    Attend(b->qkv, i, cache, cache.length, &b->weights, &b->heads);
+    Attend(qkv, i, cache, cache.length, &b->weights, heads);
   }
-  proj_.ApplyInto(b->heads, out);
+  proj_.ApplyInto(b->heads.Output(), out);
 }
 
 template <class S>

@@ -45,19 +45,20 @@ GeneratorGradients<S> Generator<S>::Backward(const Mat<S>& dlogits) {
 }
 
 template <class S>
-const Mat<S>& Generator<S>::Head(const Mat<S>& tokens, DecodeState<S>* state) const {
+const Mat<S>& Generator<S>::Head(const RowsRef<S>& tokens, DecodeState<S>* state) const {
   const int rows = static_cast<int>(tokens.rows());
   if (state->position + rows > config_.max_tokens)
     throw std::out_of_range("decoding past the position table");
   // Several tokens at once (a decoding's start, an extension by several codes) go through buffers of the
   // thread's, so that the state's stay the size of one step's.
-  thread_local Mat<S> many_stream;
+  thread_local KeptRows<S> many_stream;
   thread_local BlockBuffers<S> many_block;
-  Mat<S>& x = rows == 1 ? state->stream : many_stream;
+  Eigen::Map<Mat<S>> x =
+      rows == 1 ? Shaped(&state->stream, 1, config_.dim) : Shaped(&many_stream, rows, config_.dim);
   BlockBuffers<S>& block = rows == 1 ? state->block : many_block;
   x = tokens;
   for (int r = 0; r < rows; ++r) x.row(r) += position_.Row(state->position + r);
-  for (size_t l = 0; l < blocks_.size(); ++l) blocks_[l].StepInPlace(&x, &state->caches[l], &block);
+  for (size_t l = 0; l < blocks_.size(); ++l) blocks_[l].StepInPlace(x, &state->caches[l], &block);
   state->position += rows;
   state->last = x.bottomRows(1);
   final_norm_.ApplyInto(state->last, &state->normed);
@@ -84,16 +85,17 @@ void Generator<S>::BeginInto(const Mat<S>& objects, const std::vector<int>& code
   state->caches.resize(blocks_.size());
   for (auto& cache : state->caches) cache.Reset(config_.max_tokens, config_.dim);
   state->position = 0;
-  thread_local Mat<S> tokens, object_token, code_tokens;  // read only in this call
+  thread_local KeptRows<S> tokens, code_tokens;  // read only in this call, as the object's
+  thread_local Mat<S> object_token;
   const Eigen::Index observed = static_cast<Eigen::Index>(codes.size());
-  tokens.resize(1 + observed, config_.dim);
+  Eigen::Map<Mat<S>> all = Shaped(&tokens, 1 + observed, config_.dim);
   objects_.ApplyInto(objects, &object_token);
-  tokens.row(0) = object_token;
+  all.row(0) = object_token;
   if (observed > 0) {
     fusion_.ApplyInto(codes, gaze_rows, &code_tokens);
-    tokens.bottomRows(observed) = code_tokens;
+    all.bottomRows(observed) = code_tokens.Output();
   }
-  *logits = Head(tokens, state);
+  *logits = Head(all, state);
 }
 
 template <class S>
@@ -106,17 +108,14 @@ const Mat<S>& Generator<S>::Step(int code, const RowsRef<S>& gaze_row, DecodeSta
 template <class S>
 const Mat<S>& Generator<S>::Extend(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
                                    DecodeState<S>* state) const {
-  // Read only in this call; Head copies them into the state's stream. One for a single code, one for several,
-  // so that neither is reallocated as calls alternate.
-  thread_local Mat<S> one_token, many_tokens;
-  Mat<S>& tokens = codes.size() == 1 ? one_token : many_tokens;
+  thread_local KeptRows<S> tokens;  // read only in this call; Head copies them into its stream
   fusion_.ApplyInto(codes, gaze_rows, &tokens);
-  return Head(tokens, state);
+  return Head(tokens.Output(), state);
 }
 
 template <class S>
-const Mat<S>& Generator<S>::StepEach(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
-                                     const std::vector<DecodeState<S>*>& states) const {
+ConstMatMap<S> Generator<S>::StepEach(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
+                                      const std::vector<DecodeState<S>*>& states) const {
   const size_t rows = codes.size();
   if (static_cast<size_t>(gaze_rows.rows()) != rows || states.size() != rows)
     throw std::invalid_argument("generator: " + std::to_string(rows) + " codes, " +
@@ -124,21 +123,24 @@ const Mat<S>& Generator<S>::StepEach(const std::vector<int>& codes, const RowsRe
                                 std::to_string(states.size()) + " decodings");
   for (const DecodeState<S>* state : states)
     if (state->position + 1 > config_.max_tokens) throw std::out_of_range("decoding past the position table");
-  // Read only in this call, but the logits, which stay until the thread's next StepEach.
-  thread_local Mat<S> x, normed, logits;
+  // Read only in this call, but the logits, which stay until the thread's next StepEach. A row per decoding;
+  // they grow only, so batches whose decodings end one by one allocate nothing.
+  thread_local KeptRows<S> x, normed, logits;
   thread_local BlockBuffers<S> block;
   thread_local std::vector<KvCache<S>*> caches;
   fusion_.ApplyInto(codes, gaze_rows, &x);
-  for (size_t i = 0; i < rows; ++i) x.row(static_cast<Eigen::Index>(i)) += position_.Row(states[i]->position);
+  Eigen::Map<Mat<S>> stream = x.View();
+  for (size_t i = 0; i < rows; ++i)
+    stream.row(static_cast<Eigen::Index>(i)) += position_.Row(states[i]->position);
   caches.resize(rows);
   for (size_t l = 0; l < blocks_.size(); ++l) {
     for (size_t i = 0; i < rows; ++i) caches[i] = &states[i]->caches[l];
-    blocks_[l].StepEachInPlace(&x, caches, &block);
+    blocks_[l].StepEachInPlace(stream, caches, &block);
   }
   for (DecodeState<S>* state : states) ++state->position;
-  final_norm_.ApplyInto(x, &normed);
-  head_.ApplyInto(normed, &logits);
-  return logits;
+  final_norm_.ApplyInto(stream, &normed);
+  head_.ApplyInto(normed.Output(), &logits);
+  return logits.Output();
 }
 
 template <class S>

@@ -24,10 +24,8 @@ Mat<S> LayerNorm<S>::Apply(const Mat<S>& x) const {
 }
 
 template <class S>
-void LayerNorm<S>::ApplyInto(const Mat<S>& x, Mat<S>* out) const {
+void LayerNorm<S>::ApplyTo(const RowsRef<S>& x, Eigen::Map<Mat<S>> y) const {
   const ParamArena<S>* a = arena_;
-  Mat<S>& y = *out;
-  y.resize(x.rows(), x.cols());
   for (Eigen::Index t = 0; t < x.rows(); ++t) {  // a row's statistics are taken before it is written
     const S mean = x.row(t).mean();
     const S var = (x.row(t).array() - mean).square().mean();

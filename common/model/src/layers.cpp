@@ -51,14 +51,15 @@ Mat<S> Gelu<S>::Apply(const Mat<S>& x) const {
 
 template <class S>
 Mat<S> Gelu<S>::Apply(Mat<S>&& x) const {
-  ApplyInPlace(&x);
+  ApplyInPlace(x.data(), static_cast<int>(x.rows()), static_cast<int>(x.cols()));
   return std::move(x);
 }
 
 template <class S>
-void Gelu<S>::ApplyInPlace(Mat<S>* x) const {
-  const auto v = x->array();
-  *x = (S(0.5) * v * (S(1) + (S(kGeluC) * (v + S(0.044715) * v.cube())).tanh())).matrix();
+void Gelu<S>::ApplyInPlace(S* x, int rows, int cols) const {
+  Eigen::Map<Mat<S>> m(x, rows, cols);
+  const auto v = m.array();
+  m = (S(0.5) * v * (S(1) + (S(kGeluC) * (v + S(0.044715) * v.cube())).tanh())).matrix();
 }
 
 template <class S>

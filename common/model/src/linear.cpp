@@ -21,16 +21,14 @@ Mat<S> Linear<S>::Apply(const RowsRef<S>& x) const {
 }
 
 template <class S>
-void Linear<S>::ApplyInto(const RowsRef<S>& x, Mat<S>* y) const {
+void Linear<S>::ApplyTo(const RowsRef<S>& x, const S* rows, Eigen::Map<Mat<S>> y) const {
   const ParamArena<S>* a = arena_;
-  const S* rows = ContiguousData(x);  // refused before y changes
-  y->resize(x.rows(), out_);
   if constexpr (std::is_same_v<S, float>) {  // the instruction-set dispatched kernels
     ArenaAffine(*a, w_, rows, static_cast<int>(x.rows()), in_, out_, bias_ ? a->Value(b_) : nullptr,
-                y->data());
+                y.data());
   } else {
-    y->noalias() = x * a->ValueMat(w_, out_, in_).transpose();
-    if (bias_) y->rowwise() += a->ValueRow(b_, out_);
+    y.noalias() = x * a->ValueMat(w_, out_, in_).transpose();
+    if (bias_) y.rowwise() += a->ValueRow(b_, out_);
   }
 }
 

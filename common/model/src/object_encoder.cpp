@@ -10,7 +10,7 @@ ObjectEncoder<S>::ObjectEncoder(ParamArena<S>* arena, const std::string& name, i
 }
 
 template <class S>
-void ObjectEncoder<S>::Pool(const Mat<S>& h, std::vector<int>* argmax, Mat<S>* pooled) const {
+void ObjectEncoder<S>::Pool(const RowsRef<S>& h, std::vector<int>* argmax, Mat<S>* pooled) const {
   pooled->setZero(1, dim_);
   argmax->assign(dim_, -1);
   for (int c = 0; c < dim_; ++c)
@@ -49,14 +49,17 @@ Mat<S> ObjectEncoder<S>::Apply(const Mat<S>& objects) const {
 
 template <class S>
 void ObjectEncoder<S>::ApplyInto(const Mat<S>& objects, Mat<S>* token) const {
-  thread_local Mat<S> hidden, pooled;  // read only in this call
+  thread_local KeptRows<S> hidden;  // read only in this call, as the two below
+  thread_local Mat<S> pooled;
   thread_local std::vector<int> argmax;
   if (objects.rows() == 0) {
     pooled.setZero(1, dim_);
   } else {
     per_object_.ApplyInto(objects, &hidden);
-    relu_.ApplyInPlace(hidden.data(), static_cast<int>(hidden.rows()), static_cast<int>(hidden.cols()));
-    Pool(hidden, &argmax, &pooled);
+    Eigen::Map<Mat<S>> per_object = hidden.View();
+    relu_.ApplyInPlace(per_object.data(), static_cast<int>(per_object.rows()),
+                       static_cast<int>(per_object.cols()));
+    Pool(per_object, &argmax, &pooled);
   }
   out_.ApplyInto(pooled, token);
 }

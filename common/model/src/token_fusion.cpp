@@ -58,41 +58,39 @@ Mat<S> TokenFusion<S>::Backward(const Mat<S>& dy) {
 
 template <class S>
 Mat<S> TokenFusion<S>::Apply(const std::vector<int>& codes, const Mat<S>& gaze) const {
-  Mat<S> tokens;
+  KeptRows<S> tokens;
   ApplyInto(codes, gaze, &tokens);
-  return tokens;
+  return tokens.Output();
 }
 
 template <class S>
-void TokenFusion<S>::ApplyInto(const std::vector<int>& codes, const RowsRef<S>& gaze, Mat<S>* tokens) const {
+void TokenFusion<S>::ApplyInto(const std::vector<int>& codes, const RowsRef<S>& gaze,
+                               KeptRows<S>* tokens) const {
+  const auto rows = static_cast<Eigen::Index>(codes.size());
   if (fusion_ == Fusion::kLinear) {
-    // Code and gaze rows side by side in matrices of the thread's, reallocated only when the row count
-    // changes; one pair for single rows (a decoding's steps), one for several (its start).
-    thread_local Mat<S> both_one, g_one, both_many, g_many;
-    const bool one = codes.size() == 1;
-    Mat<S>& both = one ? both_one : both_many;
-    Mat<S>& g = one ? g_one : g_many;
-    both.resize(static_cast<Eigen::Index>(codes.size()), 2 * dim_);
-    for (size_t i = 0; i < codes.size(); ++i)
-      both.row(static_cast<Eigen::Index>(i)).head(dim_) = code_.Row(codes[i]);
+    thread_local KeptRows<S> both, g;  // code and gaze rows side by side; read only in this call
+    Eigen::Map<Mat<S>> side_by_side = Shaped(&both, rows, 2 * dim_);
+    for (Eigen::Index i = 0; i < rows; ++i) side_by_side.row(i).head(dim_) = code_.Row(codes[i]);
     gaze_.ApplyInto(gaze, &g);
-    both.rightCols(dim_) = g;
-    mix_.ApplyInto(both, tokens);
-    relu_.ApplyInPlace(tokens->data(), static_cast<int>(tokens->rows()), static_cast<int>(tokens->cols()));
+    side_by_side.rightCols(dim_) = g.Output();
+    mix_.ApplyInto(side_by_side, tokens);
+    Eigen::Map<Mat<S>> out = tokens->View();
+    relu_.ApplyInPlace(out.data(), static_cast<int>(out.rows()), static_cast<int>(out.cols()));
     return;
   }
   const Mat<S> e = code_.Apply(codes);
+  Eigen::Map<Mat<S>> out = Shaped(tokens, rows, dim_);
   if (fusion_ == Fusion::kNone) {
-    *tokens = e;
+    out = e;
     return;
   }
   const Mat<S> g = gaze_.Apply(gaze);
   if (fusion_ == Fusion::kSum) {
-    *tokens = e + g;
+    out = e + g;
     return;
   }
   const S* k = static_cast<const ParamArena<S>*>(arena_)->Value(conv_);
-  *tokens = (k[0] * e + k[1] * g).array() + k[2];
+  out = (k[0] * e + k[1] * g).array() + k[2];
 }
 
 template <class S>

@@ -30,19 +30,20 @@ Mat<S> TransformerBlock<S>::Backward(const Mat<S>& dy) {
 }
 
 template <class S>
-void TransformerBlock<S>::AddMlp(Mat<S>* x, BlockBuffers<S>* b) const {
-  ln2_.ApplyInto(*x, &b->normed);
-  fc_.ApplyInto(b->normed, &b->hidden);
-  gelu_.ApplyInPlace(&b->hidden);
-  proj_.ApplyInto(b->hidden, &b->branch);
-  *x += b->branch;
+void TransformerBlock<S>::AddMlp(Eigen::Map<Mat<S>> x, BlockBuffers<S>* b) const {
+  ln2_.ApplyInto(x, &b->normed);
+  fc_.ApplyInto(b->normed.Output(), &b->hidden);
+  Eigen::Map<Mat<S>> hidden = b->hidden.View();
+  gelu_.ApplyInPlace(hidden.data(), static_cast<int>(hidden.rows()), static_cast<int>(hidden.cols()));
+  proj_.ApplyInto(hidden, &b->branch);
+  x += b->branch.Output();
 }
 
 template <class S>
-void TransformerBlock<S>::StepInPlace(Mat<S>* x, KvCache<S>* cache, BlockBuffers<S>* b) const {
-  ln1_.ApplyInto(*x, &b->normed);
-  attn_.StepInto(b->normed, cache, &b->attention, &b->branch);
-  *x += b->branch;
+void TransformerBlock<S>::StepInPlace(Eigen::Map<Mat<S>> x, KvCache<S>* cache, BlockBuffers<S>* b) const {
+  ln1_.ApplyInto(x, &b->normed);
+  attn_.StepInto(b->normed.Output(), cache, &b->attention, &b->branch);
+  x += b->branch.Output();
   AddMlp(x, b);
 }
 
@@ -50,16 +51,16 @@ template <class S>
 Mat<S> TransformerBlock<S>::Step(const Mat<S>& x, KvCache<S>* cache) const {
   Mat<S> y = x;
   BlockBuffers<S> buffers;
-  StepInPlace(&y, cache, &buffers);
+  StepInPlace(Eigen::Map<Mat<S>>(y.data(), y.rows(), y.cols()), cache, &buffers);
   return y;
 }
 
 template <class S>
-void TransformerBlock<S>::StepEachInPlace(Mat<S>* x, const std::vector<KvCache<S>*>& caches,
+void TransformerBlock<S>::StepEachInPlace(Eigen::Map<Mat<S>> x, const std::vector<KvCache<S>*>& caches,
                                           BlockBuffers<S>* b) const {
-  ln1_.ApplyInto(*x, &b->normed);
-  attn_.StepEachInto(b->normed, caches, &b->attention, &b->branch);
-  *x += b->branch;
+  ln1_.ApplyInto(x, &b->normed);
+  attn_.StepEachInto(b->normed.Output(), caches, &b->attention, &b->branch);
+  x += b->branch.Output();
   AddMlp(x, b);
 }
 

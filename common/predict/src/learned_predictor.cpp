@@ -247,17 +247,18 @@ void LearnedPredictor::RunNetworksEach(const std::vector<const NetworkInput*>& i
     // A step's inputs, read only until its logits are; `done` may take steps of its own on this thread.
     thread_local std::vector<int> codes;
     thread_local std::vector<DecodeState<float>*> states;
-    thread_local Mat<float> held;
+    thread_local KeptRows<float> held;  // grows only, as the step's buffers, while decodings end one by one
     codes.clear();
     states.clear();
-    held.resize(static_cast<Eigen::Index>(open.size()), kGazeFeatureDims);
+    Eigen::Map<Mat<float>> held_rows =
+        Shaped(&held, static_cast<Eigen::Index>(open.size()), kGazeFeatureDims);
     for (size_t row = 0; row < open.size(); ++row) {
       Decoding& d = decodings[open[row]];
       codes.push_back(d.out.codes.predicted_codes.back());
       states.push_back(&d.state);
-      held.row(static_cast<Eigen::Index>(row)) = d.held;
+      held_rows.row(static_cast<Eigen::Index>(row)) = d.held;
     }
-    const Mat<float>& logits = model_->generator->StepEach(codes, held, states);
+    const ConstMatMap<float> logits = model_->generator->StepEach(codes, held_rows, states);
     for (size_t row = 0; row < open.size(); ++row)
       decodings[open[row]].logits = logits.row(static_cast<Eigen::Index>(row));
     size_t still_open = 0;

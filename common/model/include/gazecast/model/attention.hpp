@@ -7,6 +7,7 @@
 
 #include "gazecast/model/arena.hpp"
 #include "gazecast/model/linear.hpp"
+#include "gazecast/model/scratch.hpp"
 
 namespace gazecast::model {
 
@@ -21,10 +22,12 @@ struct KvCache {
   }
 };
 
-// A step's intermediates, kept between steps so that a step of as many rows as the last allocates nothing.
+// A step's intermediates, kept between steps so that a step of no more rows than one before allocates
+// nothing.
 template <class S>
 struct AttentionBuffers {
-  Mat<S> qkv, heads;  // the projections of the step's rows; the heads' outputs before the output projection
+  // The projections of the step's rows; the heads' outputs before the output projection.
+  KeptRows<S> qkv, heads;
   RowVec<S> weights;  // one head's softmax weights over the cache
 };
 
@@ -41,21 +44,21 @@ class CausalSelfAttention {
   // are appended to the cache and each row attends to the cache and the rows before it.
   Mat<S> Step(const Mat<S>& x, KvCache<S>* cache) const;
   // Step, its intermediates in `buffers` and its output in `out` (≠ x).
-  void StepInto(const Mat<S>& x, KvCache<S>* cache, AttentionBuffers<S>* buffers, Mat<S>* out) const;
+  void StepInto(const RowsRef<S>& x, KvCache<S>* cache, AttentionBuffers<S>* buffers, KeptRows<S>* out) const;
   // One new position for each of several sequences: row i of x extends caches[i]. Row i comes out as Step
   // of that row alone on caches[i] computes it, to the bit, once the projections are frozen (their kernel
   // computes each row on its own); several sequences share one pass over the weights. Into `out`, with
   // `buffers` for the intermediates.
-  void StepEachInto(const Mat<S>& x, const std::vector<KvCache<S>*>& caches, AttentionBuffers<S>* buffers,
-                    Mat<S>* out) const;
+  void StepEachInto(const RowsRef<S>& x, const std::vector<KvCache<S>*>& caches, AttentionBuffers<S>* buffers,
+                    KeptRows<S>* out) const;
 
   double Flops(int t) const;
 
  private:
   // Row `row` of the heads' outputs y: row `row` of qkv's queries against the first `seen` keys and values.
   // `weights` (at least `seen` long) holds one head's softmax weights at a time.
-  void Attend(const Mat<S>& qkv, int row, const KvCache<S>& cache, int seen, RowVec<S>* weights,
-              Mat<S>* y) const;
+  void Attend(const RowsRef<S>& qkv, int row, const KvCache<S>& cache, int seen, RowVec<S>* weights,
+              Eigen::Map<Mat<S>> y) const;
 
   int dim_ = 0, heads_ = 0;
   Linear<S> qkv_, proj_;

@@ -70,8 +70,8 @@ class Generator {
   // One Step for each of several decodings in one pass over the weights: code i and gaze row i go to
   // states[i]; row i of the result is that Step's logits, to the bit, once frozen for inference. The result
   // is the calling thread's, valid until its next StepEach.
-  const Mat<S>& StepEach(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
-                         const std::vector<DecodeState<S>*>& states) const;
+  ConstMatMap<S> StepEach(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
+                          const std::vector<DecodeState<S>*>& states) const;
 
   int end_token() const { return codes_; }
   const GeneratorConfig& config() const { return config_; }
@@ -80,7 +80,7 @@ class Generator {
   double TokenFlops(int position) const;  // one cached step at `position`
 
  private:
-  const Mat<S>& Head(const Mat<S>& x, DecodeState<S>* state) const;
+  const Mat<S>& Head(const RowsRef<S>& tokens, DecodeState<S>* state) const;
 
   GeneratorConfig config_;
   int codes_;

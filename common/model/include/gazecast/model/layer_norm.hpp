@@ -4,6 +4,7 @@
 #include <string>
 
 #include "gazecast/model/arena.hpp"
+#include "gazecast/model/scratch.hpp"
 
 namespace gazecast::model {
 
@@ -16,10 +17,16 @@ class LayerNorm {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
   Mat<S> Apply(const Mat<S>& x) const;
-  // Apply into y, resized to x's shape (a kept y of that shape allocates nothing); y may be x.
-  void ApplyInto(const Mat<S>& x, Mat<S>* y) const;
+  // Apply into y (a Mat or KeptRows, Shaped to x's shape), which allocates nothing once y holds as many rows
+  // (a Mat: exactly as many).
+  template <class Out>
+  void ApplyInto(const RowsRef<S>& x, Out* y) const {
+    ApplyTo(x, Shaped(y, x.rows(), x.cols()));
+  }
 
  private:
+  void ApplyTo(const RowsRef<S>& x, Eigen::Map<Mat<S>> y) const;  // y may be x
+
   ParamArena<S>* arena_ = nullptr;
   size_t g_ = 0, b_ = 0;
   int c_ = 0;

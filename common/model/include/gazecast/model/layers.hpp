@@ -27,7 +27,7 @@ class Gelu {
   Mat<S> Backward(const Mat<S>& dy) const;
   Mat<S> Apply(const Mat<S>& x) const;
   Mat<S> Apply(Mat<S>&& x) const;
-  void ApplyInPlace(Mat<S>* x) const;
+  void ApplyInPlace(S* x, int rows, int cols) const;  // Apply of the row-major rows × cols at x, there
 
  private:
   Mat<S> x_;

@@ -22,7 +22,7 @@ class ObjectEncoder {
   void ApplyInto(const Mat<S>& objects, Mat<S>* token) const;  // the intermediates in the thread's buffers
 
  private:
-  void Pool(const Mat<S>& h, std::vector<int>* argmax, Mat<S>* pooled) const;
+  void Pool(const RowsRef<S>& h, std::vector<int>* argmax, Mat<S>* pooled) const;
 
   Linear<S> per_object_, out_;
   Relu<S> relu_;

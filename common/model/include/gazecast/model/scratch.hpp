@@ -46,6 +46,21 @@ struct KeptRows {
   // The rows held for `cols`-wide output: none if it was of another width.
   int RowsOf(int cols) const { return values.cols() == cols ? rows : 0; }
   Eigen::Map<const Mat<S>> Output() const { return {values.data(), rows, values.cols()}; }
+  Eigen::Map<Mat<S>> View() { return {values.data(), rows, values.cols()}; }
 };
+
+// An output of `rows` × `cols`, to be written through the view: a Mat is resized (reallocated when its size
+// changes), KeptRows grow only. Buffers whose rows change from call to call (a batch's, a decoding's start)
+// are KeptRows.
+template <class S>
+Eigen::Map<Mat<S>> Shaped(Mat<S>* m, Eigen::Index rows, Eigen::Index cols) {
+  m->resize(rows, cols);
+  return {m->data(), rows, cols};
+}
+template <class S>
+Eigen::Map<Mat<S>> Shaped(KeptRows<S>* kept, Eigen::Index rows, Eigen::Index cols) {
+  kept->Resize(static_cast<int>(rows), static_cast<int>(cols));
+  return kept->View();
+}
 
 }  // namespace gazecast::model

@@ -12,6 +12,7 @@
 #include "gazecast/model/embedding.hpp"
 #include "gazecast/model/layers.hpp"
 #include "gazecast/model/linear.hpp"
+#include "gazecast/model/scratch.hpp"
 
 namespace gazecast::model {
 
@@ -24,7 +25,8 @@ class TokenFusion {
   Mat<S> Forward(const std::vector<int>& codes, const Mat<S>& gaze);  // gaze (T × 12) → (T × D_x)
   Mat<S> Backward(const Mat<S>& dy);                                  // → gradient w.r.t. gaze
   Mat<S> Apply(const std::vector<int>& codes, const Mat<S>& gaze) const;
-  void ApplyInto(const std::vector<int>& codes, const RowsRef<S>& gaze, Mat<S>* tokens) const;
+  // Apply into `tokens`, which allocate nothing once they have held as many rows.
+  void ApplyInto(const std::vector<int>& codes, const RowsRef<S>& gaze, KeptRows<S>* tokens) const;
   double Flops(int t) const;
 
  private:

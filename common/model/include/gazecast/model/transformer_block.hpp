@@ -13,7 +13,8 @@ namespace gazecast::model {
 template <class S>
 struct BlockBuffers {
   AttentionBuffers<S> attention;
-  Mat<S> normed, branch, hidden;  // LN(x); a branch's output before it is added to x; the MLP's hidden layer
+  KeptRows<S> normed, branch,
+      hidden;  // LN(x); a branch's output before it is added to x; the MLP's hidden layer
 };
 
 template <class S>
@@ -25,15 +26,16 @@ class TransformerBlock {
   Mat<S> Forward(const Mat<S>& x);
   Mat<S> Backward(const Mat<S>& dy);
   Mat<S> Step(const Mat<S>& x, KvCache<S>* cache) const;
-  // Step on x itself, the intermediates in `buffers`: with buffers kept from a step of as many rows, no
-  // allocation. The same numbers as Step, to the bit.
-  void StepInPlace(Mat<S>* x, KvCache<S>* cache, BlockBuffers<S>* buffers) const;
+  // Step on the rows x views, the intermediates in `buffers`: with buffers kept from a step of as many rows
+  // or more, no allocation. The same numbers as Step, to the bit.
+  void StepInPlace(Eigen::Map<Mat<S>> x, KvCache<S>* cache, BlockBuffers<S>* buffers) const;
   // Row i of x is the next position of the sequence of caches[i] (CausalSelfAttention::StepEachInto).
-  void StepEachInPlace(Mat<S>* x, const std::vector<KvCache<S>*>& caches, BlockBuffers<S>* buffers) const;
+  void StepEachInPlace(Eigen::Map<Mat<S>> x, const std::vector<KvCache<S>*>& caches,
+                       BlockBuffers<S>* buffers) const;
   double Flops(int t) const { return attn_.Flops(t) + fc_.Flops(t) + proj_.Flops(t); }
 
  private:
-  void AddMlp(Mat<S>* x, BlockBuffers<S>* buffers) const;  // x += MLP(LN₂(x)), row by row
+  void AddMlp(Eigen::Map<Mat<S>> x, BlockBuffers<S>* buffers) const;  // x += MLP(LN₂(x)), row by row
 
   LayerNorm<S> ln1_, ln2_;
   CausalSelfAttention<S> attn_;
