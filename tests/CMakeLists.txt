@@ -77,7 +77,7 @@ target_compile_definitions(test_input_pipeline PRIVATE GAZECAST_SOURCE_DIR="${PR
 add_dependencies(test_eval_quick gazecast)
 # Its own malloc counts every allocation (bench/allocation_count.cpp): a program of its own.
 gazecast_test(test_allocations test_allocations.cpp
-              LINK gazecast_allocation_count gazecast_predict gazecast_data)
+              LINK gazecast_allocation_count gazecast_predict gazecast_data gazecast_server_core)
 target_compile_definitions(test_allocations PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Deployment (docs/deployment.md): the install moved to another folder runs and serves, an out-of-tree

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "allocation_count.hpp"
+#include "device_session.hpp"
 #include "gazecast/core/function_ref.hpp"
 #include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/nested_scratch.hpp"
@@ -18,6 +19,7 @@
 #include "gazecast/core/rng.hpp"
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/data/synth/generator.hpp"
+#include "gazecast/dds/convert.hpp"
 #include "gazecast/model/conv1d.hpp"
 #include "gazecast/model/generator.hpp"
 #include "gazecast/model/goal_net.hpp"
@@ -245,6 +247,62 @@ TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
   if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
   EXPECT_EQ(*allocations, 1u);
   EXPECT_EQ(*allocations_into, 0u);
+}
+
+// A worker's Forecast message, kept from one forecast to the next, allocates nothing once it has held a
+// forecast of as many frames: its frames and strings are written over (the server's PublishForecast). A new
+// message, as the server made one for every forecast until stop 40, allocates its frames and strings.
+TEST(Allocations, AKeptForecastMessageAllocatesNothing) {
+  Forecast forecast;
+  forecast.frames.assign(40, Pose::Constant(0.25));
+  forecast.end_pose = Pose::Constant(0.5);
+  const std::string device = "glasses-of-the-ward-3-bed-12", model = "gazecast-model-2:0123456789abcdef";
+  const dds::ForecastLabels labels{device, 12.5, 1.0 / 30.0, 20, model, "linear", "server-of-the-ward-3"};
+  gazecast_msgs::msg::Forecast kept;
+  dds::ToForecastMessageInto(forecast, labels, &kept);  // its frames and strings grow to these
+  forecast.frames.assign(31, Pose::Constant(-0.125));
+  forecast.frames[30][kPoseDims - 1] = 0.75;
+  forecast.target_object_id = 4;
+  forecast.moving_hand = Side::kLeft;
+  const auto again = AllocationsOf([&] { dds::ToForecastMessageInto(forecast, labels, &kept); });
+  gazecast_msgs::msg::Forecast fresh;
+  const auto anew = AllocationsOf([&] { dds::ToForecastMessageInto(forecast, labels, &fresh); });
+  EXPECT_EQ(kept, fresh) << "the kept message says what a new one says";
+  ASSERT_EQ(kept.frames().size(), 31u);
+  EXPECT_EQ(dds::FromHandPose(kept.frames()[30]), forecast.frames[30]);
+  EXPECT_EQ(dds::FromHandPose(kept.end_pose()), forecast.end_pose);
+  EXPECT_EQ(kept.device_id(), device);
+  EXPECT_EQ(kept.model_id(), model);
+  EXPECT_EQ(kept.target_object_id(), 4);
+  EXPECT_EQ(kept.moving_hand(), static_cast<uint8_t>(Side::kLeft));
+  EXPECT_DOUBLE_EQ(dds::FromStamp(kept.header().stamp()), 12.5);
+  if (!again) GTEST_SKIP() << "allocations are not counted in this build";
+  EXPECT_EQ(*again, 0u);
+  EXPECT_GE(*anew, 4u) << "a new message's frames and three long strings";
+}
+
+// A session's forecast input allocates its frames once, reserved for the reach's window, and copies the
+// scene (none here): 5 to 7 allocations for windows of 8 to 44 frames until stop 40, which grew the frames
+// one at a time.
+TEST(Allocations, ASessionsForecastInputAllocatesItsFramesOnce) {
+  const server::ServerConfig config;
+  const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
+  server::DeviceSession session("glasses-01", config);
+  for (const Frame& f : trial.frames) session.AddGaze({f.t, f.gaze, f.gaze_valid});
+  std::vector<int> window_frames;
+  std::vector<uint64_t> allocations;
+  for (const Frame& f : trial.frames) {
+    if (!session.AddHands(f, 0.0)) continue;
+    PredictorInput input;
+    const auto built = AllocationsOf([&] { input = session.BuildInput(); });
+    if (!built) GTEST_SKIP() << "allocations are not counted in this build";
+    window_frames.push_back(static_cast<int>(input.frames.size()));
+    allocations.push_back(*built);
+  }
+  ASSERT_FALSE(allocations.empty()) << "no forecast was due";
+  EXPECT_GE(window_frames.back(), 20);
+  for (size_t i = 0; i < allocations.size(); ++i)
+    EXPECT_EQ(allocations[i], 1u) << "the input of " << window_frames[i] << " frames";
 }
 
 // Whether a reach's devices are new (their memories too) or made the reach before.

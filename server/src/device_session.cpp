@@ -65,6 +65,7 @@ PredictorInput DeviceSession::BuildInput() const {
   PredictorInput input;
   input.frame_rate = config_.frame_rate;
   input.objects = objects_;
+  input.frames.reserve(tracker_.Window().size());
   for (const Frame& source : tracker_.Window()) {
     Frame f = source;
     // Gaze at the frame's time: the sample at that time, else interpolated between valid samples around it,

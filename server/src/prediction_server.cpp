@@ -223,21 +223,12 @@ void PredictionServer::ComputeForecasts(const std::vector<ForecastJob>& batch) {
 
 void PredictionServer::PublishForecast(const ForecastJob& job, const Forecast& forecast) {
   ForecastCounters* counters = job.counters.get();
-  gazecast_msgs::msg::Forecast m;
-  m.header(dds::MakeHeader(job.newest_stamp));
-  m.device_id(job.device);
-  m.frame_period(1.0 / config_.frame_rate);
-  m.input_frames(static_cast<uint32_t>(job.input.frames.size()));
-  for (const Pose& p : forecast.frames) m.frames().push_back(dds::ToHandPose(p));
-  m.end_pose(dds::ToHandPose(forecast.end_pose));
-  m.moving_hand(static_cast<uint8_t>(forecast.moving_hand));
-  m.target_object_id(forecast.target_object_id);
-  m.target_probability(static_cast<float>(forecast.target_probability));
-  m.time_to_contact(forecast.time_to_contact);
-  m.model_id(predictor_->ModelId());
-  m.variant(predictor_->Variant());
-  m.server_id(config_.server_id);
-  m.out_of_distribution(forecast.out_of_distribution);
+  thread_local gazecast_msgs::msg::Forecast m;  // the worker's, kept for its next forecast (written in Write)
+  dds::ToForecastMessageInto(forecast,
+                             {job.device, job.newest_stamp, 1.0 / config_.frame_rate,
+                              static_cast<uint32_t>(job.input.frames.size()), model_id_, variant_,
+                              config_.server_id},
+                             &m);
   double latency;
   bool written;
   {
@@ -268,8 +259,8 @@ void PredictionServer::PublishStatus(double now) {
   gazecast_msgs::msg::Status m;
   m.header(dds::MakeHeader(now));
   m.server_id(config_.server_id);
-  m.model_id(predictor_->ModelId());
-  m.variant(predictor_->Variant());
+  m.model_id(model_id_);
+  m.variant(variant_);
   for (const auto& [id, s] : sessions_) {
     gazecast_msgs::msg::DeviceStatus d;
     d.device_id(id);

@@ -81,6 +81,27 @@ gazecast_msgs::msg::HandPose ToHandPose(const Pose& pose) {
   return p;
 }
 
+void ToForecastMessageInto(const Forecast& forecast, const ForecastLabels& labels,
+                           gazecast_msgs::msg::Forecast* m) {
+  m->header().stamp(ToStamp(labels.newest_stamp));
+  m->header().frame_id().assign(topic::kWorldFrame);
+  m->device_id().assign(labels.device_id);
+  m->frame_period(labels.frame_period);
+  m->input_frames(labels.input_frames);
+  m->frames().resize(forecast.frames.size());
+  for (size_t i = 0; i < forecast.frames.size(); ++i)
+    Eigen::Map<Pose>(m->frames()[i].joints().data()) = forecast.frames[i];
+  Eigen::Map<Pose>(m->end_pose().joints().data()) = forecast.end_pose;
+  m->moving_hand(static_cast<uint8_t>(forecast.moving_hand));
+  m->target_object_id(forecast.target_object_id);
+  m->target_probability(static_cast<float>(forecast.target_probability));
+  m->time_to_contact(forecast.time_to_contact);
+  m->model_id().assign(labels.model_id);
+  m->variant().assign(labels.variant);
+  m->server_id().assign(labels.server_id);
+  m->out_of_distribution(forecast.out_of_distribution);
+}
+
 Pose FromHandPose(const gazecast_msgs::msg::HandPose& pose) {
   return Eigen::Map<const Pose>(pose.joints().data());
 }

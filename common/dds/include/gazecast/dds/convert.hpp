@@ -1,7 +1,9 @@
 // Between the in-memory types (core/trial.hpp, core/forecast.hpp) and the wire types (idl/).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gazecast/core/forecast.hpp"
@@ -27,6 +29,19 @@ gazecast_msgs::msg::Gaze ToGazeMessage(const Frame& frame, const std::string& de
 gazecast_msgs::msg::Objects ToObjectsMessage(const std::vector<SceneObject>& objects,
                                              const std::string& device, double stamp);
 gazecast_msgs::msg::HandPose ToHandPose(const Pose& pose);
+
+// What a Forecast message says besides the forecast: its device and input, and what made it.
+struct ForecastLabels {
+  std::string_view device_id;
+  double newest_stamp = 0;  // of the newest input sample, s
+  double frame_period = 0;  // s
+  uint32_t input_frames = 0;
+  std::string_view model_id, variant, server_id;
+};
+// The message of `forecast`, all but its server_latency (stamped at the write), into `m`: frames and strings
+// are written over what it held, so a message kept from one forecast to the next allocates nothing once it
+// has held as many frames and as long strings.
+void ToForecastMessageInto(const Forecast& forecast, const ForecastLabels& labels, gazecast_msgs::msg::Forecast* m);
 Pose FromHandPose(const gazecast_msgs::msg::HandPose& pose);
 
 // The hands of a message as a frame (t = the stamp, no gaze).
