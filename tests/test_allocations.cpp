@@ -277,6 +277,7 @@ TEST(Allocations, AKeptForecastMessageAllocatesNothing) {
   EXPECT_EQ(kept.moving_hand(), static_cast<uint8_t>(Side::kLeft));
   EXPECT_DOUBLE_EQ(dds::FromStamp(kept.header().stamp()), 12.5);
   if (!again) GTEST_SKIP() << "allocations are not counted in this build";
+  std::cout << *again << " allocations into the kept message, " << *anew << " into a new one\n";
   EXPECT_EQ(*again, 0u);
   EXPECT_GE(*anew, 4u) << "a new message's frames and three long strings";
 }
