@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Soak: MINUTES (default 2) of 16 devices in real time against the shipped model, with a logger and a robot,
 # on a loopback domain of its own. The player is restarted as often as it takes to fill the time (a new
-# participant each round, as sensors come and go). At the end it checks that the server's RSS grew at most
-# 5 % after warm-up (the first half, at most 5 minutes: the allocator's warm-up, docs/service.md), that nothing was rejected, that the logger saw no
-# gap, and that the forecast latency did not drift: the last minute's p99 at most 1.5 x the first minute's
-# + 5 ms. Writes out/soak/soak.json (RSS series, latency windows) and prints it.
+# participant each round, as sensors come and go), with the trials of 6 seeds in turn, so that a 2-minute
+# run's warm-up has played each once. At the end it checks that the server's RSS grew at most 5 % after
+# warm-up (the first half, at most 5 minutes: the allocator's warm-up and the devices' memories growing to
+# their longest reach, docs/service.md), that nothing was rejected, that the logger saw no gap, and that the
+# forecast latency did not drift: the last minute's p99 at most 1.5 x the first minute's + 5 ms. Writes
+# out/soak/soak.json (RSS series, latency windows) and prints it.
 #   scripts/soak.sh [MINUTES]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -39,7 +41,7 @@ rounds=0
 sample_rss() { rss+=("$(($(date +%s) - start)):$(ps -o rss= -p "$server" | tr -d ' ')"); }
 echo "soak: $minutes min, 16 devices, domain $domain"
 while [ "$(date +%s)" -lt "$end" ]; do
-  "$bin/gazecast-player" --domain "$domain" --synth-subjects 1 --seed $((rounds + 1)) --devices 16 --trials 4 \
+  "$bin/gazecast-player" --domain "$domain" --synth-subjects 1 --seed $((rounds % 6 + 1)) --devices 16 --trials 4 \
     --readers 2 --wait-for-server 30 >>"$out/player.log" 2>&1 &
   player=$!
   while kill -0 "$player" 2>/dev/null; do
