@@ -250,32 +250,61 @@ TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
 }
 
 // A worker's Forecast message, kept from one forecast to the next, allocates nothing once it has held a
-// forecast of as many frames: its frames and strings are written over (the server's PublishForecast). A new
-// message, as the server made one for every forecast until stop 40, allocates its frames and strings.
+// forecast of as many frames: its frames and strings are written over (the server's PublishForecast), and
+// every field says what the second forecast says, as a message made field by field does. A new message, as
+// the server made one for every forecast until stop 40, allocates its frames and long strings.
 TEST(Allocations, AKeptForecastMessageAllocatesNothing) {
-  Forecast forecast;
-  forecast.frames.assign(40, Pose::Constant(0.25));
-  forecast.end_pose = Pose::Constant(0.5);
+  Forecast before;  // every field other than the one after, whose fields are none of them their defaults
+  before.frames.assign(40, Pose::Constant(0.25));
+  before.end_pose = Pose::Constant(0.5);
+  before.target_object_id = 9;
+  before.target_probability = 0.25;
+  before.time_to_contact = 1.5;
+  before.moving_hand = Side::kLeft;
+  before.out_of_distribution = false;
+  const std::string long_device = "glasses-of-the-ward-3-bed-12-left",
+                    long_model = "gazecast-model-1:fedcba9876543210";
+  gazecast_msgs::msg::Forecast kept;
+  dds::ToForecastMessageInto(
+      before, {long_device, 3.25, 1.0 / 60.0, 44, long_model, "convolution", "server-of-the-ward-3-east"},
+      &kept);
+
+  Forecast after;
+  after.frames.assign(31, Pose::Constant(-0.125));
+  after.frames[30][kPoseDims - 1] = 0.75;
+  after.end_pose = Pose::Constant(-0.5);
+  after.target_object_id = 4;
+  after.target_probability = 0.875;
+  after.time_to_contact = 0.5;
+  after.moving_hand = Side::kRight;
+  after.out_of_distribution = true;
   const std::string device = "glasses-of-the-ward-3-bed-12", model = "gazecast-model-2:0123456789abcdef";
   const dds::ForecastLabels labels{device, 12.5, 1.0 / 30.0, 20, model, "linear", "server-of-the-ward-3"};
-  gazecast_msgs::msg::Forecast kept;
-  dds::ToForecastMessageInto(forecast, labels, &kept);  // its frames and strings grow to these
-  forecast.frames.assign(31, Pose::Constant(-0.125));
-  forecast.frames[30][kPoseDims - 1] = 0.75;
-  forecast.target_object_id = 4;
-  forecast.moving_hand = Side::kLeft;
-  const auto again = AllocationsOf([&] { dds::ToForecastMessageInto(forecast, labels, &kept); });
+  const auto again = AllocationsOf([&] { dds::ToForecastMessageInto(after, labels, &kept); });
   gazecast_msgs::msg::Forecast fresh;
-  const auto anew = AllocationsOf([&] { dds::ToForecastMessageInto(forecast, labels, &fresh); });
-  EXPECT_EQ(kept, fresh) << "the kept message says what a new one says";
+  const auto anew = AllocationsOf([&] { dds::ToForecastMessageInto(after, labels, &fresh); });
+
+  gazecast_msgs::msg::Forecast by_hand;
+  by_hand.header(dds::MakeHeader(12.5));
+  by_hand.device_id(device);
+  by_hand.frame_period(1.0 / 30.0);
+  by_hand.input_frames(20);
+  for (const Pose& p : after.frames) by_hand.frames().push_back(dds::ToHandPose(p));
+  by_hand.end_pose(dds::ToHandPose(after.end_pose));
+  by_hand.moving_hand(static_cast<uint8_t>(Side::kRight));
+  by_hand.target_object_id(4);
+  by_hand.target_probability(0.875f);
+  by_hand.time_to_contact(0.5);
+  by_hand.model_id(model);
+  by_hand.variant("linear");
+  by_hand.server_id("server-of-the-ward-3");
+  by_hand.out_of_distribution(true);
+  EXPECT_EQ(kept, by_hand) << "the kept message says what one made field by field says";
+  EXPECT_EQ(fresh, by_hand);
   ASSERT_EQ(kept.frames().size(), 31u);
-  EXPECT_EQ(dds::FromHandPose(kept.frames()[30]), forecast.frames[30]);
-  EXPECT_EQ(dds::FromHandPose(kept.end_pose()), forecast.end_pose);
+  EXPECT_EQ(dds::FromHandPose(kept.frames()[30]), after.frames[30]);
   EXPECT_EQ(kept.device_id(), device);
-  EXPECT_EQ(kept.model_id(), model);
-  EXPECT_EQ(kept.target_object_id(), 4);
-  EXPECT_EQ(kept.moving_hand(), static_cast<uint8_t>(Side::kLeft));
-  EXPECT_DOUBLE_EQ(dds::FromStamp(kept.header().stamp()), 12.5);
+  EXPECT_TRUE(kept.out_of_distribution());
   if (!again) GTEST_SKIP() << "allocations are not counted in this build";
   std::cout << *again << " allocations into the kept message, " << *anew << " into a new one\n";
   EXPECT_EQ(*again, 0u);

@@ -13,6 +13,8 @@ PredictionServer::PredictionServer(const ServerConfig& config, std::unique_ptr<P
                                    const dds::DdsOptions& dds)
     : config_(config),
       predictor_(std::move(predictor)),
+      model_id_(predictor_->ModelId()),
+      variant_(predictor_->Variant()),
       participant_(dds),
       forecast_writer_(participant_, topic::kForecast, "forecast_writer"),
       status_writer_(participant_, topic::kStatus, "status_writer"),
@@ -223,12 +225,12 @@ void PredictionServer::ComputeForecasts(const std::vector<ForecastJob>& batch) {
 
 void PredictionServer::PublishForecast(const ForecastJob& job, const Forecast& forecast) {
   ForecastCounters* counters = job.counters.get();
-  thread_local gazecast_msgs::msg::Forecast m;  // the worker's, kept for its next forecast (written in Write)
-  dds::ToForecastMessageInto(forecast,
-                             {job.device, job.newest_stamp, 1.0 / config_.frame_rate,
-                              static_cast<uint32_t>(job.input.frames.size()), model_id_, variant_,
-                              config_.server_id},
-                             &m);
+  thread_local gazecast_msgs::msg::Forecast m;  // the worker's, kept for its next forecast; written over
+  dds::ToForecastMessageInto(
+      forecast,
+      {job.device, job.newest_stamp, 1.0 / config_.frame_rate, static_cast<uint32_t>(job.input.frames.size()),
+       model_id_, variant_, config_.server_id},
+      &m);
   double latency;
   bool written;
   {

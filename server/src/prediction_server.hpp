@@ -69,7 +69,7 @@ class PredictionServer {
 
   ServerConfig config_;
   std::unique_ptr<Predictor> predictor_;
-  const std::string model_id_ = predictor_->ModelId(), variant_ = predictor_->Variant();  // as messages name them
+  const std::string model_id_, variant_;  // the predictor's, as messages name them
   dds::DdsParticipant participant_;
   dds::TopicWriter<gazecast_msgs::msg::ForecastPubSubType> forecast_writer_;
   std::mutex forecast_write_mutex_;  // the workers' forecasts stamped in the order they are written

@@ -77,8 +77,12 @@ gazecast_msgs::msg::Objects ToObjectsMessage(const std::vector<SceneObject>& obj
 
 gazecast_msgs::msg::HandPose ToHandPose(const Pose& pose) {
   gazecast_msgs::msg::HandPose p;
-  for (int i = 0; i < kPoseDims; ++i) p.joints()[i] = pose[i];
+  ToHandPoseInto(pose, &p);
   return p;
+}
+
+void ToHandPoseInto(const Pose& pose, gazecast_msgs::msg::HandPose* p) {
+  Eigen::Map<Pose>(p->joints().data()) = pose;
 }
 
 void ToForecastMessageInto(const Forecast& forecast, const ForecastLabels& labels,
@@ -89,9 +93,8 @@ void ToForecastMessageInto(const Forecast& forecast, const ForecastLabels& label
   m->frame_period(labels.frame_period);
   m->input_frames(labels.input_frames);
   m->frames().resize(forecast.frames.size());
-  for (size_t i = 0; i < forecast.frames.size(); ++i)
-    Eigen::Map<Pose>(m->frames()[i].joints().data()) = forecast.frames[i];
-  Eigen::Map<Pose>(m->end_pose().joints().data()) = forecast.end_pose;
+  for (size_t i = 0; i < forecast.frames.size(); ++i) ToHandPoseInto(forecast.frames[i], &m->frames()[i]);
+  ToHandPoseInto(forecast.end_pose, &m->end_pose());
   m->moving_hand(static_cast<uint8_t>(forecast.moving_hand));
   m->target_object_id(forecast.target_object_id);
   m->target_probability(static_cast<float>(forecast.target_probability));

@@ -56,10 +56,8 @@ void ObjectEncoder<S>::ApplyInto(const Mat<S>& objects, Mat<S>* token) const {
     pooled.setZero(1, dim_);
   } else {
     per_object_.ApplyInto(objects, &hidden);
-    Eigen::Map<Mat<S>> per_object = hidden.View();
-    relu_.ApplyInPlace(per_object.data(), static_cast<int>(per_object.rows()),
-                       static_cast<int>(per_object.cols()));
-    Pool(per_object, &argmax, &pooled);
+    relu_.ApplyInPlace(hidden.View());
+    Pool(hidden.Output(), &argmax, &pooled);
   }
   out_.ApplyInto(pooled, token);
 }

@@ -74,8 +74,7 @@ void TokenFusion<S>::ApplyInto(const std::vector<int>& codes, const RowsRef<S>& 
     gaze_.ApplyInto(gaze, &g);
     side_by_side.rightCols(dim_) = g.Output();
     mix_.ApplyInto(side_by_side, tokens);
-    Eigen::Map<Mat<S>> out = tokens->View();
-    relu_.ApplyInPlace(out.data(), static_cast<int>(out.rows()), static_cast<int>(out.cols()));
+    relu_.ApplyInPlace(tokens->View());
     return;
   }
   const Mat<S> e = code_.Apply(codes);

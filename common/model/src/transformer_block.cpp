@@ -33,9 +33,8 @@ template <class S>
 void TransformerBlock<S>::AddMlp(Eigen::Map<Mat<S>> x, BlockBuffers<S>* b) const {
   ln2_.ApplyInto(x, &b->normed);
   fc_.ApplyInto(b->normed.Output(), &b->hidden);
-  Eigen::Map<Mat<S>> hidden = b->hidden.View();
-  gelu_.ApplyInPlace(hidden.data(), static_cast<int>(hidden.rows()), static_cast<int>(hidden.cols()));
-  proj_.ApplyInto(hidden, &b->branch);
+  gelu_.ApplyInPlace(b->hidden.View());
+  proj_.ApplyInto(b->hidden.Output(), &b->branch);
   x += b->branch.Output();
 }
 

@@ -29,6 +29,7 @@ gazecast_msgs::msg::Gaze ToGazeMessage(const Frame& frame, const std::string& de
 gazecast_msgs::msg::Objects ToObjectsMessage(const std::vector<SceneObject>& objects,
                                              const std::string& device, double stamp);
 gazecast_msgs::msg::HandPose ToHandPose(const Pose& pose);
+void ToHandPoseInto(const Pose& pose, gazecast_msgs::msg::HandPose* p);
 
 // What a Forecast message says besides the forecast: its device and input, and what made it.
 struct ForecastLabels {
@@ -41,7 +42,8 @@ struct ForecastLabels {
 // The message of `forecast`, all but its server_latency (stamped at the write), into `m`: frames and strings
 // are written over what it held, so a message kept from one forecast to the next allocates nothing once it
 // has held as many frames and as long strings.
-void ToForecastMessageInto(const Forecast& forecast, const ForecastLabels& labels, gazecast_msgs::msg::Forecast* m);
+void ToForecastMessageInto(const Forecast& forecast, const ForecastLabels& labels,
+                           gazecast_msgs::msg::Forecast* m);
 Pose FromHandPose(const gazecast_msgs::msg::HandPose& pose);
 
 // The hands of a message as a frame (t = the stamp, no gaze).

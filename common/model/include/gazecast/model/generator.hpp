@@ -69,7 +69,8 @@ class Generator {
                        DecodeState<S>* state) const;
   // One Step for each of several decodings in one pass over the weights: code i and gaze row i go to
   // states[i]; row i of the result is that Step's logits, to the bit, once frozen for inference. The result
-  // is the calling thread's, valid until its next StepEach.
+  // views the calling thread's logits, valid until its next StepEach: copy the rows to keep them (a larger
+  // batch reallocates what it views).
   ConstMatMap<S> StepEach(const std::vector<int>& codes, const RowsRef<S>& gaze_rows,
                           const std::vector<DecodeState<S>*>& states) const;
 

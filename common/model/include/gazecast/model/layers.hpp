@@ -15,6 +15,9 @@ class Relu {
   Mat<S> Apply(const Mat<S>& x) const;
   Mat<S> Apply(Mat<S>&& x) const;
   void ApplyInPlace(S* x, int rows, int cols) const;  // Apply of the row-major rows × cols at x, there
+  void ApplyInPlace(Eigen::Map<Mat<S>> x) const {
+    ApplyInPlace(x.data(), static_cast<int>(x.rows()), static_cast<int>(x.cols()));
+  }
 
  private:
   Mat<S> x_;
@@ -28,6 +31,9 @@ class Gelu {
   Mat<S> Apply(const Mat<S>& x) const;
   Mat<S> Apply(Mat<S>&& x) const;
   void ApplyInPlace(S* x, int rows, int cols) const;  // Apply of the row-major rows × cols at x, there
+  void ApplyInPlace(Eigen::Map<Mat<S>> x) const {
+    ApplyInPlace(x.data(), static_cast<int>(x.rows()), static_cast<int>(x.cols()));
+  }
 
  private:
   Mat<S> x_;

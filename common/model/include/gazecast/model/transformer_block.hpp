@@ -13,8 +13,8 @@ namespace gazecast::model {
 template <class S>
 struct BlockBuffers {
   AttentionBuffers<S> attention;
-  KeptRows<S> normed, branch,
-      hidden;  // LN(x); a branch's output before it is added to x; the MLP's hidden layer
+  // LN(x); a branch's output before it is added to x; the MLP's hidden layer.
+  KeptRows<S> normed, branch, hidden;
 };
 
 template <class S>
