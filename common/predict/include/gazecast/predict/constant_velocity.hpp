@@ -12,6 +12,7 @@ class ConstantVelocityPredictor : public Predictor {
       : horizon_(horizon_frames), window_(velocity_window) {}
 
   Forecast Predict(const PredictorInput& input) const override;
+  using Predictor::PredictInto;  // with a memory, which this predictor does not keep
   void PredictInto(const PredictorInput& input, Forecast* out) const;  // out's frames' capacity is kept
   std::string ModelId() const override { return "constant-velocity"; }
   std::string Variant() const override { return "baseline"; }
