@@ -425,7 +425,8 @@ TEST(ServedBlend, TheGazedObjectsLabelPicksTheKnownOrTheUnknownLabelCell) {
   const SceneObject* gazed = GazedObject(input.frames, input.objects);
   ASSERT_NE(gazed, nullptr);
   const ConstantVelocityPredictor cv(m->max_horizon_frames);
-  const MinJerkReachPredictor gaze_reach(m->max_horizon_frames, serving.reach_peak_speed);
+  const MinJerkReachPredictor gaze_reach(m->max_horizon_frames, serving.reach_peak_speed, 0.3,
+                                         /*observed_timing=*/false, {}, StartVelocity::kFittedAtNewest);
   const auto expect_frames = [&](const Forecast& got, const Forecast& want, const char* what) {
     ASSERT_EQ(got.frames.size(), want.frames.size()) << what;
     for (size_t k = 0; k < got.frames.size(); ++k)

@@ -28,6 +28,29 @@ TEST(ReachTiming, AReachHasOneGoalPerHand) {
   EXPECT_EQ(goals[1].hand, Side::kRight);
 }
 
+// A palm that accelerates uniformly: the fitted start velocity is its velocity at the newest frame, the mean
+// over the last 4 frames its velocity 2 frames before; with 3 frames the fit falls back to the mean.
+TEST(ReachTiming, TheFittedStartVelocityIsTheNewestFramesVelocity) {
+  const double rate = 30;
+  const Eigen::Vector3d from(0.1, -0.3, 0.9), velocity(0.4, 0.2, -0.1), acceleration(2.0, -1.0, 0.5);
+  const auto palm_at = [&](double t) {
+    return Eigen::Vector3d(from + velocity * t + 0.5 * acceleration * t * t);
+  };
+  for (int frames : {3, 4, 6, 10}) {
+    std::vector<Frame> held(frames);
+    for (int i = 0; i < frames; ++i)
+      for (int j = 0; j < kJointsPerHand; ++j) held[i].SetJoint(Side::kLeft, j, palm_at(i / rate));
+    const double newest = (frames - 1) / rate, lag = std::min(4, frames - 1) / 2.0 / rate;
+    const Eigen::Vector3d fitted = StartPalmVelocity(held, rate, Side::kLeft, StartVelocity::kFittedAtNewest);
+    const Eigen::Vector3d mean = StartPalmVelocity(held, rate, Side::kLeft, StartVelocity::kMeanOfLastFrames);
+    EXPECT_LT((mean - (velocity + acceleration * (newest - lag))).norm(), 1e-9) << frames << " frames";
+    const Eigen::Vector3d want = frames >= 4 ? velocity + acceleration * newest : mean;
+    EXPECT_LT((fitted - want).norm(), 1e-9) << frames << " frames";
+  }
+  EXPECT_EQ(StartPalmVelocity(std::vector<Frame>(1), rate, Side::kRight, StartVelocity::kFittedAtNewest),
+            Eigen::Vector3d::Zero());
+}
+
 // A palm that reaches from rest along a minimum-jerk profile: the time left is read back from the frames
 // observed, whatever the reach's speed (the prior's 0.85 m/s gives 1.1 s here): to within a frame from 12
 // noise-free frames, and to a tenth of the reach from 8 (where the prior weighs more) or with 2 mm of noise.

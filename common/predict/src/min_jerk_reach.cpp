@@ -1,5 +1,6 @@
 #include "gazecast/predict/min_jerk_reach.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -12,7 +13,9 @@ namespace gazecast {
 
 namespace {
 
-constexpr int kVelocityFrames = 4;
+constexpr int kMeanVelocityFrames = 4;
+constexpr int kFittedVelocityFrames = 6;
+constexpr int kFewestFittedFrames = 4;  // a quadratic through 3 frames follows their noise
 
 // Palm position along x(t) = p0 + v0 t + b3 u³ + b4 u⁴ + b5 u⁵, u = t / T, with x(T) = goal and zero
 // velocity and acceleration at T (and zero acceleration at 0).
@@ -35,6 +38,29 @@ struct Quintic {
 
 }  // namespace
 
+Eigen::Vector3d StartPalmVelocity(const std::vector<Frame>& held, double frame_rate, Side hand,
+                                  StartVelocity start) {
+  const int n = static_cast<int>(held.size());
+  const Eigen::Vector3d now = PalmPosition(held.back().joints, hand);
+  const int fitted = std::min(kFittedVelocityFrames, n);
+  if (start == StartVelocity::kFittedAtNewest && fitted >= kFewestFittedFrames) {
+    // p(t) = c0 + c1 t + c2 t² by least squares over frames t = -(fitted - 1) … 0; c1 is the velocity
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();  // column i: Σ tⁱ (p(t) − now)
+    for (int r = 0; r < fitted; ++r) {
+      const double t = r - (fitted - 1);
+      const Eigen::Vector3d powers(1, t, t * t);
+      normal += powers * powers.transpose();
+      moments += (PalmPosition(held[n - fitted + r].joints, hand) - now) * powers.transpose();
+    }
+    const Eigen::Vector3d slope_weights = normal.inverse().col(1);  // normal is symmetric
+    return moments * slope_weights * frame_rate;
+  }
+  const int back = std::min(kMeanVelocityFrames, n - 1);
+  if (back <= 0) return Eigen::Vector3d::Zero();
+  return (now - PalmPosition(held[n - 1 - back].joints, hand)) * frame_rate / back;
+}
+
 void ReachGoals::Add(const ReachGoal& goal) {
   for (const ReachGoal& g : *this)
     if (g.hand == goal.hand) throw std::invalid_argument("a reach has one goal per hand");
@@ -43,26 +69,21 @@ void ReachGoals::Add(const ReachGoal& goal) {
 }
 
 std::vector<Pose> MinJerkReaches(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
-                                 int horizon) {
+                                 int horizon, StartVelocity start) {
   std::vector<Pose> frames;
-  MinJerkReachesInto(held, frame_rate, goals, horizon, &frames);
+  MinJerkReachesInto(held, frame_rate, goals, horizon, start, &frames);
   return frames;
 }
 
 void MinJerkReachesInto(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
-                        int horizon, std::vector<Pose>* out) {
-  const int n = static_cast<int>(held.size());
+                        int horizon, StartVelocity start, std::vector<Pose>* out) {
   const Pose& now = held.back().joints;
-  const int back = std::min(kVelocityFrames, n - 1);
   std::array<Quintic, ReachGoals::kCapacity> paths;
   long longest = 1;
   for (size_t i = 0; i < goals.size(); ++i) {
     const ReachGoal& g = goals[i];
-    const Eigen::Vector3d p0 = PalmPosition(now, g.hand);
-    const Eigen::Vector3d v0 =
-        back > 0 ? Eigen::Vector3d((p0 - PalmPosition(held[n - 1 - back].joints, g.hand)) * frame_rate / back)
-                 : Eigen::Vector3d::Zero();
-    paths[i] = Quintic(p0, v0, g.palm_goal, g.duration);
+    paths[i] = Quintic(PalmPosition(now, g.hand), StartPalmVelocity(held, frame_rate, g.hand, start),
+                       g.palm_goal, g.duration);
     longest = std::max(longest, std::lround(g.duration * frame_rate));
   }
   const int frames = static_cast<int>(std::min<long>(longest, horizon));
@@ -82,11 +103,11 @@ void MinJerkReachesInto(const std::vector<Frame>& held, double frame_rate, const
 }
 
 void MinJerkForecastInto(const std::vector<Frame>& held, double frame_rate, const ReachGoals& goals,
-                         int horizon, Side moving_hand, const std::vector<SceneObject>& objects,
-                         Forecast* out) {
+                         int horizon, StartVelocity start, Side moving_hand,
+                         const std::vector<SceneObject>& objects, Forecast* out) {
   ResetKeepingCapacity(out);
   out->moving_hand = moving_hand;
-  MinJerkReachesInto(held, frame_rate, goals, horizon, &out->frames);
+  MinJerkReachesInto(held, frame_rate, goals, horizon, start, &out->frames);
   out->end_pose = out->frames.back();
   out->time_to_contact = out->frames.size() / frame_rate;
   ChooseTarget(objects, out);
@@ -128,7 +149,7 @@ void MinJerkReachPredictor::PredictHeldInto(const PredictorInput& input, const s
   if (observed_timing_)
     if (const auto left = ObservedTimeLeft(held, input.frame_rate, hand, goal, peak_speed_))
       duration = std::max(1.0 / input.frame_rate, *left);
-  MinJerkForecastInto(held, input.frame_rate, ReachGoals({hand, goal, duration}), horizon_, hand,
+  MinJerkForecastInto(held, input.frame_rate, ReachGoals({hand, goal, duration}), horizon_, start_, hand,
                       input.objects, out);
 }
 

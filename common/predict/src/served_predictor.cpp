@@ -20,6 +20,7 @@ namespace {
 
 constexpr double kMinReachDuration = 0.3;  // s
 constexpr double kMovedGoal = 0.02;        // m: a learned end this far from the palm is a reach
+constexpr StartVelocity kServedStart = StartVelocity::kFittedAtNewest;
 
 int Index(Component c) {
   return static_cast<int>(c);
@@ -35,7 +36,8 @@ void LearnedReachInto(const PredictorInput& input, const std::vector<Frame>& hel
     if ((goal - PalmPosition(held.back().joints, side)).norm() > kMovedGoal)
       goals.Add({side, goal, duration});
   }
-  MinJerkForecastInto(held, input.frame_rate, goals, horizon, learned.moving_hand, input.objects, out);
+  MinJerkForecastInto(held, input.frame_rate, goals, horizon, kServedStart, learned.moving_hand,
+                      input.objects, out);
 }
 
 // The reaching hand goes where the goal network puts its palm at contact, timed by it; without a goal
@@ -54,7 +56,7 @@ void GoalReachInto(const PredictorInput& input, const std::vector<Frame>& held, 
   MinJerkForecastInto(
       held, input.frame_rate,
       ReachGoals({query->hand, w.frame.ToWorld(goal.palm), std::max(kMinReachDuration, goal.seconds)}),
-      horizon, query->hand, input.objects, out);
+      horizon, kServedStart, query->hand, input.objects, out);
 }
 
 // The parts a served forecast is blended from, read only until its blend is made; their frames' capacity is
@@ -122,9 +124,10 @@ ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> mod
 ServedPredictor::ServedPredictor(std::shared_ptr<const model::ForecastModel> model, const GraspOffsets& grasp)
     : learned_(model),
       constant_velocity_(model->max_horizon_frames),
-      gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed),
+      gaze_reach_(model->max_horizon_frames, model->serving.reach_peak_speed, kMinReachDuration,
+                  /*observed_timing=*/false, {}, kServedStart),
       timed_reach_(model->max_horizon_frames, model->serving.reach_peak_speed, kMinReachDuration,
-                   /*observed_timing=*/true, grasp) {}
+                   /*observed_timing=*/true, grasp, kServedStart) {}
 
 ServedParts ServedPredictor::Parts(const PredictorInput& input, ForecastMemory* memory) const {
   ServedParts parts;
