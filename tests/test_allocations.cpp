@@ -240,8 +240,8 @@ TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
   goals.Add({Side::kLeft, Eigen::Vector3d(0.3, 0.1, 0.8), 0.6});
   goals.Add({Side::kRight, Eigen::Vector3d(0.5, -0.1, 0.8), 0.9});
   std::vector<Pose> frames, into(70, Pose::Constant(3.0));  // `into` holds another forecast's frames
-  const StartVelocity start =
-      StartVelocity::kFittedAtNewest;  // the one that fits: it too holds its sums in place
+  // the start velocity that fits a quadratic: its sums are held in place too
+  const StartVelocity start = StartVelocity::kFittedAtNewest;
   const auto allocations = AllocationsOf([&] { frames = MinJerkReaches(held, 30.0, goals, 60, start); });
   const auto allocations_into =
       AllocationsOf([&] { MinJerkReachesInto(held, 30.0, goals, 60, start, &into); });
