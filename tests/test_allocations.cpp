@@ -235,7 +235,10 @@ TEST(Allocations, TheGoalQueryTimingAndCalibrationAllocateNothing) {
 // frames that hold as many already, it allocates nothing.
 TEST(Allocations, AMinimumJerkReachAllocatesOnlyItsFrames) {
   std::vector<Frame> held(12);
-  for (size_t t = 0; t < held.size(); ++t) held[t].joints.setConstant(0.01 * static_cast<double>(t));
+  for (size_t t = 0; t < held.size(); ++t) {
+    held[t].joints.setConstant(0.01 * static_cast<double>(t));
+    held[t].tracked[0] = held[t].tracked[1] = true;
+  }
   ReachGoals goals;
   goals.Add({Side::kLeft, Eigen::Vector3d(0.3, 0.1, 0.8), 0.6});
   goals.Add({Side::kRight, Eigen::Vector3d(0.5, -0.1, 0.8), 0.9});

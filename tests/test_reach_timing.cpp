@@ -18,6 +18,17 @@ namespace {
 
 using namespace gazecast;
 
+// `frames` frames at `rate` in which the left hand is tracked and every joint at palm_at(time).
+template <class PalmAt>
+std::vector<Frame> TrackedPalmPath(int frames, double rate, const PalmAt& palm_at) {
+  std::vector<Frame> held(frames);
+  for (int i = 0; i < frames; ++i) {
+    for (int j = 0; j < kJointsPerHand; ++j) held[i].SetJoint(Side::kLeft, j, palm_at(i / rate));
+    held[i].tracked[static_cast<int>(Side::kLeft)] = true;
+  }
+  return held;
+}
+
 // A reach's goals are one per hand: a second goal for either hand is refused.
 TEST(ReachTiming, AReachHasOneGoalPerHand) {
   ReachGoals goals({Side::kLeft, Eigen::Vector3d(0.3, 0.1, 0.8), 0.6});
@@ -37,9 +48,7 @@ TEST(ReachTiming, TheFittedStartVelocityIsTheNewestFramesVelocity) {
     return Eigen::Vector3d(from + velocity * t + 0.5 * acceleration * t * t);
   };
   for (int frames : {3, 4, 6, 10}) {
-    std::vector<Frame> held(frames);
-    for (int i = 0; i < frames; ++i)
-      for (int j = 0; j < kJointsPerHand; ++j) held[i].SetJoint(Side::kLeft, j, palm_at(i / rate));
+    const std::vector<Frame> held = TrackedPalmPath(frames, rate, palm_at);
     const double newest = (frames - 1) / rate, lag = std::min(4, frames - 1) / 2.0 / rate;
     const Eigen::Vector3d fitted = StartPalmVelocity(held, rate, Side::kLeft, StartVelocity::kFittedAtNewest);
     const Eigen::Vector3d mean = StartPalmVelocity(held, rate, Side::kLeft, StartVelocity::kMeanOfLastFrames);
@@ -49,6 +58,32 @@ TEST(ReachTiming, TheFittedStartVelocityIsTheNewestFramesVelocity) {
   }
   EXPECT_EQ(StartPalmVelocity(std::vector<Frame>(1), rate, Side::kRight, StartVelocity::kFittedAtNewest),
             Eigen::Vector3d::Zero());
+}
+
+// The fit reads the last 6 frames and no others, and only frames in which the hand was tracked: with the hand
+// lost in any of them (its pose held), the start velocity is the mean over the last 4.
+TEST(ReachTiming, TheFittedStartVelocityReadsTheLastSixTrackedFrames) {
+  const double rate = 30;
+  const auto palm_at = [](double t) { return Eigen::Vector3d(0.2 + 0.5 * t + 1.5 * t * t, 0.1, 0.9); };
+  const std::vector<Frame> held = TrackedPalmPath(10, rate, palm_at);
+  const auto fitted = [&](const std::vector<Frame>& frames) {
+    return StartPalmVelocity(frames, rate, Side::kLeft, StartVelocity::kFittedAtNewest);
+  };
+  const auto moved = [&](size_t frame) {
+    std::vector<Frame> frames = held;
+    for (int j = 0; j < kJointsPerHand; ++j)
+      frames[frame].SetJoint(Side::kLeft, j,
+                             frames[frame].Joint(Side::kLeft, j) + Eigen::Vector3d(0.01, 0, 0));
+    return frames;
+  };
+  EXPECT_EQ(fitted(moved(3)), fitted(held)) << "the 7th newest frame is not read";
+  EXPECT_GT((fitted(moved(4)) - fitted(held)).norm(), 0.01) << "the 6th newest frame is read";
+  std::vector<Frame> lost = held;
+  for (size_t i : {8, 9}) {
+    for (int j = 0; j < kJointsPerHand; ++j) lost[i].SetJoint(Side::kLeft, j, lost[7].Joint(Side::kLeft, j));
+    lost[i].tracked[static_cast<int>(Side::kLeft)] = false;
+  }
+  EXPECT_EQ(fitted(lost), StartPalmVelocity(lost, rate, Side::kLeft, StartVelocity::kMeanOfLastFrames));
 }
 
 // A palm that reaches from rest along a minimum-jerk profile: the time left is read back from the frames

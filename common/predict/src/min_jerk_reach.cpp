@@ -43,7 +43,10 @@ Eigen::Vector3d StartPalmVelocity(const std::vector<Frame>& held, double frame_r
   const int n = static_cast<int>(held.size());
   const Eigen::Vector3d now = PalmPosition(held.back().joints, hand);
   const int fitted = std::min(kFittedVelocityFrames, n);
-  if (start == StartVelocity::kFittedAtNewest && fitted >= kFewestFittedFrames) {
+  // a held pose is no measurement: through it the quadratic would bend back
+  const bool all_tracked =
+      std::all_of(held.end() - fitted, held.end(), [hand](const Frame& f) { return f.Tracked(hand); });
+  if (start == StartVelocity::kFittedAtNewest && fitted >= kFewestFittedFrames && all_tracked) {
     // p(t) = c0 + c1 t + c2 t² by least squares over frames t = -(fitted - 1) … 0; c1 is the velocity
     Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
     Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();  // column i: Σ tⁱ (p(t) − now)

@@ -21,7 +21,8 @@ namespace gazecast {
 
 // How a reach reads its start velocity from the input: the mean over the last 4 frames (the rule as the
 // baseline defines it; it lags an accelerating hand by 2 frames), or the derivative at the newest frame of a
-// quadratic fitted by least squares to the last 6 (the served forecast's reaches).
+// quadratic fitted by least squares to the last 6 (the served forecast's reaches). The fit needs at least 4
+// frames, the hand tracked in each; else the mean is taken.
 enum class StartVelocity { kMeanOfLastFrames, kFittedAtNewest };
 
 // One hand's reach: its palm goes to `palm_goal` in `duration` seconds.
@@ -50,7 +51,7 @@ class ReachGoals {
   size_t count_ = 0;
 };
 
-// The palm's velocity (m/s) at the newest of `held`, read as `start` says; zero with one frame.
+// The palm's velocity (m/s) at the newest of `held` (not empty), read as `start` says; zero with one frame.
 Eigen::Vector3d StartPalmVelocity(const std::vector<Frame>& held, double frame_rate, Side hand,
                                   StartVelocity start);
 

@@ -4,7 +4,9 @@
 // that object (the fitted grasp offsets), timed by the motion observed (a rule too: no network in it); the
 // reach to where the goal network puts the palm; a minimum-jerk reach of each hand from where it is, at its
 // velocity, to where the learned forecast ends it, timed by the learned forecast; and the learned forecast
-// itself. They are blended frame by frame (each held at its end)
+// itself. Every reach among them starts at the palm's velocity at the newest frame
+// (StartVelocity::kFittedAtNewest), not at the baseline's 4-frame mean. They are blended frame by frame
+// (each held at its end)
 // with convex weights that move from near to far frames, fitted on validation trials for the forecast's
 // cell: its input length, whether the learned forecast ends at the gazed object, whether its input is
 // out of distribution (the VQ-VAE reconstructs it worse than the fitted threshold) and whether the grasp
