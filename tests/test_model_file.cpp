@@ -25,6 +25,7 @@ std::unique_ptr<ForecastModel> TinyModel() {
   m->data = {{"source", "synthetic"}};
   m->metrics = {{"loss", 0.5}};
   m->onset.onset_speed = 0.15;
+  m->frame_rate = 60;
   m->serving.fitted = true;
   m->serving.schedules.assign(m->serving.length_edges.size(), {});
   m->serving.schedules[1][static_cast<int>(GazeAgreement::kAgrees)][0][1] = {
@@ -85,6 +86,7 @@ TEST(ModelFile, RoundTripKeepsWeightsAndMetadata) {
   EXPECT_EQ(back->id, "tiny");
   EXPECT_EQ(back->metrics["loss"], 0.5);
   EXPECT_EQ(back->onset, m->onset);
+  EXPECT_EQ(back->frame_rate, 60.0);
   EXPECT_TRUE(back->serving.fitted);
   EXPECT_EQ(back->serving.Schedule(12, GazeAgreement::kAgrees, false, true),
             (BlendSchedule{{0.4, 0.3, 0.2, 0.1}, {0.1, 0.2, 0.3, 0.4}, 6}));

@@ -38,6 +38,18 @@ TEST(ServerConfig, DefaultsAndOverrides) {
   EXPECT_EQ(c.min_input_frames, 12);
   EXPECT_EQ(c.devices.size(), 2u);
   EXPECT_EQ(c.model, "default");
+  EXPECT_EQ(c.onset.frame_rate, 30.0);  // the defaults' counts are 30 Hz ones, whatever the stream's rate
+}
+
+TEST(ServerConfig, TrackerFrameCountsGivenAreAtTheStreamsRateAndDefaultsAreScaledToIt) {
+  const ServerConfig given = ParseServerConfig(R"({"frame_rate": 60, "rest_frames": 10})", "x");
+  EXPECT_EQ(given.onset.frame_rate, 60.0);
+  EXPECT_EQ(AtFrameRate(given.onset, 60).rest_frames, 10);
+  const ServerConfig defaults = ParseServerConfig(R"({"frame_rate": 60})", "x");
+  const OnsetConfig tracker = AtFrameRate(defaults.onset, 60);
+  EXPECT_EQ(tracker.rest_frames, 2 * OnsetConfig{}.rest_frames);
+  EXPECT_EQ(tracker.max_frames, 2 * OnsetConfig{}.max_frames);
+  EXPECT_EQ(tracker.onset_speed, OnsetConfig{}.onset_speed);
 }
 
 TEST(ServerConfig, BadValuesNameTheKeyAndWhatIsAllowed) {

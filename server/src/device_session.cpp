@@ -57,7 +57,7 @@ void DeviceSession::CheckStale(double now) {
 void DeviceSession::AddGaze(const GazeSample& sample) {
   gaze_.push_back(sample);
   // Keep what a window can need: its length plus the alignment tolerance.
-  const double keep = config_.onset.max_frames / config_.frame_rate + 2 * config_.gaze_max_gap_s + 1.0;
+  const double keep = config_.onset.max_frames / config_.onset.frame_rate + 2 * config_.gaze_max_gap_s + 1.0;
   while (!gaze_.empty() && gaze_.front().t < sample.t - keep) gaze_.pop_front();
 }
 

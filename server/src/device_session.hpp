@@ -39,7 +39,10 @@ class DeviceSession {
   // `memory`: what the device's forecasts leave for the next (Predictor::NewMemory), or none.
   DeviceSession(std::string device_id, const ServerConfig& config,
                 std::shared_ptr<ForecastMemory> memory = nullptr)
-      : memory(std::move(memory)), id_(std::move(device_id)), config_(config), tracker_(config.onset) {}
+      : memory(std::move(memory)),
+        id_(std::move(device_id)),
+        config_(config),
+        tracker_(AtFrameRate(config.onset, config.frame_rate)) {}
 
   // Time checks before a sample is accepted: backwards samples are rejected (until so many arrive in a row
   // that the device's clock must have been reset), a forward jump restarts the reach.

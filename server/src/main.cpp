@@ -42,13 +42,15 @@ int main(int argc, char** argv) {
 
     const auto& stop = cli::StopRequested();
     auto predictor = gazecast::MakePredictor(config.model);
+    const gazecast::OnsetConfig tracker = gazecast::AtFrameRate(config.onset, config.frame_rate);
     if (const gazecast::OnsetConfig* trained = predictor->TrainedOnset();
-        trained && !(*trained == config.onset))
+        trained && !(gazecast::AtFrameRate(*trained, config.frame_rate) == tracker))
       std::fprintf(
           stderr,
           "gazecast-server: warning: the reach tracker settings (%s) differ from the ones the model was "
-          "trained with (%s); its windows will start elsewhere than in training\n",
-          gazecast::ToJson(config.onset).dump().c_str(), gazecast::ToJson(*trained).dump().c_str());
+          "trained with (%s, at this frame rate); its windows will start elsewhere than in training\n",
+          gazecast::ToJson(tracker).dump().c_str(),
+          gazecast::ToJson(gazecast::AtFrameRate(*trained, config.frame_rate)).dump().c_str());
     server::PredictionServer server(config, std::move(predictor), dds);
     std::fprintf(stderr, "gazecast-server: '%s' on domain %d, model %s\n", config.server_id.c_str(),
                  config.domain_id, config.model.c_str());

@@ -113,11 +113,13 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   r.Read("gaze_max_gap_s", &c.gaze_max_gap_s, 0.0, 10.0);
   r.Read("log_interval_s", &c.log_interval_s, 0.0, 3600.0);
   r.RejectUnknownKeys();
+  if (doc.contains("onset_frames") || doc.contains("rest_frames") || doc.contains("max_input_frames"))
+    c.onset.frame_rate = c.frame_rate;
   if (c.server_id.empty()) throw std::invalid_argument(origin + ": \"server_id\" must not be empty");
   if (c.model.empty())
     throw std::invalid_argument(origin +
                                 ": \"model\" must be \"default\", \"constant-velocity\" or a model file");
-  if (c.onset.max_frames < c.min_input_frames)
+  if (AtFrameRate(c.onset, c.frame_rate).max_frames < c.min_input_frames)
     throw std::invalid_argument(origin + ": \"max_input_frames\" must be at least \"min_input_frames\"");
   if (c.onset.rest_speed >= c.onset.onset_speed)
     throw std::invalid_argument(origin + ": \"rest_speed\" must be below \"onset_speed\"");

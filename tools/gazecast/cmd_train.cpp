@@ -1,6 +1,8 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "commands.hpp"
@@ -31,6 +33,18 @@ struct TrainArgs {
 
 TrainingSetup Setup(TrainArgs* a) {
   return {&a->vq, &a->generator, &a->train, &a->batch};
+}
+
+// The one frame rate of the training and validation trials: the rate the networks learn frames at.
+double TrainingFrameRate(const SubjectSplit& split) {
+  const double rate = split.train.front().frame_rate;
+  for (const auto* trials : {&split.train, &split.validation})
+    for (const Trial& t : *trials)
+      if (!SameFrameRate(t.frame_rate, rate))
+        throw std::invalid_argument("training trials must share one frame rate: " + t.subject + " " +
+                                    t.motion + " is at " + std::to_string(t.frame_rate) + " Hz, others at " +
+                                    std::to_string(rate) + " Hz");
+  return rate;
 }
 
 void PrintHeldOut(const eval::ModelEvaluation& e) {
@@ -78,9 +92,13 @@ int Train(TrainArgs a) {
       stderr, "training on %zu trials (%d without a detected reach left out), %zu validation, %zu held out\n",
       train.size(), without_reach, split.validation.size(), split.held_out.size());
 
+  const double frame_rate = TrainingFrameRate(split);
   std::unique_ptr<model::ForecastModel> m;
   if (a.stage != "all" && a.stage != "vqvae") {
     m = model::LoadModel(a.init);
+    if (!SameFrameRate(m->frame_rate, frame_rate))
+      throw std::invalid_argument(a.init + " was trained at " + std::to_string(m->frame_rate) +
+                                  " Hz, these trials are at " + std::to_string(frame_rate) + " Hz");
     if (a.stage == "generator") {
       m->generator =
           std::move(model::ForecastModel::Create(m->vq_config, a.generator, a.train.seed)->generator);
@@ -88,6 +106,7 @@ int Train(TrainArgs a) {
     }
   } else {
     m = model::ForecastModel::Create(a.vq, a.generator, a.train.seed);
+    m->frame_rate = frame_rate;
     train::FitNormalizer(m.get(), train);
   }
   nlohmann::json metrics = a.stage == "all" ? nlohmann::json::object() : m->metrics;

@@ -1,6 +1,8 @@
 #include "gazecast/core/reach_tracker.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace gazecast {
 
@@ -9,10 +11,15 @@ bool OnsetConfig::operator==(const OnsetConfig& o) const {
 }
 
 nlohmann::json ToJson(const OnsetConfig& c) {
-  return {{"onset_speed", c.onset_speed},         {"onset_frames", c.onset_frames},
-          {"rest_speed", c.rest_speed},           {"rest_frames", c.rest_frames},
-          {"max_frames", c.max_frames},           {"gap_reset_s", c.gap_reset_s},
-          {"speed_smoothing", c.speed_smoothing}, {"lookback_frames", c.lookback_frames}};
+  return {{"onset_speed", c.onset_speed},
+          {"onset_frames", c.onset_frames},
+          {"rest_speed", c.rest_speed},
+          {"rest_frames", c.rest_frames},
+          {"max_frames", c.max_frames},
+          {"gap_reset_s", c.gap_reset_s},
+          {"speed_smoothing", c.speed_smoothing},
+          {"lookback_frames", c.lookback_frames},
+          {"frame_rate", c.frame_rate}};
 }
 
 OnsetConfig OnsetConfigFromJson(const nlohmann::json& j) {
@@ -25,7 +32,25 @@ OnsetConfig OnsetConfigFromJson(const nlohmann::json& j) {
   c.gap_reset_s = j.value("gap_reset_s", c.gap_reset_s);
   c.speed_smoothing = j.value("speed_smoothing", c.speed_smoothing);
   c.lookback_frames = j.value("lookback_frames", c.lookback_frames);
+  c.frame_rate = j.value("frame_rate", c.frame_rate);
+  if (!(c.frame_rate > 0 && c.frame_rate <= 1000))
+    throw std::invalid_argument("onset frame_rate must be in (0, 1000] Hz");
   return c;
+}
+
+OnsetConfig AtFrameRate(const OnsetConfig& c, double rate) {
+  if (SameFrameRate(c.frame_rate, rate)) return c;
+  const auto frames = [&](int n) {
+    return std::max(1, static_cast<int>(std::lround(n * rate / c.frame_rate)));
+  };
+  OnsetConfig out = c;
+  out.onset_frames = frames(c.onset_frames);
+  out.rest_frames = frames(c.rest_frames);
+  out.max_frames = frames(c.max_frames);
+  out.speed_smoothing = frames(c.speed_smoothing);
+  out.lookback_frames = frames(c.lookback_frames);
+  out.frame_rate = rate;
+  return out;
 }
 
 double ReachTracker::PalmSpeed() const {
@@ -131,7 +156,7 @@ std::vector<ReachSpan> FindReaches(const std::vector<Frame>& frames, const Onset
 
 int DetectedOnset(const Trial& trial, const OnsetConfig& config) {
   int onset = -1;
-  for (const ReachSpan& s : FindReaches(trial.frames, config)) {
+  for (const ReachSpan& s : FindReaches(trial.frames, AtFrameRate(config, trial.frame_rate))) {
     if (s.first > trial.contact_frame) break;
     onset = s.first;
     if (s.last >= trial.contact_frame) break;

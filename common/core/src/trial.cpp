@@ -94,4 +94,8 @@ bool UsesHand(HandsUsed hands, Side side) {
   return hands == HandsUsed::kBoth || (hands == HandsUsed::kLeft) == (side == Side::kLeft);
 }
 
+bool SameFrameRate(double a, double b) {
+  return std::abs(a - b) <= 1e-3 * std::max(a, b);
+}
+
 }  // namespace gazecast

@@ -5,6 +5,7 @@
 
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/model/features.hpp"
+#include "gazecast/predict/frame_rate.hpp"
 #include "gazecast/predict/served_predictor.hpp"
 
 namespace gazecast::eval {
@@ -82,11 +83,21 @@ std::map<std::string, Curve> EvaluateServedParts(const ServedPredictor& served,
                                                  const std::vector<int>& input_frames, int lead_frames) {
   const std::vector<model::Component> shown = {model::Component::kTimedReach, model::Component::kGoalReach,
                                                model::Component::kLearnedReach};
+  const double native_rate = served.Model().frame_rate;
   const auto parts_alone = [&](const PredictorInput& input) {
-    ServedParts parts = served.Parts(input);
+    const bool resampled = !SameFrameRate(input.frame_rate, native_rate);
+    PredictorInput native;
+    if (resampled) ResampleInputInto(input, native_rate, &native);
+    ServedParts parts = served.Parts(resampled ? native : input);
     std::vector<Forecast> out;
     for (model::Component part : shown) {
-      out.push_back(std::move(parts.forecasts[static_cast<int>(part)]));
+      Forecast& forecast = parts.forecasts[static_cast<int>(part)];
+      out.emplace_back();
+      if (resampled)
+        ResampleForecastInto(input.frames.back().joints, forecast, native_rate, input.frame_rate,
+                             &out.back());
+      else
+        out.back() = std::move(forecast);
       out.back().out_of_distribution = parts.out_of_distribution;
     }
     return out;
@@ -106,8 +117,9 @@ ModelEvaluation EvaluateModel(const model::ForecastModel& m, const std::vector<T
   const std::vector<TestTrial> test = PrepareTestTrials(trials, m.onset, &e.trials_without_reach);
   e.reconstruction_palm_error = ReconstructionError(m, test);
   const std::shared_ptr<const model::ForecastModel> shared(&m, [](const model::ForecastModel*) {});
-  const ServedPredictor served(shared);
-  const LearnedPredictor learned(shared);
+  const ServedPredictor served_parts(shared);
+  const NativeRatePredictor served(std::make_unique<ServedPredictor>(shared), m.frame_rate);
+  const NativeRatePredictor learned(std::make_unique<LearnedPredictor>(shared), m.frame_rate);
   const ConstantVelocityPredictor cv(m.max_horizon_frames);
   const MinJerkReachPredictor reach(m.max_horizon_frames, m.serving.reach_peak_speed);
   std::vector<TargetCall> calls;
@@ -115,7 +127,7 @@ ModelEvaluation EvaluateModel(const model::ForecastModel& m, const std::vector<T
   e.methods["learned"] = EvaluateCurve(learned, test, input_frames, lead_frames);
   e.methods["constant_velocity"] = EvaluateCurve(cv, test, input_frames, lead_frames);
   e.methods["gaze_reach"] = EvaluateCurve(reach, test, input_frames, lead_frames);
-  e.methods.merge(EvaluateServedParts(served, test, input_frames, lead_frames));
+  e.methods.merge(EvaluateServedParts(served_parts, test, input_frames, lead_frames));
   e.calibration = MeasureCalibration(calls);
   return e;
 }

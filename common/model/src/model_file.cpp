@@ -142,6 +142,7 @@ void SaveModel(const ForecastModel& model, const std::string& path) {
       {"generator", ToJson(model.generator_config)},
       {"lead_frames", model.lead_frames},
       {"max_horizon_frames", model.max_horizon_frames},
+      {"frame_rate", model.frame_rate},
       {"onset", ToJson(model.onset)},
       {"goal_net",
        model.goal_net ? nlohmann::json{{"hidden", model.goal_net->hidden()}} : nlohmann::json(nullptr)}};
@@ -199,6 +200,9 @@ std::unique_ptr<ForecastModel> ParseModel(const std::string& bytes, const std::s
                               GeneratorConfigFromJson(arch.at("generator")), 0);
     m->lead_frames = arch.at("lead_frames");
     m->max_horizon_frames = arch.at("max_horizon_frames");
+    m->frame_rate = arch.value("frame_rate", 30.0);  // files before it was written were all trained at 30
+    if (!(m->frame_rate > 0 && m->frame_rate <= 1000))
+      throw std::invalid_argument("frame_rate must be in (0, 1000] Hz");
     m->onset = OnsetConfigFromJson(arch.at("onset"));
     if (arch.contains("goal_net") && !arch.at("goal_net").is_null())
       m->goal_net = std::make_unique<GoalNet<float>>(arch.at("goal_net").at("hidden").get<int>(), 0);

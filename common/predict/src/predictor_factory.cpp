@@ -6,6 +6,7 @@
 #include "gazecast/core/data_paths.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/predict/constant_velocity.hpp"
+#include "gazecast/predict/frame_rate.hpp"
 #include "gazecast/predict/served_predictor.hpp"
 
 namespace gazecast {
@@ -23,8 +24,12 @@ std::unique_ptr<Predictor> MakePredictor(const std::string& spec) {
     throw std::invalid_argument(
         "model must be \"default\", \"constant-velocity\", a model file or learned:FILE; no file " + file);
   std::shared_ptr<const model::ForecastModel> m = model::LoadModelForInference(file);
-  if (learned_only) return std::make_unique<LearnedPredictor>(m);
-  return std::make_unique<ServedPredictor>(m);
+  std::unique_ptr<Predictor> at_its_rate;
+  if (learned_only)
+    at_its_rate = std::make_unique<LearnedPredictor>(m);
+  else
+    at_its_rate = std::make_unique<ServedPredictor>(m);
+  return std::make_unique<NativeRatePredictor>(std::move(at_its_rate), m->frame_rate);
 }
 
 }  // namespace gazecast

@@ -28,11 +28,14 @@ struct OnsetConfig {
   double gap_reset_s = 0.25;
   int speed_smoothing = 3;
   int lookback_frames = 12;
+  double frame_rate = 30;  // Hz: the rate the frame counts above are at
 
   bool operator==(const OnsetConfig& o) const;
 };
 nlohmann::json ToJson(const OnsetConfig& c);
 OnsetConfig OnsetConfigFromJson(const nlohmann::json& j);  // missing keys keep their defaults
+// The same settings for frames at `rate`: each frame count covers the same time, at least one frame.
+OnsetConfig AtFrameRate(const OnsetConfig& c, double rate);
 
 class ReachTracker {
  public:
@@ -70,7 +73,7 @@ std::vector<ReachSpan> FindReaches(const std::vector<Frame>& frames, const Onset
 
 // The first frame of the reach a trial's contact belongs to: the span holding the contact frame, else the
 // last one that began before it; -1 when the tracker finds no reach before contact (the server would not
-// forecast).
+// forecast). `config` is taken at the trial's frame rate.
 int DetectedOnset(const Trial& trial, const OnsetConfig& config);
 
 }  // namespace gazecast

@@ -22,6 +22,7 @@ struct ForecastModel {
   OnsetConfig onset;    // how its training found reach onsets: the server's tracker, with these settings
   int lead_frames = 8;  // training sequences start up to this many frames before onset
   int max_horizon_frames = 60;  // forecasts stop here if no End came first
+  double frame_rate = 30;       // of its training data, the rate its frame counts are at
   ServingParams serving;        // how the served forecast blends it with the simple rules
   std::unique_ptr<VqVae<float>> vqvae;
   std::unique_ptr<Generator<float>> generator;
