@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <vector>
 
@@ -174,6 +175,8 @@ TEST(FrameRate, A60HzStreamGetsTheForecastOfItsOwn30HzFrames) {
       }
     }
   }
+  std::cout << compared << " windows of " << trials << " trials, " << same_onset
+            << " onsets within 2 frames\n";
   EXPECT_GT(compared, 100);
   // The tracker's counts scaled to 60 Hz find the reach within 2 frames (33 ms) of where it finds it at 30
   // (55 of 62 trials; with the 30 Hz counts unscaled, 1 of 62).
