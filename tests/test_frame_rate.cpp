@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "device_session.hpp"
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/core/trial_window.hpp"
 #include "gazecast/data/synth/generator.hpp"
@@ -181,6 +182,47 @@ TEST(FrameRate, A60HzStreamGetsTheForecastOfItsOwn30HzFrames) {
   // The tracker's counts scaled to 60 Hz find the reach within 2 frames (33 ms) of where it finds it at 30
   // (55 of 62 trials; with the 30 Hz counts unscaled, 1 of 62).
   EXPECT_GE(same_onset, 0.85 * trials) << same_onset << " of " << trials;
+}
+
+// A server session at 60 Hz with the default tracker settings cuts the windows DetectedOnset cuts, and a
+// device's memory, fed inputs resampled anew each forecast, changes no forecast and is still reused: with a
+// forecast every 2 frames the resampled frames fall where the previous input's did.
+TEST(FrameRate, AServerSessionAt60HzCutsTrainingsWindowsAndItsMemoryChangesNoForecast) {
+  const std::shared_ptr<const model::ForecastModel> m =
+      model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors");
+  const NativeRatePredictor served(std::make_unique<ServedPredictor>(m), m->frame_rate);
+  server::ServerConfig config;
+  config.frame_rate = 60;
+  std::unique_ptr<ForecastMemory> memory = served.NewMemory();
+  const auto* networks = dynamic_cast<const NetworkMemory*>(memory.get());
+  ASSERT_NE(networks, nullptr);
+  int forecasts = 0;
+  for (const Trial& trial : synth::GenerateSubject(13, synth::SynthOptions{})) {
+    const Trial doubled = Doubled(trial);
+    const int onset = DetectedOnset(doubled, m->onset);
+    server::DeviceSession session("glasses-60hz", config);
+    session.SetObjects(doubled.objects);
+    for (const Frame& f : doubled.frames) session.AddGaze({f.t, f.gaze, f.gaze_valid});
+    bool first = true;
+    for (const Frame& f : doubled.frames) {
+      if (!session.AddHands(f, 0.0)) continue;
+      const PredictorInput input = session.BuildInput();
+      ASSERT_EQ(input.frame_rate, 60);
+      if (first && onset >= 0 && input.frames.front().t <= doubled.frames[doubled.contact_frame].t) {
+        EXPECT_EQ(std::lround(input.frames.front().t * 60), onset) << trial.motion;
+      }
+      first = false;
+      const Forecast reusing = served.PredictReusing(input, memory.get()), fresh = served.Predict(input);
+      ASSERT_EQ(reusing.frames, fresh.frames) << trial.motion << ", " << input.frames.size() << " frames";
+      ASSERT_EQ(reusing.target_probability, fresh.target_probability);
+      ++forecasts;
+    }
+  }
+  std::cout << forecasts << " forecasts, " << networks->Reused() << " reused, "
+            << networks->PrefixTokensReused() << " prefix tokens reused\n";
+  ASSERT_GT(forecasts, 200);
+  EXPECT_GT(networks->Reused(), static_cast<uint64_t>(forecasts) / 3);
+  EXPECT_GT(networks->PrefixTokensReused(), networks->Computed());
 }
 
 }  // namespace
