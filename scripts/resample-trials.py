@@ -15,6 +15,8 @@ HAND = 63
 
 def resample(trial, rate):
     frames, old = trial["frames"], trial["frame_rate"]
+    if len(frames) < 2:
+        return trial
     count = int(math.floor(frames[-1]["t"] * rate + 1e-9)) + 1
     out = []
     for k in range(count):

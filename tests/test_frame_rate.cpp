@@ -97,35 +97,40 @@ TEST(FrameRate, AHandOrGazeMissingOnOneSideIsTakenFromTheNearerFrame) {
   ResampleInputInto(fast, 45, &out);  // samples at input frames 2, 4/3 and 2/3 (newest first)
   ASSERT_EQ(out.frames.size(), 4u);
   EXPECT_FALSE(out.frames[1].tracked[0]);  // at 2/3: frame 1 is nearer, and lost
+  EXPECT_EQ(out.frames[1].joints.head<kHandDims>(), fast.frames[1].joints.head<kHandDims>());
   EXPECT_FALSE(out.frames[1].gaze_valid);
-  EXPECT_TRUE(out.frames[1].tracked[1]);   // the other hand is interpolated
+  EXPECT_EQ(out.frames[1].gaze, fast.frames[1].gaze);
+  EXPECT_TRUE(out.frames[1].tracked[1]);  // the other hand is interpolated
+  EXPECT_LT((out.frames[1].joints - MovingPose(out.frames[1].t, Eigen::Vector3d(1, 0, 0)))
+                .tail<kHandDims>()
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-12);
   EXPECT_FALSE(out.frames[2].tracked[0]);  // at 4/3: frame 1 again
   EXPECT_TRUE(out.frames[0].tracked[0] && out.frames[3].tracked[0]);
 }
 
 TEST(FrameRate, AForecastResampledKeepsItsEndPoseAndItsTimes) {
   const Eigen::Vector3d v(0.5, 0.1, -0.2);
-  const Pose newest = Moving(1, 30, v).frames[0].joints;
+  const double t0 = 2.0;  // the newest input frame's time
   Forecast at30;
-  for (int k = 1; k <= 10; ++k) {
-    at30.frames.push_back(newest);
-    for (int j = 0; j < 2 * kJointsPerHand; ++j) at30.frames.back().segment<3>(3 * j) += v * (k / 30.0);
-  }
+  for (int k = 1; k <= 10; ++k) at30.frames.push_back(MovingPose(t0 + k / 30.0, v));
   at30.end_pose = at30.frames.back();
   at30.target_object_id = 3;
   at30.time_to_contact = 10 / 30.0;
   Forecast at60, at25;
-  ResampleForecastInto(newest, at30, 30, 60, &at60);
+  ResampleForecastInto(MovingPose(t0, v), at30, 30, 60, &at60);
   ASSERT_EQ(at60.frames.size(), 20u);
   for (int k = 1; k <= 20; ++k)
-    EXPECT_LT((at60.frames[k - 1].segment<3>(0) - newest.segment<3>(0) - v * (k / 60.0)).norm(), 1e-12) << k;
+    EXPECT_LT((at60.frames[k - 1] - MovingPose(t0 + k / 60.0, v)).cwiseAbs().maxCoeff(), 1e-12) << k;
   EXPECT_EQ(at60.frames.back(), at30.end_pose);
   EXPECT_EQ(at60.end_pose, at30.end_pose);
   EXPECT_EQ(at60.target_object_id, 3);
   EXPECT_EQ(at60.time_to_contact, at30.time_to_contact);
-  ResampleForecastInto(newest, at30, 30, 25, &at25);
+  ResampleForecastInto(MovingPose(t0, v), at30, 30, 25, &at25);
   ASSERT_EQ(at25.frames.size(), 9u);  // 8 1/3 frames of 25 Hz: the last is the end pose
-  EXPECT_LT((at25.frames[7].segment<3>(0) - newest.segment<3>(0) - v * (8 / 25.0)).norm(), 1e-12);
+  for (int k = 1; k <= 8; ++k)
+    EXPECT_LT((at25.frames[k - 1] - MovingPose(t0 + k / 25.0, v)).cwiseAbs().maxCoeff(), 1e-12) << k;
   EXPECT_EQ(at25.frames.back(), at30.end_pose);
 }
 
@@ -223,6 +228,47 @@ TEST(FrameRate, AServerSessionAt60HzCutsTrainingsWindowsAndItsMemoryChangesNoFor
   ASSERT_GT(forecasts, 200);
   EXPECT_GT(networks->Reused(), static_cast<uint64_t>(forecasts) / 3);
   EXPECT_GT(networks->PrefixTokensReused(), networks->Computed());
+}
+
+// The least input a stream at each rate needs is what resamples to the model's least; a server's batch of
+// devices at different rates gets what each would get alone.
+TEST(FrameRate, EachRateGetsItsOwnLeastInputAndABatchOfRatesWhatEachGetsAlone) {
+  const std::shared_ptr<const model::ForecastModel> m =
+      model::LoadModelForInference(GAZECAST_SOURCE_DIR "/models/gazecast-default.safetensors");
+  const NativeRatePredictor served(std::make_unique<ServedPredictor>(m), m->frame_rate);
+  const std::vector<Trial> trials = synth::GenerateSubject(14, synth::SynthOptions{});
+  const Trial& trial = trials[2];
+  const int onset = DetectedOnset(trial, m->onset);
+  ASSERT_GE(onset, 0);
+  EXPECT_EQ(served.MinInputFramesAt(30), served.MinInputFrames());
+  for (double rate : {15.0, 60.0, 120.0}) {
+    Trial at_rate = trial;  // the frames relabelled: only the count matters here
+    at_rate.frame_rate = rate;
+    const int least = served.MinInputFramesAt(rate);
+    EXPECT_NO_THROW(served.Predict(TrialWindow(at_rate, onset, least))) << rate;
+    EXPECT_THROW(served.Predict(TrialWindow(at_rate, onset, least - 1)), std::invalid_argument) << rate;
+  }
+  EXPECT_EQ(served.MinInputFramesAt(60), 7);
+  const Trial doubled = Doubled(trial);
+  const std::vector<PredictorInput> inputs = {
+      TrialWindow(trial, onset, 12), TrialWindow(doubled, 2 * onset, 24), TrialWindow(trial, onset, 20),
+      TrialWindow(doubled, 2 * onset, 9)};
+  std::vector<std::unique_ptr<ForecastMemory>> memories;
+  std::vector<ForecastRequest> requests;
+  for (const PredictorInput& input : inputs) {
+    memories.push_back(served.NewMemory());
+    requests.push_back({&input, memories.back().get()});
+  }
+  int results = 0;
+  served.PredictEach(requests, [&](size_t i, ForecastResult& result) {
+    ASSERT_TRUE(result.error.empty()) << result.error;
+    const Forecast alone = served.PredictReusing(inputs[i], served.NewMemory().get());
+    EXPECT_EQ(result.forecast.frames, alone.frames) << i;
+    EXPECT_EQ(result.forecast.end_pose, alone.end_pose) << i;
+    EXPECT_EQ(result.forecast.target_probability, alone.target_probability) << i;
+    ++results;
+  });
+  EXPECT_EQ(results, 4);
 }
 
 }  // namespace

@@ -53,11 +53,11 @@ std::shared_ptr<model::ForecastModel> TrainedModel() {
   return m;
 }
 
-// Applies a yaw about z and a shift in x, y to every point of a trial, as the world frame moving would.
-Trial Moved(const Trial& trial, double yaw, const Eigen::Vector2d& shift) {
+// Applies a yaw about z and a shift to every point of a trial, as the world frame moving would.
+Trial Moved(const Trial& trial, double yaw, const Eigen::Vector3d& shift) {
   const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   auto move = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3d(r * p + Eigen::Vector3d(shift.x(), shift.y(), 0));
+    return Eigen::Vector3d(r * p + shift);
   };
   Trial out = trial;
   for (auto& o : out.objects)
@@ -111,7 +111,7 @@ TEST(CanonicalFrame, AnyYawAndShiftOfTheWorldLeavesCanonicalCoordinatesAlone) {
   Rng rng(3);
   for (int k = 0; k < 10; ++k) {
     const double yaw = rng.Uniform(-M_PI, M_PI);
-    const Eigen::Vector2d shift(rng.Uniform(-3, 3), rng.Uniform(-3, 3));
+    const Eigen::Vector3d shift(rng.Uniform(-3, 3), rng.Uniform(-3, 3), rng.Uniform(-2, 2));
     const PredictorInput moved = TrialWindow(Moved(t, yaw, shift), 10, 20);
     const CanonicalFrame other = CanonicalFrame::Of(moved.frames, moved.objects);
     for (size_t i = 0; i < window.frames.size(); ++i)
@@ -352,7 +352,7 @@ TEST(InputPipeline, ARigidMotionOfTheWorldChangesNoForecast) {
   for (const Trial& trial : Subject(4)) {
     if (compared >= 60) break;
     const double yaw = rng.Uniform(-M_PI, M_PI);
-    const Eigen::Vector2d shift(rng.Uniform(-2, 2), rng.Uniform(-2, 2));
+    const Eigen::Vector3d shift(rng.Uniform(-2, 2), rng.Uniform(-2, 2), rng.Uniform(-1, 1));  // any table height
     const Trial moved = Moved(trial, yaw, shift);
     const int onset = DetectedOnset(trial, m->onset);
     ASSERT_EQ(DetectedOnset(moved, m->onset), onset);
@@ -369,7 +369,7 @@ TEST(InputPipeline, ARigidMotionOfTheWorldChangesNoForecast) {
           Pose mapped;
           for (int j = 0; j < 2 * kJointsPerHand; ++j)
             mapped.segment<3>(3 * j) =
-                r * a.frames[k].segment<3>(3 * j) + Eigen::Vector3d(shift.x(), shift.y(), 0);
+                r * a.frames[k].segment<3>(3 * j) + shift;
           ASSERT_LT(MaxDistance(mapped, b.frames[k]), 1e-4)
               << p->Variant() << " " << n << " frames, frame " << k;
         }

@@ -41,15 +41,23 @@ TEST(ServerConfig, DefaultsAndOverrides) {
   EXPECT_EQ(c.onset.frame_rate, 30.0);  // the defaults' counts are 30 Hz ones, whatever the stream's rate
 }
 
-TEST(ServerConfig, TrackerFrameCountsGivenAreAtTheStreamsRateAndDefaultsAreScaledToIt) {
-  const ServerConfig given = ParseServerConfig(R"({"frame_rate": 60, "rest_frames": 10})", "x");
-  EXPECT_EQ(given.onset.frame_rate, 60.0);
-  EXPECT_EQ(AtFrameRate(given.onset, 60).rest_frames, 10);
-  const ServerConfig defaults = ParseServerConfig(R"({"frame_rate": 60})", "x");
-  const OnsetConfig tracker = AtFrameRate(defaults.onset, 60);
-  EXPECT_EQ(tracker.rest_frames, 2 * OnsetConfig{}.rest_frames);
-  EXPECT_EQ(tracker.max_frames, 2 * OnsetConfig{}.max_frames);
-  EXPECT_EQ(tracker.onset_speed, OnsetConfig{}.onset_speed);
+TEST(ServerConfig, FrameCountsGivenAreTheStreamsAndThoseLeftOutCoverTheDefaultsTime) {
+  const ServerConfig c =
+      ParseServerConfig(R"({"frame_rate": 60, "rest_frames": 10, "forecast_every_frames": 3})", "x");
+  const OnsetConfig defaults;
+  EXPECT_EQ(c.onset.frame_rate, 60.0);
+  EXPECT_EQ(c.onset.rest_frames, 10);
+  EXPECT_EQ(c.forecast_every_frames, 3);
+  EXPECT_EQ(c.onset.onset_frames, 2 * defaults.onset_frames);
+  EXPECT_EQ(c.onset.max_frames, 2 * defaults.max_frames);
+  EXPECT_EQ(c.onset.speed_smoothing, 2 * defaults.speed_smoothing);
+  EXPECT_EQ(c.onset.lookback_frames, 2 * defaults.lookback_frames);
+  EXPECT_EQ(c.min_input_frames, 2 * ServerConfig{}.min_input_frames);
+  EXPECT_EQ(c.onset.onset_speed, defaults.onset_speed);
+  EXPECT_EQ(AtFrameRate(c.onset, c.frame_rate), c.onset);  // what a session's tracker takes
+  const ServerConfig at30 = ParseServerConfig(R"({"frame_rate": 29.97})", "x");  // within 1 %: as 30 Hz
+  EXPECT_EQ(at30.onset, defaults);
+  EXPECT_EQ(at30.min_input_frames, ServerConfig{}.min_input_frames);
 }
 
 TEST(ServerConfig, BadValuesNameTheKeyAndWhatIsAllowed) {

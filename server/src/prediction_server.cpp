@@ -211,7 +211,8 @@ void PredictionServer::ComputeForecasts(const std::vector<ForecastJob>& batch) {
   computed.clear();
   requests.clear();
   for (const ForecastJob& job : batch) {
-    if (static_cast<int>(job.input.frames.size()) < predictor_->MinInputFrames()) continue;
+    if (static_cast<int>(job.input.frames.size()) < predictor_->MinInputFramesAt(job.input.frame_rate))
+      continue;
     computed.push_back(&job);
     requests.push_back({&job.input, job.memory.get()});
   }

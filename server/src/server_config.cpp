@@ -1,6 +1,9 @@
 #include "server_config.hpp"
 
 #include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -90,6 +93,13 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   r.Read("qos_file", &c.qos_file);
   r.Read("model", &c.model);
   r.Read("frame_rate", &c.frame_rate, 0.0, 1000.0);
+  // The frame counts a file leaves out cover the time the 30 Hz defaults do; those it gives are its frames.
+  const auto at_rate = [&](int frames) {
+    return std::max(1, static_cast<int>(std::lround(frames * c.frame_rate / OnsetConfig{}.frame_rate)));
+  };
+  c.onset = AtFrameRate(c.onset, c.frame_rate);
+  c.min_input_frames = std::max(2, at_rate(c.min_input_frames));
+  c.forecast_every_frames = at_rate(c.forecast_every_frames);
   r.Read("min_input_frames", &c.min_input_frames, 2, 1000);
   r.Read("max_input_frames", &c.onset.max_frames, 2, 10000);
   r.Read("forecast_every_frames", &c.forecast_every_frames, 1, 1000);
@@ -113,13 +123,11 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   r.Read("gaze_max_gap_s", &c.gaze_max_gap_s, 0.0, 10.0);
   r.Read("log_interval_s", &c.log_interval_s, 0.0, 3600.0);
   r.RejectUnknownKeys();
-  if (doc.contains("onset_frames") || doc.contains("rest_frames") || doc.contains("max_input_frames"))
-    c.onset.frame_rate = c.frame_rate;
   if (c.server_id.empty()) throw std::invalid_argument(origin + ": \"server_id\" must not be empty");
   if (c.model.empty())
     throw std::invalid_argument(origin +
                                 ": \"model\" must be \"default\", \"constant-velocity\" or a model file");
-  if (AtFrameRate(c.onset, c.frame_rate).max_frames < c.min_input_frames)
+  if (c.onset.max_frames < c.min_input_frames)
     throw std::invalid_argument(origin + ": \"max_input_frames\" must be at least \"min_input_frames\"");
   if (c.onset.rest_speed >= c.onset.onset_speed)
     throw std::invalid_argument(origin + ": \"rest_speed\" must be below \"onset_speed\"");

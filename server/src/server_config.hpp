@@ -17,12 +17,12 @@ struct ServerConfig {
   std::string qos_file;           // empty: FASTRTPS_DEFAULT_PROFILES_FILE or config/gazecast_qos.xml
   std::string model = "default";  // "default" (the shipped model), "constant-velocity" or a model file
   double frame_rate = 30.0;       // Hz of the hand stream
+  // In frames of the stream; a config file that leaves them out gets these 30 Hz ones scaled to frame_rate.
   int min_input_frames = 8;       // frames since onset before the first forecast
   int forecast_every_frames = 2;  // forecast period, in input frames
   // The reach tracker (core/reach_tracker.hpp), the one training used: keys onset_speed, onset_frames,
   // rest_speed, rest_frames, gap_reset_s and max_input_frames (its max_frames). Its frame counts are at
-  // onset.frame_rate: the defaults at 30 Hz, those a config file gives at its frame_rate; a session's
-  // tracker takes them at frame_rate.
+  // onset.frame_rate (a config file's at its frame_rate); a session's tracker takes them at frame_rate.
   OnsetConfig onset;
   double stale_after_s = 1.0;        // no input this long: the device is stale and its reach ends
   double status_period_s = 0.25;     // also the heartbeat other servers count this one live by

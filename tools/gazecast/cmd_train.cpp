@@ -35,18 +35,6 @@ TrainingSetup Setup(TrainArgs* a) {
   return {&a->vq, &a->generator, &a->train, &a->batch};
 }
 
-// The one frame rate of the training and validation trials: the rate the networks learn frames at.
-double TrainingFrameRate(const SubjectSplit& split) {
-  const double rate = split.train.front().frame_rate;
-  for (const auto* trials : {&split.train, &split.validation})
-    for (const Trial& t : *trials)
-      if (!SameFrameRate(t.frame_rate, rate))
-        throw std::invalid_argument("training trials must share one frame rate: " + t.subject + " " +
-                                    t.motion + " is at " + std::to_string(t.frame_rate) + " Hz, others at " +
-                                    std::to_string(rate) + " Hz");
-  return rate;
-}
-
 void PrintHeldOut(const eval::ModelEvaluation& e) {
   std::printf("held-out subjects: %d trials (%d without a detected reach)\n", e.trials,
               e.trials_without_reach);
@@ -92,7 +80,9 @@ int Train(TrainArgs a) {
       stderr, "training on %zu trials (%d without a detected reach left out), %zu validation, %zu held out\n",
       train.size(), without_reach, split.validation.size(), split.held_out.size());
 
-  const double frame_rate = TrainingFrameRate(split);
+  const double frame_rate = train::CommonFrameRate(split.train);
+  if (!split.validation.empty() && !SameFrameRate(train::CommonFrameRate(split.validation), frame_rate))
+    throw std::invalid_argument("the validation trials' frame rate is not the training trials'");
   std::unique_ptr<model::ForecastModel> m;
   if (a.stage != "all" && a.stage != "vqvae") {
     m = model::LoadModel(a.init);

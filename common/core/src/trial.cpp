@@ -95,7 +95,7 @@ bool UsesHand(HandsUsed hands, Side side) {
 }
 
 bool SameFrameRate(double a, double b) {
-  return std::abs(a - b) <= 1e-3 * std::max(a, b);
+  return std::abs(a - b) <= 0.01 * std::max(a, b);
 }
 
 }  // namespace gazecast

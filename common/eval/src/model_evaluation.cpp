@@ -37,10 +37,16 @@ double ReconstructionError(const model::ForecastModel& m, const std::vector<Test
   double sum = 0;
   long count = 0;
   for (const TestTrial& t : trials) {
-    const int n =
-        (static_cast<int>(t.truth.size()) - t.onset) / model::kFramesPerCode * model::kFramesPerCode;
+    int n = (static_cast<int>(t.truth.size()) - t.onset) / model::kFramesPerCode * model::kFramesPerCode;
     if (n == 0) continue;
-    const PredictorInput window = TrialWindow(*t.trial, t.onset, n);
+    PredictorInput window = TrialWindow(*t.trial, t.onset, n);
+    if (!SameFrameRate(window.frame_rate, m.frame_rate)) {  // the frames the networks would see
+      PredictorInput native;
+      ResampleInputInto(window, m.frame_rate, &native);
+      window = std::move(native);
+      n = static_cast<int>(window.frames.size()) / model::kFramesPerCode * model::kFramesPerCode;
+      if (n == 0) continue;
+    }
     const model::CanonicalWindow w = model::MakeCanonicalWindow(window.frames, window.objects);
     const Eigen::MatrixXd recon = m.normalizer.Denormalise(
         m.vqvae->Decode(m.vqvae->Encode(model::PoseFeatures(m.normalizer, w, 0, n))));
@@ -110,7 +116,7 @@ std::map<std::string, Curve> EvaluateServedParts(const ServedPredictor& served,
 }
 
 ModelEvaluation EvaluateModel(const model::ForecastModel& m, const std::vector<Trial>& trials,
-                              const std::vector<int>& input_frames, int lead_frames) {
+                              const std::vector<int>& all_input_frames, int lead_frames) {
   ModelEvaluation e;
   e.trials = static_cast<int>(trials.size());
   e.lead_frames = lead_frames;
@@ -120,8 +126,20 @@ ModelEvaluation EvaluateModel(const model::ForecastModel& m, const std::vector<T
   const ServedPredictor served_parts(shared);
   const NativeRatePredictor served(std::make_unique<ServedPredictor>(shared), m.frame_rate);
   const NativeRatePredictor learned(std::make_unique<LearnedPredictor>(shared), m.frame_rate);
-  const ConstantVelocityPredictor cv(m.max_horizon_frames);
-  const MinJerkReachPredictor reach(m.max_horizon_frames, m.serving.reach_peak_speed);
+  // The rules forecast as far ahead in time as the model, at the fastest rate among the trials; the lengths
+  // measured are those the model can take at every trial's rate.
+  double fastest = m.frame_rate;
+  int shortest = 0;
+  for (const TestTrial& t : test) {
+    fastest = std::max(fastest, t.trial->frame_rate);
+    shortest = std::max(shortest, served.MinInputFramesAt(t.trial->frame_rate));
+  }
+  std::vector<int> input_frames;
+  for (int n : all_input_frames)
+    if (n >= shortest) input_frames.push_back(n);
+  const int horizon = static_cast<int>(std::lround(m.max_horizon_frames * fastest / m.frame_rate));
+  const ConstantVelocityPredictor cv(horizon);
+  const MinJerkReachPredictor reach(horizon, m.serving.reach_peak_speed);
   std::vector<TargetCall> calls;
   e.methods["served"] = EvaluateCurve(served, test, input_frames, lead_frames, &calls);
   e.methods["learned"] = EvaluateCurve(learned, test, input_frames, lead_frames);

@@ -92,6 +92,7 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
   model::GeneratorConfig gen = c.generator;
   std::shared_ptr<model::ForecastModel> m = model::ForecastModel::Create(c.vq, gen, c.train.seed);
   m->lead_frames = std::max(m->lead_frames, c.lead_frames);
+  m->frame_rate = train::CommonFrameRate(fit_trials);
   const std::vector<train::PreparedTrial> train = train::PrepareTrials(fit_trials, m->onset);
   train::FitNormalizer(m.get(), train);
   if (progress)

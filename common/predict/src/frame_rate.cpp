@@ -43,6 +43,7 @@ void InterpolateInto(const std::vector<Frame>& frames, double x, Frame* out) {
 
 void ResampleInputInto(const PredictorInput& input, double rate, PredictorInput* out) {
   if (input.frames.empty()) throw std::invalid_argument("no input frames to resample");
+  if (!(rate > 0 && input.frame_rate > 0)) throw std::invalid_argument("frame rates must be positive");
   const int n = static_cast<int>(input.frames.size());
   const double step = input.frame_rate / rate;  // input frames per output frame
   const int count = static_cast<int>(std::floor((n - 1) / step + kSnap)) + 1;
@@ -80,6 +81,13 @@ void ResampleForecastInto(const Pose& newest, const Forecast& forecast, double f
 NativeRatePredictor::NativeRatePredictor(std::unique_ptr<Predictor> inner, double native_rate)
     : inner_(std::move(inner)), native_rate_(native_rate) {
   if (!(native_rate > 0)) throw std::invalid_argument("a model's frame rate must be positive");
+}
+
+int NativeRatePredictor::MinInputFramesAt(double frame_rate) const {
+  const int native = inner_->MinInputFrames();
+  if (SameFrameRate(frame_rate, native_rate_)) return native;
+  // n frames at frame_rate resample to ⌊(n − 1)·native_rate/frame_rate⌋ + 1.
+  return static_cast<int>(std::ceil((native - 1) * frame_rate / native_rate_ - kSnap)) + 1;
 }
 
 Forecast NativeRatePredictor::PredictReusing(const PredictorInput& input, ForecastMemory* memory) const {

@@ -1,6 +1,8 @@
 #include "gazecast/train/training_data.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/core/trial_window.hpp"
@@ -9,6 +11,17 @@
 namespace gazecast::train {
 
 using namespace model;
+
+double CommonFrameRate(const std::vector<Trial>& trials) {
+  if (trials.empty()) throw std::invalid_argument("no trials to take a frame rate from");
+  const Trial& first = trials.front();
+  for (const Trial& t : trials)
+    if (!SameFrameRate(t.frame_rate, first.frame_rate))
+      throw std::invalid_argument("training trials must share one frame rate: " + t.subject + " " + t.motion +
+                                  " is at " + std::to_string(t.frame_rate) + " Hz, " + first.subject + " " +
+                                  first.motion + " at " + std::to_string(first.frame_rate) + " Hz");
+  return first.frame_rate;
+}
 
 std::vector<PreparedTrial> PrepareTrials(const std::vector<Trial>& trials, const OnsetConfig& onset,
                                          int* left_out) {

@@ -90,6 +90,6 @@ const char* ToString(HandsUsed hands);
 bool ParseHandsUsed(const std::string& text, HandsUsed* hands);
 bool UsesHand(HandsUsed hands, Side side);
 
-bool SameFrameRate(double a, double b);  // within 0.1 %
+bool SameFrameRate(double a, double b);  // within 1 % (29.97 Hz is 30 Hz)
 
 }  // namespace gazecast

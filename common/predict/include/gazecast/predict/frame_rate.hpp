@@ -34,6 +34,7 @@ class NativeRatePredictor : public Predictor {
   std::string ModelId() const override { return inner_->ModelId(); }
   std::string Variant() const override { return inner_->Variant(); }
   int MinInputFrames() const override { return inner_->MinInputFrames(); }  // at the native rate
+  int MinInputFramesAt(double frame_rate) const override;
   int MaxHorizonFrames() const override { return inner_->MaxHorizonFrames(); }
   const OnsetConfig* TrainedOnset() const override { return inner_->TrainedOnset(); }
   double NativeRate() const { return native_rate_; }

@@ -54,6 +54,8 @@ class Predictor {
   virtual std::string ModelId() const = 0;  // names the model, e.g. "constant-velocity" or a file's id
   virtual std::string Variant() const = 0;  // fusion variant ("linear", "conv", "sum", "none") or "baseline"
   virtual int MinInputFrames() const { return 2; }
+  // The least input frames at `frame_rate` (NativeRatePredictor: fewer at the model's rate otherwise).
+  virtual int MinInputFramesAt(double /*frame_rate*/) const { return MinInputFrames(); }
   virtual int MaxHorizonFrames() const = 0;
   // The reach tracker settings whose windows a learned predictor was trained on (none for the rules).
   virtual const OnsetConfig* TrainedOnset() const { return nullptr; }

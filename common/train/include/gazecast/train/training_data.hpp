@@ -14,6 +14,10 @@ struct PreparedTrial {
   Trial trial;
   int onset = -1;  // DetectedOnset with the model's onset settings
 };
+// The one frame rate of `trials`, the rate networks trained on them learn frames at; throws
+// std::invalid_argument for trials at rates more than SameFrameRate apart, or none.
+double CommonFrameRate(const std::vector<Trial>& trials);
+
 // Trials whose reach the tracker finds before contact; the others are counted in `left_out` (may be null).
 std::vector<PreparedTrial> PrepareTrials(const std::vector<Trial>& trials, const OnsetConfig& onset,
                                          int* left_out = nullptr);
