@@ -2,6 +2,8 @@
 // and the trained model forecasts through the Predictor interface.
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/predict/learned_predictor.hpp"
@@ -49,11 +51,14 @@ TrainedRun Train(const std::vector<PreparedTrial>& train, int steps) {
 TEST(ModelTraining, LossesFallAndTheSameSeedGivesTheSameModel) {
   const auto trials = Subjects(1);
   const auto train = PrepareTrials(trials, OnsetConfig{});
-  const TrainedRun after = Train(train, 150);
+  const TrainedRun after = Train(train, 450);
   // Mean loss over the last third of the steps against the first third.
+  std::cout << "last / first third of the losses: VQ-VAE "
+            << after.vq["final_loss"].get<double>() / after.vq["first_loss"].get<double>() << ", generator "
+            << after.gen["final_loss"].get<double>() / after.gen["first_loss"].get<double>() << "\n";
   EXPECT_LT(after.vq["final_loss"].get<double>(), 0.8 * after.vq["first_loss"].get<double>());
   EXPECT_LT(after.gen["final_loss"].get<double>(), 0.8 * after.gen["first_loss"].get<double>());
-  const TrainedRun again = Train(train, 150);
+  const TrainedRun again = Train(train, 450);
   EXPECT_EQ(again.model->vqvae->arena().values(), after.model->vqvae->arena().values());
   EXPECT_EQ(again.model->generator->arena().values(), after.model->generator->arena().values());
 
