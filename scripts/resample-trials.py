@@ -15,8 +15,6 @@ HAND = 63
 
 def resample(trial, rate):
     frames, old = trial["frames"], trial["frame_rate"]
-    if len(frames) < 2:
-        return trial
     count = int(math.floor(frames[-1]["t"] * rate + 1e-9)) + 1
     out = []
     for k in range(count):
@@ -45,7 +43,11 @@ def main():
     for name in sorted(os.listdir(src)):
         if name.endswith(".trial.json"):
             with open(os.path.join(src, name)) as f:
-                trial = resample(json.load(f), rate)
+                trial = json.load(f)
+            if len(trial["frames"]) < 2:
+                print("skipped " + name + ": fewer than 2 frames", file=sys.stderr)
+                continue
+            trial = resample(trial, rate)
             with open(os.path.join(dst, name), "w") as f:
                 json.dump(trial, f)
 

@@ -56,9 +56,7 @@ std::shared_ptr<model::ForecastModel> TrainedModel() {
 // Applies a yaw about z and a shift to every point of a trial, as the world frame moving would.
 Trial Moved(const Trial& trial, double yaw, const Eigen::Vector3d& shift) {
   const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  auto move = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3d(r * p + shift);
-  };
+  auto move = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(r * p + shift); };
   Trial out = trial;
   for (auto& o : out.objects)
     for (auto& k : o.keypoints) k = move(k);
@@ -352,7 +350,8 @@ TEST(InputPipeline, ARigidMotionOfTheWorldChangesNoForecast) {
   for (const Trial& trial : Subject(4)) {
     if (compared >= 60) break;
     const double yaw = rng.Uniform(-M_PI, M_PI);
-    const Eigen::Vector3d shift(rng.Uniform(-2, 2), rng.Uniform(-2, 2), rng.Uniform(-1, 1));  // any table height
+    const Eigen::Vector3d shift(rng.Uniform(-2, 2), rng.Uniform(-2, 2),
+                                rng.Uniform(-1, 1));  // any table height
     const Trial moved = Moved(trial, yaw, shift);
     const int onset = DetectedOnset(trial, m->onset);
     ASSERT_EQ(DetectedOnset(moved, m->onset), onset);
@@ -368,8 +367,7 @@ TEST(InputPipeline, ARigidMotionOfTheWorldChangesNoForecast) {
         for (size_t k = 0; k < a.frames.size(); ++k) {
           Pose mapped;
           for (int j = 0; j < 2 * kJointsPerHand; ++j)
-            mapped.segment<3>(3 * j) =
-                r * a.frames[k].segment<3>(3 * j) + shift;
+            mapped.segment<3>(3 * j) = r * a.frames[k].segment<3>(3 * j) + shift;
           ASSERT_LT(MaxDistance(mapped, b.frames[k]), 1e-4)
               << p->Variant() << " " << n << " frames, frame " << k;
         }

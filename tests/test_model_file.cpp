@@ -146,7 +146,10 @@ TEST(ModelFile, RefusesDamagedFiles) {
   Spit(bad, EditHeader(bytes, [](nlohmann::json* h) { (*h)["vq.enc.in.bias"]["shape"] = {9}; }));
   ExpectRefused(bad, "wrong shape");
   Spit(bad, EditHeader(bytes, [](nlohmann::json* h) { (*h)["__metadata__"]["format"] = "other"; }));
-  ExpectRefused(bad, "not a gazecast-model-2 file");
+  ExpectRefused(bad, "not a gazecast-model-3 file");
+  Spit(bad,
+       EditHeader(bytes, [](nlohmann::json* h) { (*h)["__metadata__"]["format"] = "gazecast-model-2"; }));
+  ExpectRefused(bad, "a gazecast-model-2 file (canonical z at the world's z = 0");
   Spit(bad, EditHeader(bytes, [](nlohmann::json* h) { (*h)["__metadata__"].erase("architecture"); }));
   ExpectRefused(bad, "architecture");
   std::filesystem::remove(good);

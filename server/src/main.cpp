@@ -51,6 +51,12 @@ int main(int argc, char** argv) {
           "trained with (%s, at this frame rate); its windows will start elsewhere than in training\n",
           gazecast::ToJson(tracker).dump().c_str(),
           gazecast::ToJson(gazecast::AtFrameRate(*trained, config.frame_rate)).dump().c_str());
+    if (const int least = predictor->MinInputFramesAt(config.frame_rate); config.min_input_frames < least)
+      std::fprintf(
+          stderr,
+          "gazecast-server: warning: min_input_frames %d is fewer than the model needs at %g Hz (%d); "
+          "forecasts of fewer frames are skipped\n",
+          config.min_input_frames, config.frame_rate, least);
     server::PredictionServer server(config, std::move(predictor), dds);
     std::fprintf(stderr, "gazecast-server: '%s' on domain %d, model %s\n", config.server_id.c_str(),
                  config.domain_id, config.model.c_str());

@@ -69,6 +69,13 @@ int Evaluate(const EvaluateArgs& a) {
   const std::vector<Trial> trials = LoadDataset(a.data);
   if (trials.empty()) throw std::invalid_argument(a.data + ": no trial files");
   const eval::ModelEvaluation e = eval::EvaluateModel(*m, trials, a.frames, a.lead);
+  std::string left_out;
+  for (int n : a.frames)
+    if (!e.methods.at("served").count(n)) left_out += " " + std::to_string(n);
+  if (!left_out.empty())
+    std::fprintf(stderr,
+                 "gazecast evaluate: left out, fewer frames than the model needs at the data's rate:%s\n",
+                 left_out.c_str());
   nlohmann::json j = eval::ToJson(e);
   j["model"] = {{"file", file}, {"id", m->id}, {"variant", model::ToString(m->generator_config.fusion)}};
   j["data"] = a.data;

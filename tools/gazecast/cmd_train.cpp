@@ -82,7 +82,9 @@ int Train(TrainArgs a) {
 
   const double frame_rate = train::CommonFrameRate(split.train);
   if (!split.validation.empty() && !SameFrameRate(train::CommonFrameRate(split.validation), frame_rate))
-    throw std::invalid_argument("the validation trials' frame rate is not the training trials'");
+    throw std::invalid_argument("the validation trials' frame rate (" +
+                                std::to_string(train::CommonFrameRate(split.validation)) +
+                                " Hz) is not the training trials' (" + std::to_string(frame_rate) + " Hz)");
   std::unique_ptr<model::ForecastModel> m;
   if (a.stage != "all" && a.stage != "vqvae") {
     m = model::LoadModel(a.init);

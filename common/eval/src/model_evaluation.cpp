@@ -128,7 +128,7 @@ ModelEvaluation EvaluateModel(const model::ForecastModel& m, const std::vector<T
   const NativeRatePredictor learned(std::make_unique<LearnedPredictor>(shared), m.frame_rate);
   // The rules forecast as far ahead in time as the model, at the fastest rate among the trials; the lengths
   // measured are those the model can take at every trial's rate.
-  double fastest = m.frame_rate;
+  double fastest = 0;
   int shortest = 0;
   for (const TestTrial& t : test) {
     fastest = std::max(fastest, t.trial->frame_rate);
@@ -137,6 +137,7 @@ ModelEvaluation EvaluateModel(const model::ForecastModel& m, const std::vector<T
   std::vector<int> input_frames;
   for (int n : all_input_frames)
     if (n >= shortest) input_frames.push_back(n);
+  if (fastest == 0) fastest = m.frame_rate;
   const int horizon = static_cast<int>(std::lround(m.max_horizon_frames * fastest / m.frame_rate));
   const ConstantVelocityPredictor cv(horizon);
   const MinJerkReachPredictor reach(horizon, m.serving.reach_peak_speed);

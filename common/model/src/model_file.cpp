@@ -191,6 +191,12 @@ std::unique_ptr<ForecastModel> ParseModel(const std::string& bytes, const std::s
     throw ModelFileError(path +
                          ": a gazecast-model-1 file (world-frame inputs), which this version no longer "
                          "runs; retrain it (scripts/train-default-model.sh makes the shipped one)");
+  if (format == "gazecast-model-2")
+    throw ModelFileError(
+        path +
+        ": a gazecast-model-2 file (canonical z at the world's z = 0, not at the table), which "
+        "this version no longer runs; retrain it (scripts/train-default-model.sh makes the "
+        "shipped one)");
   if (format != kModelFormat)
     throw ModelFileError(path + ": not a " + std::string(kModelFormat) + " file (format '" + format + "')");
   std::unique_ptr<ForecastModel> m;

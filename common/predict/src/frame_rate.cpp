@@ -39,6 +39,12 @@ void InterpolateInto(const std::vector<Frame>& frames, double x, Frame* out) {
   }
 }
 
+// How many frames at `to` n frames at `from` resample to: the newest and every 1/to before it, back to the
+// first.
+int ResampledCount(int n, double from, double to) {
+  return static_cast<int>(std::floor((n - 1) * to / from + kSnap)) + 1;
+}
+
 }  // namespace
 
 void ResampleInputInto(const PredictorInput& input, double rate, PredictorInput* out) {
@@ -46,7 +52,7 @@ void ResampleInputInto(const PredictorInput& input, double rate, PredictorInput*
   if (!(rate > 0 && input.frame_rate > 0)) throw std::invalid_argument("frame rates must be positive");
   const int n = static_cast<int>(input.frames.size());
   const double step = input.frame_rate / rate;  // input frames per output frame
-  const int count = static_cast<int>(std::floor((n - 1) / step + kSnap)) + 1;
+  const int count = ResampledCount(n, input.frame_rate, rate);
   const double newest_t = input.frames.back().t;
   out->frame_rate = rate;
   out->objects = input.objects;
@@ -86,8 +92,9 @@ NativeRatePredictor::NativeRatePredictor(std::unique_ptr<Predictor> inner, doubl
 int NativeRatePredictor::MinInputFramesAt(double frame_rate) const {
   const int native = inner_->MinInputFrames();
   if (SameFrameRate(frame_rate, native_rate_)) return native;
-  // n frames at frame_rate resample to ⌊(n − 1)·native_rate/frame_rate⌋ + 1.
-  return static_cast<int>(std::ceil((native - 1) * frame_rate / native_rate_ - kSnap)) + 1;
+  int n = std::max(1, static_cast<int>(std::floor((native - 1) * frame_rate / native_rate_)));
+  while (ResampledCount(n, frame_rate, native_rate_) < native) ++n;
+  return n;
 }
 
 Forecast NativeRatePredictor::PredictReusing(const PredictorInput& input, ForecastMemory* memory) const {

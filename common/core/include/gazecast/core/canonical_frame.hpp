@@ -4,8 +4,8 @@
 // (the table the objects stand on; the world's z = 0 without objects); the x axis points from there toward
 // the centroid of the objects' centres; z stays up. Without objects, x points toward the mean valid
 // gaze point; without that too, perpendicular to the line from the left wrist to the right one, away from
-// the person; with a single hand and nothing else, along the world's x axis (the one case that is not
-// invariant).
+// the person; with a single hand and nothing else, along the world's x axis. Not invariant: a z shift
+// without objects, and a yaw with a single hand and nothing else.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,7 +18,7 @@ namespace gazecast {
 class CanonicalFrame {
  public:
   CanonicalFrame() = default;
-  CanonicalFrame(const Eigen::Vector2d& origin, double heading, double table_z = 0.0);
+  CanonicalFrame(const Eigen::Vector2d& origin, double heading, double table_z);
   // From frames whose untracked hands hold their last tracked pose (HoldLastTracked).
   static CanonicalFrame Of(const std::vector<Frame>& held_frames, const std::vector<SceneObject>& objects);
 

@@ -17,7 +17,7 @@ namespace gazecast::model {
 
 // 2: inputs in the canonical frame with tracked and gaze-valid flags, the onset settings and the serving
 // blend.
-constexpr const char* kModelFormat = "gazecast-model-2";
+constexpr const char* kModelFormat = "gazecast-model-3";
 
 class ModelFileError : public std::runtime_error {
  public:
