@@ -5,16 +5,20 @@ Each frame at k / RATE s is interpolated linearly between the two frames around 
 track it and for the gaze where both have it valid (otherwise the hand is untracked, the gaze invalid);
 the contact frame is moved to the same time. Used to check the served forecast on streams at other rates
 (docs/eval/frame-rate)."""
-import json
 import math
 import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "lib"))
+from trial_folders import transform_folder  # noqa: E402
 
 HAND = 63
 
 
 def resample(trial, rate):
     frames, old = trial["frames"], trial["frame_rate"]
+    if len(frames) < 2:
+        return None
     count = int(math.floor(frames[-1]["t"] * rate + 1e-9)) + 1
     out = []
     for k in range(count):
@@ -35,22 +39,5 @@ def resample(trial, rate):
     return trial
 
 
-def main():
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    src, dst, rate = sys.argv[1], sys.argv[2], float(sys.argv[3])
-    os.makedirs(dst, exist_ok=True)
-    for name in sorted(os.listdir(src)):
-        if name.endswith(".trial.json"):
-            with open(os.path.join(src, name)) as f:
-                trial = json.load(f)
-            if len(trial["frames"]) < 2:
-                print("skipped " + name + ": fewer than 2 frames", file=sys.stderr)
-                continue
-            trial = resample(trial, rate)
-            with open(os.path.join(dst, name), "w") as f:
-                json.dump(trial, f)
-
-
 if __name__ == "__main__":
-    main()
+    transform_folder(__doc__, resample)
