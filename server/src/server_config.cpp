@@ -95,7 +95,7 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   r.Read("frame_rate", &c.frame_rate, 0.0, 1000.0);
   // The frame counts a file leaves out cover the time the 30 Hz defaults do; those it gives are its frames.
   const auto at_rate = [&](int frames) {
-    return std::max(1, static_cast<int>(std::lround(frames * c.frame_rate / OnsetConfig{}.frame_rate)));
+    return FramesAtRate(frames, OnsetConfig{}.frame_rate, c.frame_rate);
   };
   c.onset = AtFrameRate(c.onset, c.frame_rate);
   c.min_input_frames = std::max(2, at_rate(c.min_input_frames));

@@ -38,11 +38,13 @@ OnsetConfig OnsetConfigFromJson(const nlohmann::json& j) {
   return c;
 }
 
+int FramesAtRate(int frames, double from, double to) {
+  return std::max(1, static_cast<int>(std::lround(frames * to / from)));
+}
+
 OnsetConfig AtFrameRate(const OnsetConfig& c, double rate) {
   if (SameFrameRate(c.frame_rate, rate)) return c;
-  const auto frames = [&](int n) {
-    return std::max(1, static_cast<int>(std::lround(n * rate / c.frame_rate)));
-  };
+  const auto frames = [&](int n) { return FramesAtRate(n, c.frame_rate, rate); };
   OnsetConfig out = c;
   out.onset_frames = frames(c.onset_frames);
   out.rest_frames = frames(c.rest_frames);

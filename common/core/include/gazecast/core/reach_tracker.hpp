@@ -34,7 +34,9 @@ struct OnsetConfig {
 };
 nlohmann::json ToJson(const OnsetConfig& c);
 OnsetConfig OnsetConfigFromJson(const nlohmann::json& j);  // missing keys keep their defaults
-// The same settings for frames at `rate`: each frame count covers the same time, at least one frame.
+// `frames` at `from` Hz as frames at `to` Hz covering the same time, at least one.
+int FramesAtRate(int frames, double from, double to);
+// The same settings for frames at `rate`: each frame count covers the same time (FramesAtRate).
 OnsetConfig AtFrameRate(const OnsetConfig& c, double rate);
 
 class ReachTracker {
