@@ -15,12 +15,14 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "gazecast/core/rng.hpp"
 #include "gazecast/data/synth/generator.hpp"
 #include "gazecast/eval/grasp_fit.hpp"
 #include "gazecast/eval/metrics.hpp"
 #include "gazecast/eval/protocol.hpp"
+#include "gazecast/eval/runner.hpp"
 #include "gazecast/predict/min_jerk_reach.hpp"
 
 namespace {
@@ -82,6 +84,28 @@ TEST(EvalProtocol, SplitsKeepTestSubjectsAndHeldOutMotionsOutOfTraining) {
   auto cm = MakeSplits("CM", trials, folds, kHeldOutMotions, 0);
   cm[0].train.push_back(cm[0].tests[0].trials[0]);  // a held-out motion in training
   EXPECT_THROW(CheckNoLeak(cm[0], kHeldOutMotions), std::logic_error);
+}
+
+// A split trains and tests at one frame rate: a test trial at another is refused with both rates named
+// before anything trains.
+TEST(EvalProtocol, ATestTrialAtAnotherFrameRateIsRefused) {
+  using namespace gazecast::eval;
+  auto trials = FourSubjects();
+  const auto folds = SubjectFolds(trials, 2);
+  const std::string test_subject = folds[0][0];
+  for (auto& t : trials)
+    if (t.subject == test_subject) t.frame_rate = 60.0;
+  const auto splits = MakeSplits("CS", trials, folds, kHeldOutMotions, 1);
+  ASSERT_EQ(splits.size(), 1u);
+  try {
+    RunSplit(splits[0], RunConfig{});
+    ADD_FAILURE() << "a 60 Hz test trial was measured beside 30 Hz training trials";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find("test trial " + test_subject), 0u) << what;
+    EXPECT_NE(what.find("60.0"), std::string::npos) << what;
+    EXPECT_NE(what.find("30.0"), std::string::npos) << what;
+  }
 }
 
 TEST(EvalMetrics, ScoreHoldsTheLastFrameAndTheReachEndsAtTheGazedObject) {

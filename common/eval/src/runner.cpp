@@ -6,8 +6,10 @@
 #include <cstddef>
 #include <memory>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 
+#include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/eval/gaze_diagnostics.hpp"
 #include "gazecast/eval/metrics.hpp"
 #include "gazecast/eval/model_evaluation.hpp"
@@ -53,11 +55,26 @@ std::vector<std::string> ValidationSubjects(const EvalSplit& split, int count) {
   return {names.end() - static_cast<std::ptrdiff_t>(n), names.end()};
 }
 
+// A split trains and tests at its data's one rate; a test trial at another would be cut and timed in frames
+// that are not the model's.
+double OneFrameRate(const EvalSplit& split) {
+  const double rate = train::CommonFrameRate(split.train);
+  for (const auto& group : split.tests)
+    for (const Trial& t : group.trials)
+      if (!SameFrameRate(t.frame_rate, rate))
+        throw std::invalid_argument(
+            "test trial " + t.subject + " " + t.motion + " is at " + std::to_string(t.frame_rate) +
+            " Hz, the training trials at " + std::to_string(rate) +
+            " Hz: gazecast eval needs one rate (scripts/resample-trials.py makes one)");
+  return rate;
+}
+
 }  // namespace
 
 std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
   Progress* progress = c.train.progress;
   CheckNoLeak(split, kHeldOutMotions);
+  const double frame_rate = OneFrameRate(split);
   const std::string label = Label(split);
   std::vector<FoldResult> out;
   std::vector<std::vector<TestTrial>> tests;
@@ -74,8 +91,9 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
     for (size_t i = 0; i < out.size(); ++i) out[i].methods[method] = curve_of(tests[i]);
   };
 
-  const ConstantVelocityPredictor cv(60);
-  const MinJerkReachPredictor reach(60, c.reach_peak_speed);
+  const int rule_horizon = FramesAtRate(60, 30.0, frame_rate);  // 2 s
+  const ConstantVelocityPredictor cv(rule_horizon);
+  const MinJerkReachPredictor reach(rule_horizon, c.reach_peak_speed);
   measure("constant_velocity",
           [&](const auto& t) { return EvaluateCurve(cv, t, c.input_frames, c.lead_frames); });
   measure("min_jerk_reach",
@@ -92,7 +110,7 @@ std::vector<FoldResult> RunSplit(const EvalSplit& split, const RunConfig& c) {
   model::GeneratorConfig gen = c.generator;
   std::shared_ptr<model::ForecastModel> m = model::ForecastModel::Create(c.vq, gen, c.train.seed);
   m->lead_frames = std::max(m->lead_frames, c.lead_frames);
-  m->frame_rate = train::CommonFrameRate(fit_trials);
+  m->frame_rate = frame_rate;
   const std::vector<train::PreparedTrial> train = train::PrepareTrials(fit_trials, m->onset);
   train::FitNormalizer(m.get(), train);
   if (progress)
