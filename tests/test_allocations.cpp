@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,7 @@
 
 #include "allocation_count.hpp"
 #include "device_session.hpp"
+#include "forecast_workers.hpp"
 #include "gazecast/core/function_ref.hpp"
 #include "gazecast/core/held_frames.hpp"
 #include "gazecast/core/nested_scratch.hpp"
@@ -320,25 +322,76 @@ TEST(Allocations, AKeptForecastMessageAllocatesNothing) {
 // A session's forecast input allocates its frames once, reserved for the reach's window, and copies the
 // scene (none here): 5 to 7 allocations for windows of 8 to 44 frames until stop 40, which grew the frames
 // one at a time.
-TEST(Allocations, ASessionsForecastInputAllocatesItsFramesOnce) {
+// A device's next reach (here the same one again), fed through its session into the forecast queue, as the
+// server feeds it: each due forecast's input built in a spare job and submitted, the workers taking batches
+// on two threads. Calls `each_forecast(allocations)` per due forecast of the second reach.
+template <class Each>
+void PlayTwoReachesThroughTheQueue(Each&& each_forecast) {
+  const server::ServerConfig config;
+  std::vector<Trial> trials(2, synth::GenerateSubject(14, synth::SynthOptions{})[0]);  // the same reach twice
+  for (Trial& trial : trials)
+    for (SceneObject& o : trial.objects) o.label += " on the ward's bedside table";  // beyond a short string
+  server::DeviceSession session("hospital-ward-3/bed-12/glasses", config);           // beyond a short string
+  session.SetObjects(trials[0].objects);
+  std::atomic<size_t> computed{0};
+  server::ForecastWorkers workers(2, 16, 4, [&](const std::vector<server::ForecastJob>& batch) {
+    for (const server::ForecastJob& job : batch) computed += job.input.frames.empty() ? 0 : 1;
+  });
+  double t0 = 0;
+  for (size_t reach = 0; reach < trials.size(); ++reach) {
+    for (const Frame& source : trials[reach].frames) {
+      Frame f = source;
+      f.t += t0;
+      session.AddGaze({f.t, f.gaze, f.gaze_valid});
+      if (!session.AddHands(f, f.t)) continue;
+      const auto submitted = AllocationsOf([&] {
+        server::ForecastJob job = workers.Spare();
+        job.device = session.Id();
+        session.BuildInputInto(&job.input);
+        job.newest_stamp = session.NewestStamp();
+        job.counters = session.counters;
+        job.memory = session.memory;
+        workers.Submit(std::move(job));
+        workers.WaitIdle();
+      });
+      if (reach == 1) each_forecast(submitted, static_cast<int>(session.WindowFrames()));
+    }
+    t0 += trials[reach].frames.back().t + 5.0;  // a pause: the reach ends
+  }
+  EXPECT_GT(computed.load(), 0u);
+}
+
+// The server's forecast path up to the predictor: the input built in a job the workers are done with, queued,
+// taken in a batch and handed back; a long device id and long labels, so short-string storage hides nothing.
+TEST(Allocations, TheServersQueueOfForecastsAllocatesNothingOnADevicesNextReach) {
+  int forecasts = 0;
+  PlayTwoReachesThroughTheQueue([&](std::optional<uint64_t> allocations, int window_frames) {
+    if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
+    ++forecasts;
+    EXPECT_EQ(*allocations, 0u) << "the forecast of " << window_frames << " frames";
+  });
+  EXPECT_GE(forecasts, 8) << "too few forecasts were due in the second reach to show anything";
+}
+
+// Built anew, a session's forecast input allocates its frames and its scene: the kept job is what saves them.
+TEST(Allocations, ASessionsForecastInputBuiltAnewAllocatesItsFramesAndScene) {
   const server::ServerConfig config;
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
+  ASSERT_FALSE(trial.objects.empty());
   server::DeviceSession session("glasses-01", config);
+  session.SetObjects(trial.objects);
   for (const Frame& f : trial.frames) session.AddGaze({f.t, f.gaze, f.gaze_valid});
-  std::vector<int> window_frames;
-  std::vector<uint64_t> allocations;
+  size_t due = 0;
   for (const Frame& f : trial.frames) {
     if (!session.AddHands(f, 0.0)) continue;
+    ++due;
     PredictorInput input;
     const auto built = AllocationsOf([&] { input = session.BuildInput(); });
     if (!built) GTEST_SKIP() << "allocations are not counted in this build";
-    window_frames.push_back(static_cast<int>(input.frames.size()));
-    allocations.push_back(*built);
+    EXPECT_GE(*built, 1u + 1u + trial.objects.size())
+        << "frames, the object list and each object's key points";
   }
-  ASSERT_FALSE(allocations.empty()) << "no forecast was due";
-  EXPECT_GE(window_frames.back(), 20);
-  for (size_t i = 0; i < allocations.size(); ++i)
-    EXPECT_EQ(allocations[i], 1u) << "the input of " << window_frames[i] << " frames";
+  EXPECT_GT(due, 0u) << "no forecast was due";
 }
 
 // Whether a reach's devices are new (their memories too) or made the reach before.

@@ -341,6 +341,42 @@ TEST(ForecastWorkers, AFullQueueDropsItsOldestWaitingForecast) {
   EXPECT_EQ(gate.Entered().size(), 3u);  // a, c, d
 }
 
+// Computed, superseded or dropped, a job comes back as a spare with its storage and without its device's
+// counters and memory; with none left, a spare is a new job.
+TEST(ForecastWorkers, ASpareIsAJobTheWorkersAreDoneWithItsStorageKeptItsDevicesStateNot) {
+  Gate gate;
+  ForecastWorkers workers(1, 1, 16, EachJob([&](const ForecastJob& j) { gate.Enter(j); }));
+  std::map<std::string, const Frame*> storage;
+  const auto submit = [&](const std::string& device, double stamp) {
+    ForecastJob job = Job(device, stamp);
+    job.input.frames.resize(30);
+    job.counters = std::make_shared<ForecastCounters>();
+    storage[device + "@" + std::to_string(static_cast<int>(stamp))] = job.input.frames.data();
+    return workers.Submit(std::move(job));
+  };
+  submit("a", 1);
+  gate.WaitEntered(1);
+  submit("b", 1);
+  EXPECT_EQ(submit("b", 2), ForecastWorkers::Outcome::kSupersededOne);
+  const ForecastJob superseded = workers.Spare();
+  EXPECT_EQ(superseded.input.frames.data(), storage.at("b@1"));
+  EXPECT_EQ(superseded.counters, nullptr);
+  EXPECT_EQ(submit("c", 1), ForecastWorkers::Outcome::kDroppedOldest);  // b@2: the queue holds one
+  const ForecastJob dropped = workers.Spare();
+  EXPECT_EQ(dropped.input.frames.data(), storage.at("b@2"));
+  gate.Open();
+  workers.WaitIdle();
+  std::set<const Frame*> computed;
+  for (int i = 0; i < 2; ++i) {
+    const ForecastJob spare = workers.Spare();
+    EXPECT_EQ(spare.counters, nullptr);
+    EXPECT_EQ(spare.memory, nullptr);
+    computed.insert(spare.input.frames.data());
+  }
+  EXPECT_EQ(computed, (std::set<const Frame*>{storage.at("a@1"), storage.at("c@1")}));
+  EXPECT_EQ(workers.Spare().input.frames.capacity(), 0u);
+}
+
 TEST(ForecastWorkers, EveryCoreWorksAndEachDeviceStaysInOrder) {
   std::mutex mutex;
   std::condition_variable second_thread;

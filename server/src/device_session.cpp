@@ -63,8 +63,15 @@ void DeviceSession::AddGaze(const GazeSample& sample) {
 
 PredictorInput DeviceSession::BuildInput() const {
   PredictorInput input;
+  BuildInputInto(&input);
+  return input;
+}
+
+void DeviceSession::BuildInputInto(PredictorInput* out) const {
+  PredictorInput& input = *out;
   input.frame_rate = config_.frame_rate;
-  input.objects = objects_;
+  input.objects = objects_;  // assigned over the old, in its storage
+  input.frames.clear();
   input.frames.reserve(tracker_.Window().size());
   for (const Frame& source : tracker_.Window()) {
     Frame f = source;
@@ -92,7 +99,6 @@ PredictorInput DeviceSession::BuildInput() const {
     input.frames.push_back(f);
   }
   HoldLastTracked(&input.frames);
-  return input;
 }
 
 }  // namespace gazecast::server

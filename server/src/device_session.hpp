@@ -56,6 +56,7 @@ class DeviceSession {
 
   // The frames since onset, untracked hands holding their last tracked pose, gaze aligned to frame times.
   PredictorInput BuildInput() const;
+  void BuildInputInto(PredictorInput* input) const;  // in the storage `input` has
   // Ends the reach when the device has been silent for stale_after_s.
   void CheckStale(double now);
 

@@ -9,6 +9,9 @@ ForecastWorkers::ForecastWorkers(int threads, size_t capacity, size_t max_batch,
       capacity_(std::max<size_t>(1, capacity)),
       max_batch_(std::max<size_t>(1, max_batch)),
       compute_(std::move(compute)) {
+  waiting_.reserve(capacity_);
+  computing_.reserve(workers_ * max_batch_);
+  spare_.reserve(capacity_ + workers_ * max_batch_ + 1);  // every job there can be, and one being filled
   for (size_t i = 0; i < workers_; ++i) threads_.emplace_back([this] { Work(); });
 }
 
@@ -21,57 +24,75 @@ ForecastWorkers::~ForecastWorkers() {
   for (auto& thread : threads_) thread.join();
 }
 
+ForecastJob ForecastWorkers::Spare() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (spare_.empty()) return {};
+  ForecastJob job = std::move(spare_.back());
+  spare_.pop_back();
+  return job;
+}
+
+void ForecastWorkers::Recycle(ForecastJob&& job) {
+  job.counters.reset();  // the device may be gone; its memory is not the next job's
+  job.memory.reset();
+  if (spare_.size() < spare_.capacity()) spare_.push_back(std::move(job));
+}
+
 ForecastWorkers::Outcome ForecastWorkers::Submit(ForecastJob job, std::string* dropped_device) {
   Outcome outcome = Outcome::kQueued;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto it = waiting_.find(job.device);
+    auto it = std::find_if(waiting_.begin(), waiting_.end(),
+                           [&](const ForecastJob& waiting) { return waiting.device == job.device; });
     if (it != waiting_.end()) {
-      it->second = std::move(job);
+      std::swap(*it, job);
       outcome = Outcome::kSupersededOne;
     } else {
-      if (order_.size() >= capacity_) {
-        if (dropped_device) *dropped_device = order_.front();
-        waiting_.erase(order_.front());
-        order_.pop_front();
+      if (waiting_.size() >= capacity_) {
+        if (dropped_device) *dropped_device = waiting_.front().device;
+        Recycle(std::move(waiting_.front()));
+        waiting_.erase(waiting_.begin());
         outcome = Outcome::kDroppedOldest;
       }
-      order_.push_back(job.device);
-      waiting_.emplace(job.device, std::move(job));
+      waiting_.push_back(std::move(job));
     }
+    if (outcome == Outcome::kSupersededOne) Recycle(std::move(job));
   }
   if (outcome != Outcome::kSupersededOne) ready_.notify_one();
   return outcome;
 }
 
-std::vector<ForecastJob> ForecastWorkers::TakeBatch() {
-  const auto runnable = [this](const std::string& device) { return computing_.count(device) == 0; };
+bool ForecastWorkers::Runnable(const std::string& device) const {
+  return std::none_of(computing_.begin(), computing_.end(),
+                      [&](const std::string* computed) { return *computed == device; });
+}
+
+void ForecastWorkers::TakeBatchInto(std::vector<ForecastJob>* batch) {
   const size_t idle_workers = std::max<size_t>(1, workers_ - busy_workers_);  // this one at least
-  const auto share =
-      (static_cast<size_t>(std::count_if(order_.begin(), order_.end(), runnable)) + idle_workers - 1) /
-      idle_workers;
-  std::vector<ForecastJob> batch;
-  for (auto it = order_.begin(); it != order_.end() && batch.size() < std::min(max_batch_, share);) {
-    if (!runnable(*it)) {
-      ++it;
-      continue;
+  const auto runnable = static_cast<size_t>(std::count_if(
+      waiting_.begin(), waiting_.end(), [this](const ForecastJob& j) { return Runnable(j.device); }));
+  const size_t take = std::min(max_batch_, (runnable + idle_workers - 1) / idle_workers);
+  size_t kept = 0;
+  for (size_t i = 0; i < waiting_.size(); ++i) {
+    if (batch->size() < take && Runnable(waiting_[i].device)) {
+      batch->push_back(std::move(waiting_[i]));
+    } else {
+      if (kept != i) waiting_[kept] = std::move(waiting_[i]);
+      ++kept;
     }
-    auto job = waiting_.find(*it);
-    batch.push_back(std::move(job->second));
-    waiting_.erase(job);
-    it = order_.erase(it);
   }
-  for (const ForecastJob& job : batch) computing_.insert(job.device);
-  return batch;
+  waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(kept), waiting_.end());
+  for (const ForecastJob& job : *batch) computing_.push_back(&job.device);
 }
 
 void ForecastWorkers::Work() {
+  std::vector<ForecastJob> batch;  // reserved: computing_ points into it
+  batch.reserve(max_batch_);
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    std::vector<ForecastJob> batch;
     ready_.wait(lock, [&] {
-      batch = TakeBatch();
-      return !batch.empty() || (stopping_ && order_.empty());
+      TakeBatchInto(&batch);
+      return !batch.empty() || (stopping_ && waiting_.empty());
     });
     if (batch.empty()) return;  // stopping, nothing left
     ++busy_workers_;
@@ -79,20 +100,24 @@ void ForecastWorkers::Work() {
     compute_(batch);
     lock.lock();
     --busy_workers_;
-    for (const ForecastJob& job : batch) computing_.erase(job.device);
-    if (!order_.empty() || stopping_) ready_.notify_all();  // jobs of those devices may be waiting
-    if (order_.empty() && computing_.empty()) idle_.notify_all();
+    for (ForecastJob& job : batch) {
+      computing_.erase(std::find(computing_.begin(), computing_.end(), &job.device));
+      Recycle(std::move(job));
+    }
+    batch.clear();
+    if (!waiting_.empty() || stopping_) ready_.notify_all();  // jobs of those devices may be waiting
+    if (waiting_.empty() && computing_.empty()) idle_.notify_all();
   }
 }
 
 void ForecastWorkers::WaitIdle() {
   std::unique_lock<std::mutex> lock(mutex_);
-  idle_.wait(lock, [this] { return order_.empty() && computing_.empty(); });
+  idle_.wait(lock, [this] { return waiting_.empty() && computing_.empty(); });
 }
 
 size_t ForecastWorkers::Waiting() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return order_.size();
+  return waiting_.size();
 }
 
 }  // namespace gazecast::server

@@ -4,19 +4,17 @@
 // among the idle workers, so that one job waits for no other when there is a worker for each, and a burst is
 // computed in batches that share passes over the model's weights. A job still waiting when a newer one of
 // its device arrives is superseded by it (the newer input holds all the older one did); at capacity the
-// oldest waiting job is dropped. The caller counts both.
+// oldest waiting job is dropped. The caller counts both. Jobs the workers are done with are kept, their
+// storage with them, for the caller's next (Spare), so that in a steady state nothing on this path allocates.
 #pragma once
 
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "gazecast/core/forecast.hpp"
@@ -51,6 +49,8 @@ class ForecastWorkers {
   ForecastWorkers(const ForecastWorkers&) = delete;
   ForecastWorkers& operator=(const ForecastWorkers&) = delete;
 
+  // A job to fill for Submit: one the workers are done with, or a new one.
+  ForecastJob Spare();
   // `dropped_device` gets the device whose job a full queue dropped.
   Outcome Submit(ForecastJob job, std::string* dropped_device = nullptr);
   void WaitIdle();  // until every queued job has been computed
@@ -58,17 +58,19 @@ class ForecastWorkers {
 
  private:
   void Work();
+  bool Runnable(const std::string& device) const;
   // The oldest waiting jobs whose devices no worker is computing, this worker's share of them; taken.
-  std::vector<ForecastJob> TakeBatch();
+  void TakeBatchInto(std::vector<ForecastJob>* batch);
+  void Recycle(ForecastJob&& job);
 
   const size_t workers_;  // threads_ grows while the first workers run: they read this instead
   size_t capacity_, max_batch_;
   Compute compute_;
   mutable std::mutex mutex_;
   std::condition_variable ready_, idle_;
-  std::deque<std::string> order_;                         // devices with a waiting job, oldest first
-  std::unordered_map<std::string, ForecastJob> waiting_;  // by device
-  std::unordered_set<std::string> computing_;             // devices a worker is computing
+  std::vector<ForecastJob> waiting_;           // oldest first, one per device, at most capacity_
+  std::vector<const std::string*> computing_;  // the devices of the batches being computed
+  std::vector<ForecastJob> spare_;             // done with, for Spare
   size_t busy_workers_ = 0;
   bool stopping_ = false;
   std::vector<std::thread> threads_;

@@ -190,8 +190,13 @@ void PredictionServer::SubmitForecast(DeviceSession& session) {
   }
   ForecastCounters& c = *session.counters;
   ++c.due;
-  ForecastJob job{session.Id(),     session.BuildInput(), session.NewestStamp(), session.NewestReceivedAt(),
-                  session.counters, session.memory};
+  ForecastJob job = workers_->Spare();
+  job.device = session.Id();
+  session.BuildInputInto(&job.input);
+  job.newest_stamp = session.NewestStamp();
+  job.received_at = session.NewestReceivedAt();
+  job.counters = session.counters;
+  job.memory = session.memory;
   std::string dropped;
   const ForecastWorkers::Outcome outcome = workers_->Submit(std::move(job), &dropped);
   std::lock_guard<std::mutex> lock(totals_mutex_);
