@@ -322,64 +322,83 @@ TEST(Allocations, AKeptForecastMessageAllocatesNothing) {
 // A session's forecast input allocates its frames once, reserved for the reach's window, and copies the
 // scene (none here): 5 to 7 allocations for windows of 8 to 44 frames until stop 40, which grew the frames
 // one at a time.
-// A device's next reach (here the same one again), fed through its session into the forecast queue, as the
-// server feeds it: each due forecast's input built in a spare job and submitted, the workers taking batches
-// on two threads. Calls `each_forecast(allocations)` per due forecast of the second reach.
+// Two devices with scenes of different sizes, each making its reach again (the same one), fed through their
+// sessions into the forecast queue as the server feeds it: each due forecast's input built in a spare job and
+// submitted, the workers taking batches on two threads. Calls `each_forecast(allocations, frames)` per due
+// forecast of the second reaches.
 template <class Each>
 void PlayTwoReachesThroughTheQueue(Each&& each_forecast) {
   const server::ServerConfig config;
-  std::vector<Trial> trials(2, synth::GenerateSubject(14, synth::SynthOptions{})[0]);  // the same reach twice
-  for (Trial& trial : trials)
-    for (SceneObject& o : trial.objects) o.label += " on the ward's bedside table";  // beyond a short string
-  server::DeviceSession session("hospital-ward-3/bed-12/glasses", config);           // beyond a short string
-  session.SetObjects(trials[0].objects);
+  Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
+  for (SceneObject& o : trial.objects) o.label += " on the ward's bedside table";  // beyond a short string
+  ASSERT_GE(trial.objects.size(), 2u);
+  std::vector<std::unique_ptr<server::DeviceSession>> sessions;
+  for (const char* id : {"hospital-ward-3/bed-12/glasses", "hospital-ward-3/bed-14/glasses"})
+    sessions.push_back(std::make_unique<server::DeviceSession>(id, config));  // beyond a short string
+  sessions[0]->SetObjects(trial.objects);
+  sessions[1]->SetObjects({trial.objects.begin(), trial.objects.end() - 1});
   std::atomic<size_t> computed{0};
   server::ForecastWorkers workers(2, 16, 4, [&](const std::vector<server::ForecastJob>& batch) {
     for (const server::ForecastJob& job : batch) computed += job.input.frames.empty() ? 0 : 1;
   });
   double t0 = 0;
-  for (size_t reach = 0; reach < trials.size(); ++reach) {
-    for (const Frame& source : trials[reach].frames) {
+  for (int reach = 0; reach < 2; ++reach) {
+    for (const Frame& source : trial.frames) {
       Frame f = source;
       f.t += t0;
-      session.AddGaze({f.t, f.gaze, f.gaze_valid});
-      if (!session.AddHands(f, f.t)) continue;
-      const auto submitted = AllocationsOf([&] {
-        server::ForecastJob job = workers.Spare();
-        job.device = session.Id();
-        session.BuildInputInto(&job.input);
-        job.newest_stamp = session.NewestStamp();
-        job.counters = session.counters;
-        job.memory = session.memory;
-        workers.Submit(std::move(job));
-        workers.WaitIdle();
-      });
-      if (reach == 1) each_forecast(submitted, static_cast<int>(session.WindowFrames()));
+      for (size_t d = 0; d < sessions.size(); ++d) {
+        server::DeviceSession& session = *sessions[d];
+        f.t += 0.001 * static_cast<double>(d);  // the second device's camera ticks 1 ms later
+        session.AddGaze({f.t, f.gaze, f.gaze_valid});
+        if (!session.AddHands(f, f.t)) continue;
+        const auto submitted = AllocationsOf([&] {
+          server::ForecastJob job = workers.Spare(session.Id());
+          job.device = session.Id();
+          session.BuildInputInto(&job.input);
+          job.newest_stamp = session.NewestStamp();
+          job.received_at = session.NewestReceivedAt();
+          job.counters = session.counters;
+          job.memory = session.memory;
+          workers.Submit(std::move(job));
+          workers.WaitIdle();  // so that every forecast finds a spare: two jobs in flight never meet
+        });
+        if (reach == 1) each_forecast(submitted, session.WindowFrames());
+      }
     }
-    t0 += trials[reach].frames.back().t + 5.0;  // a pause: the reach ends
+    t0 += trial.frames.back().t + 5.0;  // a pause: the reach ends
   }
   EXPECT_GT(computed.load(), 0u);
 }
 
 // The server's forecast path up to the predictor: the input built in a job the workers are done with, queued,
-// taken in a batch and handed back; a long device id and long labels, so short-string storage hides nothing.
+// taken in a batch and handed back; long device ids and labels, so short-string storage hides nothing.
 TEST(Allocations, TheServersQueueOfForecastsAllocatesNothingOnADevicesNextReach) {
   int forecasts = 0;
-  PlayTwoReachesThroughTheQueue([&](std::optional<uint64_t> allocations, int window_frames) {
-    if (!allocations) GTEST_SKIP() << "allocations are not counted in this build";
+  uint64_t allocations = 0;
+  bool counted = true;
+  PlayTwoReachesThroughTheQueue([&](std::optional<uint64_t> submitted, int window_frames) {
+    if (!submitted) {
+      counted = false;
+      return;
+    }
     ++forecasts;
-    EXPECT_EQ(*allocations, 0u) << "the forecast of " << window_frames << " frames";
+    allocations += *submitted;
+    EXPECT_EQ(*submitted, 0u) << "the forecast of " << window_frames << " frames";
   });
-  EXPECT_GE(forecasts, 8) << "too few forecasts were due in the second reach to show anything";
+  if (!counted) GTEST_SKIP() << "allocations are not counted in this build";
+  EXPECT_GE(forecasts, 16) << "too few forecasts were due in the second reaches to show anything";
 }
 
-// Built anew, a session's forecast input allocates its frames and its scene: the kept job is what saves them.
+// Built anew, a session's forecast input allocates its frames, its object list and each object's key points
+// (and labels beyond a short string): the kept job is what saves them.
 TEST(Allocations, ASessionsForecastInputBuiltAnewAllocatesItsFramesAndScene) {
   const server::ServerConfig config;
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
   ASSERT_FALSE(trial.objects.empty());
   server::DeviceSession session("glasses-01", config);
   session.SetObjects(trial.objects);
+  uint64_t expected = 2 + trial.objects.size();
+  for (const SceneObject& o : trial.objects) expected += o.label.size() > 15 ? 1 : 0;
   for (const Frame& f : trial.frames) session.AddGaze({f.t, f.gaze, f.gaze_valid});
   size_t due = 0;
   for (const Frame& f : trial.frames) {
@@ -388,8 +407,7 @@ TEST(Allocations, ASessionsForecastInputBuiltAnewAllocatesItsFramesAndScene) {
     PredictorInput input;
     const auto built = AllocationsOf([&] { input = session.BuildInput(); });
     if (!built) GTEST_SKIP() << "allocations are not counted in this build";
-    EXPECT_GE(*built, 1u + 1u + trial.objects.size())
-        << "frames, the object list and each object's key points";
+    EXPECT_EQ(*built, expected) << "frames, the object list and each object's key points";
   }
   EXPECT_GT(due, 0u) << "no forecast was due";
 }

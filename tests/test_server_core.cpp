@@ -341,8 +341,10 @@ TEST(ForecastWorkers, AFullQueueDropsItsOldestWaitingForecast) {
   EXPECT_EQ(gate.Entered().size(), 3u);  // a, c, d
 }
 
+struct MemoryOfTheTest : ForecastMemory {};
+
 // Computed, superseded or dropped, a job comes back as a spare with its storage and without its device's
-// counters and memory; with none left, a spare is a new job.
+// counters and memory, for that device only; a device with none gets a new job.
 TEST(ForecastWorkers, ASpareIsAJobTheWorkersAreDoneWithItsStorageKeptItsDevicesStateNot) {
   Gate gate;
   ForecastWorkers workers(1, 1, 16, EachJob([&](const ForecastJob& j) { gate.Enter(j); }));
@@ -351,6 +353,7 @@ TEST(ForecastWorkers, ASpareIsAJobTheWorkersAreDoneWithItsStorageKeptItsDevicesS
     ForecastJob job = Job(device, stamp);
     job.input.frames.resize(30);
     job.counters = std::make_shared<ForecastCounters>();
+    job.memory = std::make_shared<MemoryOfTheTest>();
     storage[device + "@" + std::to_string(static_cast<int>(stamp))] = job.input.frames.data();
     return workers.Submit(std::move(job));
   };
@@ -358,23 +361,69 @@ TEST(ForecastWorkers, ASpareIsAJobTheWorkersAreDoneWithItsStorageKeptItsDevicesS
   gate.WaitEntered(1);
   submit("b", 1);
   EXPECT_EQ(submit("b", 2), ForecastWorkers::Outcome::kSupersededOne);
-  const ForecastJob superseded = workers.Spare();
+  EXPECT_EQ(workers.Spare("x").input.frames.capacity(), 0u);  // b's job is b's
+  const ForecastJob superseded = workers.Spare("b");
   EXPECT_EQ(superseded.input.frames.data(), storage.at("b@1"));
   EXPECT_EQ(superseded.counters, nullptr);
+  EXPECT_EQ(superseded.memory, nullptr);
   EXPECT_EQ(submit("c", 1), ForecastWorkers::Outcome::kDroppedOldest);  // b@2: the queue holds one
-  const ForecastJob dropped = workers.Spare();
+  const ForecastJob dropped = workers.Spare("b");
   EXPECT_EQ(dropped.input.frames.data(), storage.at("b@2"));
+  EXPECT_EQ(dropped.memory, nullptr);
   gate.Open();
-  workers.WaitIdle();
-  std::set<const Frame*> computed;
-  for (int i = 0; i < 2; ++i) {
-    const ForecastJob spare = workers.Spare();
-    EXPECT_EQ(spare.counters, nullptr);
-    EXPECT_EQ(spare.memory, nullptr);
-    computed.insert(spare.input.frames.data());
+  workers.WaitIdle();  // a@1, then c@1
+  for (const std::string device : {"a", "c"}) {
+    const ForecastJob computed = workers.Spare(device);
+    EXPECT_EQ(computed.input.frames.data(), storage.at(device + "@1"));
+    EXPECT_EQ(computed.counters, nullptr);
+    EXPECT_EQ(computed.memory, nullptr);
   }
-  EXPECT_EQ(computed, (std::set<const Frame*>{storage.at("a@1"), storage.at("c@1")}));
-  EXPECT_EQ(workers.Spare().input.frames.capacity(), 0u);
+  EXPECT_EQ(workers.Spare("a").input.frames.capacity(), 0u);
+}
+
+// An input built over another device's (more frames, more objects, another rate) is the one built anew.
+TEST(DeviceSession, AnInputBuiltOverAnothersIsTheOneBuiltAnew) {
+  ServerConfig config;
+  const auto trials = synth::GenerateSubject(3, synth::SynthOptions{});
+  DeviceSession long_reach("a", config), short_reach("b", config);
+  std::vector<SceneObject> fewer = trials[1].objects;
+  ASSERT_GE(fewer.size(), 2u);
+  fewer.pop_back();
+  fewer.front().label = "x";
+  long_reach.SetObjects(trials[0].objects);
+  short_reach.SetObjects(fewer);
+  PredictorInput reused;
+  for (const Frame& f : trials[0].frames) {
+    long_reach.AddGaze({f.t, f.gaze, f.gaze_valid});
+    if (long_reach.AddHands(f, 0.0)) long_reach.BuildInputInto(&reused);
+  }
+  ASSERT_GT(reused.frames.size(), 20u);
+  reused.frame_rate = 60.0;
+  int compared = 0;
+  for (const Frame& f : trials[1].frames) {
+    short_reach.AddGaze({f.t, f.gaze, f.gaze_valid});
+    if (!short_reach.AddHands(f, 0.0) || compared > 0) continue;
+    short_reach.BuildInputInto(&reused);
+    const PredictorInput anew = short_reach.BuildInput();
+    EXPECT_EQ(reused.frame_rate, anew.frame_rate);
+    ASSERT_EQ(reused.frames.size(), anew.frames.size());
+    for (size_t i = 0; i < anew.frames.size(); ++i) {
+      EXPECT_EQ(reused.frames[i].t, anew.frames[i].t);
+      EXPECT_EQ(reused.frames[i].joints, anew.frames[i].joints);
+      EXPECT_EQ(reused.frames[i].gaze, anew.frames[i].gaze);
+      EXPECT_EQ(reused.frames[i].gaze_valid, anew.frames[i].gaze_valid);
+      EXPECT_EQ(reused.frames[i].tracked[0], anew.frames[i].tracked[0]);
+      EXPECT_EQ(reused.frames[i].tracked[1], anew.frames[i].tracked[1]);
+    }
+    ASSERT_EQ(reused.objects.size(), fewer.size());
+    for (size_t i = 0; i < fewer.size(); ++i) {
+      EXPECT_EQ(reused.objects[i].id, fewer[i].id);
+      EXPECT_EQ(reused.objects[i].label, fewer[i].label);
+      EXPECT_EQ(reused.objects[i].keypoints, fewer[i].keypoints);
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, 1);
 }
 
 TEST(ForecastWorkers, EveryCoreWorksAndEachDeviceStaysInOrder) {

@@ -9,9 +9,7 @@ ForecastWorkers::ForecastWorkers(int threads, size_t capacity, size_t max_batch,
       capacity_(std::max<size_t>(1, capacity)),
       max_batch_(std::max<size_t>(1, max_batch)),
       compute_(std::move(compute)) {
-  waiting_.reserve(capacity_);
   computing_.reserve(workers_ * max_batch_);
-  spare_.reserve(capacity_ + workers_ * max_batch_ + 1);  // every job there can be, and one being filled
   for (size_t i = 0; i < workers_; ++i) threads_.emplace_back([this] { Work(); });
 }
 
@@ -24,9 +22,12 @@ ForecastWorkers::~ForecastWorkers() {
   for (auto& thread : threads_) thread.join();
 }
 
-ForecastJob ForecastWorkers::Spare() {
+ForecastJob ForecastWorkers::Spare(const std::string& device) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (spare_.empty()) return {};
+  auto own = std::find_if(spare_.rbegin(), spare_.rend(),
+                          [&](const ForecastJob& spare) { return spare.device == device; });
+  if (own == spare_.rend()) return {};  // another device's storage would be reshaped to this one's scene
+  if (own != spare_.rbegin()) std::swap(*own, spare_.back());
   ForecastJob job = std::move(spare_.back());
   spare_.pop_back();
   return job;
@@ -35,7 +36,10 @@ ForecastJob ForecastWorkers::Spare() {
 void ForecastWorkers::Recycle(ForecastJob&& job) {
   job.counters.reset();  // the device may be gone; its memory is not the next job's
   job.memory.reset();
-  if (spare_.size() < spare_.capacity()) spare_.push_back(std::move(job));
+  // As many as the queue may hold and the workers compute, grown as they come; the oldest (of devices
+  // gone, most likely) make room.
+  if (spare_.size() >= capacity_ + workers_ * max_batch_) spare_.erase(spare_.begin());
+  spare_.push_back(std::move(job));
 }
 
 ForecastWorkers::Outcome ForecastWorkers::Submit(ForecastJob job, std::string* dropped_device) {

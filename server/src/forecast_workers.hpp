@@ -49,8 +49,9 @@ class ForecastWorkers {
   ForecastWorkers(const ForecastWorkers&) = delete;
   ForecastWorkers& operator=(const ForecastWorkers&) = delete;
 
-  // A job to fill for Submit: one the workers are done with, or a new one.
-  ForecastJob Spare();
+  // A job to fill for Submit: the device's own last one that the workers are done with (its storage fits the
+  // device's inputs), or a new one.
+  ForecastJob Spare(const std::string& device);
   // `dropped_device` gets the device whose job a full queue dropped.
   Outcome Submit(ForecastJob job, std::string* dropped_device = nullptr);
   void WaitIdle();  // until every queued job has been computed

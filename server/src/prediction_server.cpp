@@ -190,7 +190,7 @@ void PredictionServer::SubmitForecast(DeviceSession& session) {
   }
   ForecastCounters& c = *session.counters;
   ++c.due;
-  ForecastJob job = workers_->Spare();
+  ForecastJob job = workers_->Spare(session.Id());
   job.device = session.Id();
   session.BuildInputInto(&job.input);
   job.newest_stamp = session.NewestStamp();
