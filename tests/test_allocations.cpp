@@ -353,12 +353,7 @@ void PlayTwoReachesThroughTheQueue(Each&& each_forecast) {
         if (!session.AddHands(f, f.t)) continue;
         const auto submitted = AllocationsOf([&] {
           server::ForecastJob job = workers.Spare(session.Id());
-          job.device = session.Id();
-          session.BuildInputInto(&job.input);
-          job.newest_stamp = session.NewestStamp();
-          job.received_at = session.NewestReceivedAt();
-          job.counters = session.counters;
-          job.memory = session.memory;
+          session.BuildJobInto(&job);
           workers.Submit(std::move(job));
           workers.WaitIdle();  // so that every forecast finds a spare: two jobs in flight never meet
         });

@@ -67,6 +67,15 @@ PredictorInput DeviceSession::BuildInput() const {
   return input;
 }
 
+void DeviceSession::BuildJobInto(ForecastJob* job) const {
+  job->device = id_;
+  BuildInputInto(&job->input);
+  job->newest_stamp = NewestStamp();
+  job->received_at = NewestReceivedAt();
+  job->counters = counters;
+  job->memory = memory;
+}
+
 void DeviceSession::BuildInputInto(PredictorInput* out) const {
   PredictorInput& input = *out;
   input.frame_rate = config_.frame_rate;

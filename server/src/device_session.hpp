@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "forecast_workers.hpp"
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/predict/predictor.hpp"
 #include "server_config.hpp"
@@ -57,6 +58,9 @@ class DeviceSession {
   // The frames since onset, untracked hands holding their last tracked pose, gaze aligned to frame times.
   PredictorInput BuildInput() const;
   void BuildInputInto(PredictorInput* input) const;  // in the storage `input` has
+  // The due forecast's job, written over `job` (ForecastWorkers::Spare): this device, its input and stamps,
+  // its counters and memory.
+  void BuildJobInto(ForecastJob* job) const;
   // Ends the reach when the device has been silent for stale_after_s.
   void CheckStale(double now);
 

@@ -191,12 +191,7 @@ void PredictionServer::SubmitForecast(DeviceSession& session) {
   ForecastCounters& c = *session.counters;
   ++c.due;
   ForecastJob job = workers_->Spare(session.Id());
-  job.device = session.Id();
-  session.BuildInputInto(&job.input);
-  job.newest_stamp = session.NewestStamp();
-  job.received_at = session.NewestReceivedAt();
-  job.counters = session.counters;
-  job.memory = session.memory;
+  session.BuildJobInto(&job);
   std::string dropped;
   const ForecastWorkers::Outcome outcome = workers_->Submit(std::move(job), &dropped);
   std::lock_guard<std::mutex> lock(totals_mutex_);
