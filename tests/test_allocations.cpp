@@ -319,9 +319,6 @@ TEST(Allocations, AKeptForecastMessageAllocatesNothing) {
   EXPECT_GE(*anew, 4u) << "a new message's frames and three long strings";
 }
 
-// A session's forecast input allocates its frames once, reserved for the reach's window, and copies the
-// scene (none here): 5 to 7 allocations for windows of 8 to 44 frames until stop 40, which grew the frames
-// one at a time.
 // Two devices with scenes of different sizes, each making its reach again (the same one), fed through their
 // sessions into the forecast queue as the server feeds it: each due forecast's input built in a spare job and
 // submitted, the workers taking batches on two threads. Calls `each_forecast(allocations, frames)` per due
@@ -369,7 +366,6 @@ void PlayTwoReachesThroughTheQueue(Each&& each_forecast) {
 // taken in a batch and handed back; long device ids and labels, so short-string storage hides nothing.
 TEST(Allocations, TheServersQueueOfForecastsAllocatesNothingOnADevicesNextReach) {
   int forecasts = 0;
-  uint64_t allocations = 0;
   bool counted = true;
   PlayTwoReachesThroughTheQueue([&](std::optional<uint64_t> submitted, int window_frames) {
     if (!submitted) {
@@ -377,15 +373,15 @@ TEST(Allocations, TheServersQueueOfForecastsAllocatesNothingOnADevicesNextReach)
       return;
     }
     ++forecasts;
-    allocations += *submitted;
     EXPECT_EQ(*submitted, 0u) << "the forecast of " << window_frames << " frames";
   });
   if (!counted) GTEST_SKIP() << "allocations are not counted in this build";
   EXPECT_GE(forecasts, 16) << "too few forecasts were due in the second reaches to show anything";
 }
 
-// Built anew, a session's forecast input allocates its frames, its object list and each object's key points
-// (and labels beyond a short string): the kept job is what saves them.
+// Built anew, a session's forecast input allocates its frames (once, reserved for the reach's window: until
+// stop 40 they grew one at a time), its object list and each object's key points (and labels beyond a short
+// string): the kept job is what saves them.
 TEST(Allocations, ASessionsForecastInputBuiltAnewAllocatesItsFramesAndScene) {
   const server::ServerConfig config;
   const Trial trial = synth::GenerateSubject(14, synth::SynthOptions{})[0];
@@ -395,16 +391,18 @@ TEST(Allocations, ASessionsForecastInputBuiltAnewAllocatesItsFramesAndScene) {
   uint64_t expected = 2 + trial.objects.size();
   for (const SceneObject& o : trial.objects) expected += o.label.size() > 15 ? 1 : 0;
   for (const Frame& f : trial.frames) session.AddGaze({f.t, f.gaze, f.gaze_valid});
-  size_t due = 0;
+  size_t due = 0, largest_window = 0;
   for (const Frame& f : trial.frames) {
     if (!session.AddHands(f, 0.0)) continue;
     ++due;
     PredictorInput input;
     const auto built = AllocationsOf([&] { input = session.BuildInput(); });
     if (!built) GTEST_SKIP() << "allocations are not counted in this build";
-    EXPECT_EQ(*built, expected) << "frames, the object list and each object's key points";
+    largest_window = std::max(largest_window, input.frames.size());
+    EXPECT_EQ(*built, expected) << "the input of " << input.frames.size() << " frames";
   }
   EXPECT_GT(due, 0u) << "no forecast was due";
+  EXPECT_GE(largest_window, 20u);
 }
 
 // Whether a reach's devices are new (their memories too) or made the reach before.

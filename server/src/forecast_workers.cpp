@@ -49,7 +49,8 @@ ForecastWorkers::Outcome ForecastWorkers::Submit(ForecastJob job, std::string* d
     auto it = std::find_if(waiting_.begin(), waiting_.end(),
                            [&](const ForecastJob& waiting) { return waiting.device == job.device; });
     if (it != waiting_.end()) {
-      std::swap(*it, job);
+      std::swap(*it, job);  // the newer input takes the older one's place
+      Recycle(std::move(job));
       outcome = Outcome::kSupersededOne;
     } else {
       if (waiting_.size() >= capacity_) {
@@ -60,7 +61,6 @@ ForecastWorkers::Outcome ForecastWorkers::Submit(ForecastJob job, std::string* d
       }
       waiting_.push_back(std::move(job));
     }
-    if (outcome == Outcome::kSupersededOne) Recycle(std::move(job));
   }
   if (outcome != Outcome::kSupersededOne) ready_.notify_one();
   return outcome;
