@@ -142,7 +142,9 @@ TEST(FrameRate, TheTrackersFrameCountsCoverTheSameTimeAtEveryRate) {
   EXPECT_EQ(at90.speed_smoothing, 3 * at30.speed_smoothing);
   EXPECT_EQ(at90.lookback_frames, 3 * at30.lookback_frames);
   EXPECT_EQ(at90.max_frames, 3 * at30.max_frames);
+  EXPECT_EQ(at90.noise_frames, 3 * at30.noise_frames);
   EXPECT_EQ(at90.onset_speed, at30.onset_speed);
+  EXPECT_EQ(at90.noise_speed, at30.noise_speed);
   EXPECT_EQ(AtFrameRate(at30, 5).onset_frames, 1);  // never none
   EXPECT_EQ(AtFrameRate(at90, 30), at30);
   EXPECT_THROW(OnsetConfigFromJson({{"frame_rate", 0}}), std::invalid_argument);

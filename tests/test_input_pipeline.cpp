@@ -1,6 +1,6 @@
-// One input pipeline for training, evaluation and the server: the reach tracker finds the same onset in a
-// live stream and in a recorded trial, the server's window tokenises to the training path's codes and
-// forecasts the same, and a rigid motion of the world frame changes no forecast.
+// One input pipeline for training, evaluation and the server: the server's window tokenises to the training
+// path's codes and forecasts the same, and a rigid motion of the world frame changes no forecast. (The reach
+// tracker that finds the onset for both is tested in test_reach_tracker.cpp.)
 #include <gtest/gtest.h>
 
 #include <array>
@@ -73,33 +73,6 @@ double MaxDistance(const Pose& a, const Pose& b) {
   for (int j = 0; j < 2 * kJointsPerHand; ++j)
     d = std::max(d, (a.segment<3>(3 * j) - b.segment<3>(3 * j)).norm());
   return d;
-}
-
-TEST(ReachTracker, FindsOneReachPerTrialThroughTrackerNoiseAndDropouts) {
-  int trials = 0, within = 0;
-  for (const Trial& t : Subject(1)) {
-    const auto spans = FindReaches(t.frames, OnsetConfig{});
-    ASSERT_FALSE(spans.empty()) << t.motion;
-    const int onset = DetectedOnset(t, OnsetConfig{});
-    ASSERT_GE(onset, 0);
-    const Side side = t.hands == HandsUsed::kLeft ? Side::kLeft : Side::kRight;
-    const auto speeds = Speeds(SmoothedPalmTrack(t, side), t.frame_rate);
-    const int offline = MotionOnsetFrame(speeds, ArgMax(speeds, 0, t.contact_frame + 1));
-    ++trials;
-    within += std::abs(onset - offline) <= 4;  // causal, so a few frames after the centred estimate
-    EXPECT_GE(onset, offline - 12) << t.motion << ": a false start long before the reach";
-  }
-  EXPECT_GE(within, trials * 9 / 10);
-
-  Trial lossy = Subject(1).front();  // the moving hand lost for 3 frames mid-reach: still one reach
-  const int onset = DetectedOnset(lossy, OnsetConfig{});
-  const int mid = (onset + lossy.contact_frame) / 2;
-  for (int i = mid; i < mid + 3; ++i) lossy.frames[i].tracked[1] = lossy.frames[i].tracked[0] = false;
-  const auto spans = FindReaches(lossy.frames, OnsetConfig{});
-  EXPECT_EQ(DetectedOnset(lossy, OnsetConfig{}), onset);
-  bool covers_contact = false;
-  for (const auto& s : spans) covers_contact |= s.first == onset && s.last >= lossy.contact_frame;
-  EXPECT_TRUE(covers_contact);
 }
 
 TEST(CanonicalFrame, AnyYawAndShiftOfTheWorldLeavesCanonicalCoordinatesAlone) {

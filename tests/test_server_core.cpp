@@ -39,6 +39,9 @@ TEST(ServerConfig, DefaultsAndOverrides) {
   EXPECT_EQ(c.devices.size(), 2u);
   EXPECT_EQ(c.model, "default");
   EXPECT_EQ(c.onset.frame_rate, 30.0);  // the defaults' counts are 30 Hz ones, whatever the stream's rate
+  const ServerConfig fixed = ParseServerConfig(R"({"noise_speed": 0, "noise_frames": 30})", "x");
+  EXPECT_EQ(fixed.onset.noise_speed, 0.0);
+  EXPECT_EQ(fixed.onset.noise_frames, 30);
 }
 
 TEST(ServerConfig, FrameCountsGivenAreTheStreamsAndThoseLeftOutCoverTheDefaultsTime) {
@@ -52,6 +55,7 @@ TEST(ServerConfig, FrameCountsGivenAreTheStreamsAndThoseLeftOutCoverTheDefaultsT
   EXPECT_EQ(c.onset.max_frames, 2 * defaults.max_frames);
   EXPECT_EQ(c.onset.speed_smoothing, 2 * defaults.speed_smoothing);
   EXPECT_EQ(c.onset.lookback_frames, 2 * defaults.lookback_frames);
+  EXPECT_EQ(c.onset.noise_frames, 2 * defaults.noise_frames);
   EXPECT_EQ(c.min_input_frames, 2 * ServerConfig{}.min_input_frames);
   EXPECT_EQ(c.onset.onset_speed, defaults.onset_speed);
   EXPECT_EQ(AtFrameRate(c.onset, c.frame_rate), c.onset);  // what a session's tracker takes
@@ -67,6 +71,7 @@ TEST(ServerConfig, BadValuesNameTheKeyAndWhatIsAllowed) {
   ExpectConfigError(R"({"frame_rat": 30})", "unknown key \"frame_rat\"");
   ExpectConfigError(R"({"rest_speed": 0.5, "onset_speed": 0.2})",
                     "\"rest_speed\" must be below \"onset_speed\"");
+  ExpectConfigError(R"({"noise_speed": -0.1})", "\"noise_speed\" must be a number in [0, 10]");
   ExpectConfigError(R"({"devices": [1]})", "\"devices\" must be a list of non-empty device id strings");
   ExpectConfigError("{", "not valid JSON");
   // Found by fuzz_server_config: a number too large for a double escaped as nlohmann's out_of_range.

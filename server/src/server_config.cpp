@@ -32,10 +32,12 @@ class ConfigReader {
       *out = v->get<int>();
     }
   }
-  void Read(const char* key, double* out, double lo, double hi) {
+  void Read(const char* key, double* out, double lo, double hi, bool lo_allowed = false) {
     if (const json* v = Find(key)) {
-      if (!v->is_number() || !(v->get<double>() > lo) || v->get<double>() > hi)
-        Fail(key, "a number in (" + Number(lo) + ", " + Number(hi) + "]");
+      const bool above_lo = v->is_number() && (lo_allowed ? v->get<double>() >= lo : v->get<double>() > lo);
+      if (!above_lo || v->get<double>() > hi)
+        Fail(key,
+             "a number in " + std::string(lo_allowed ? "[" : "(") + Number(lo) + ", " + Number(hi) + "]");
       *out = v->get<double>();
     }
   }
@@ -107,6 +109,8 @@ ServerConfig ParseServerConfig(const std::string& json_text, const std::string& 
   r.Read("onset_frames", &c.onset.onset_frames, 1, 100);
   r.Read("rest_speed", &c.onset.rest_speed, 0.0, 10.0);
   r.Read("rest_frames", &c.onset.rest_frames, 1, 1000);
+  r.Read("noise_speed", &c.onset.noise_speed, 0.0, 10.0, /*lo_allowed=*/true);
+  r.Read("noise_frames", &c.onset.noise_frames, 2, 1000);
   r.Read("stale_after_s", &c.stale_after_s, 0.0, 3600.0);
   r.Read("gap_reset_s", &c.onset.gap_reset_s, 0.0, 3600.0);
   r.Read("status_period_s", &c.status_period_s, 0.0, 3600.0);

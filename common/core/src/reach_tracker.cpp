@@ -19,6 +19,8 @@ nlohmann::json ToJson(const OnsetConfig& c) {
           {"gap_reset_s", c.gap_reset_s},
           {"speed_smoothing", c.speed_smoothing},
           {"lookback_frames", c.lookback_frames},
+          {"noise_speed", c.noise_speed},
+          {"noise_frames", c.noise_frames},
           {"frame_rate", c.frame_rate}};
 }
 
@@ -32,6 +34,8 @@ OnsetConfig OnsetConfigFromJson(const nlohmann::json& j) {
   c.gap_reset_s = j.value("gap_reset_s", c.gap_reset_s);
   c.speed_smoothing = j.value("speed_smoothing", c.speed_smoothing);
   c.lookback_frames = j.value("lookback_frames", c.lookback_frames);
+  c.noise_speed = j.value("noise_speed", c.noise_speed);
+  c.noise_frames = j.value("noise_frames", c.noise_frames);
   c.frame_rate = j.value("frame_rate", c.frame_rate);
   if (!(c.frame_rate > 0 && c.frame_rate <= 1000))
     throw std::invalid_argument("onset frame_rate must be in (0, 1000] Hz");
@@ -51,6 +55,7 @@ OnsetConfig AtFrameRate(const OnsetConfig& c, double rate) {
   out.max_frames = frames(c.max_frames);
   out.speed_smoothing = frames(c.speed_smoothing);
   out.lookback_frames = frames(c.lookback_frames);
+  out.noise_frames = frames(c.noise_frames);
   out.frame_rate = rate;
   return out;
 }
@@ -80,10 +85,24 @@ double ReachTracker::PalmSpeed() const {
   return gap ? std::max(speed, last_speed_) : speed;
 }
 
+bool ReachTracker::NoiseMeasured() const {
+  return config_.noise_speed <= 0 || 2 * static_cast<int>(rest_speeds_.size()) >= config_.noise_frames;
+}
+
+double ReachTracker::MeasuredThresholdScale() {
+  if (config_.noise_speed <= 0 || !NoiseMeasured()) return 1;
+  median_scratch_.assign(rest_speeds_.begin(), rest_speeds_.end());
+  const auto middle = median_scratch_.begin() + static_cast<long>(median_scratch_.size() / 2);
+  std::nth_element(median_scratch_.begin(), middle, median_scratch_.end());
+  return std::max(1.0, *middle / config_.noise_speed);
+}
+
 void ReachTracker::Reset() {
   EndReach();
   recent_.clear();
   recent_speeds_.clear();
+  rest_speeds_.clear();
+  threshold_scale_ = 1;
   history_.clear();
   last_speed_ = 0;
 }
@@ -112,10 +131,15 @@ ReachTracker::Change ReachTracker::Add(const Frame& frame) {
     recent_speeds_.push_back(speed);
     if (static_cast<int>(recent_.size()) > config_.lookback_frames)
       recent_.pop_front(), recent_speeds_.pop_front();
-    fast_run_ = speed > config_.onset_speed ? fast_run_ + 1 : 0;
+    if (static_cast<int>(history_.size()) == 2 * config_.speed_smoothing) {
+      rest_speeds_.push_back(speed);
+      if (static_cast<int>(rest_speeds_.size()) > config_.noise_frames) rest_speeds_.pop_front();
+      threshold_scale_ = MeasuredThresholdScale();
+    }
+    fast_run_ = NoiseMeasured() && speed > threshold_scale_ * config_.onset_speed ? fast_run_ + 1 : 0;
     if (fast_run_ < config_.onset_frames) return ended;
     size_t start = recent_.size() - 1;  // walk back to the last frame that was still
-    while (start > 0 && recent_speeds_[start - 1] >= config_.rest_speed) --start;
+    while (start > 0 && recent_speeds_[start - 1] >= threshold_scale_ * config_.rest_speed) --start;
     window_.assign(recent_.begin() + static_cast<long>(start), recent_.end());
     recent_.clear();
     recent_speeds_.clear();
@@ -125,7 +149,7 @@ ReachTracker::Change ReachTracker::Add(const Frame& frame) {
   } else {
     window_.push_back(frame);
   }
-  still_run_ = speed < config_.rest_speed ? still_run_ + 1 : 0;
+  still_run_ = speed < threshold_scale_ * config_.rest_speed ? still_run_ + 1 : 0;
   if (still_run_ >= config_.rest_frames || static_cast<int>(window_.size()) > config_.max_frames) {
     EndReach();
     return Change::kEnded;

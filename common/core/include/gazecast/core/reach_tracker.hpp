@@ -8,7 +8,11 @@
 // once that speed stays above `onset_speed` for `onset_frames` frames; its first frame is found by walking
 // back (over at most `lookback_frames`) to the last frame that was still (speed below `rest_speed`). It ends
 // when the hand has been still for `rest_frames` frames, when it is longer than `max_frames`, or at a pause
-// in the stream (frames more than `gap_reset_s` apart).
+// in the stream (frames more than `gap_reset_s` apart). A tracker that jitters more than the thresholds
+// allow would start a reach at rest and never end it, so both thresholds follow its noise: they are
+// multiplied by the median speed of the last `noise_frames` frames outside a reach over `noise_speed`,
+// when that median is higher. No reach starts before half of those frames have been seen, at a stream's
+// start or after a pause: the noise is not known yet.
 #pragma once
 
 #include <deque>
@@ -28,6 +32,8 @@ struct OnsetConfig {
   double gap_reset_s = 0.25;
   int speed_smoothing = 3;
   int lookback_frames = 12;
+  double noise_speed = 0.05;  // m/s; 0 keeps the thresholds fixed
+  int noise_frames = 15;
   double frame_rate = 30;  // Hz: the rate the frame counts above are at
 
   bool operator==(const OnsetConfig& o) const;
@@ -49,18 +55,25 @@ class ReachTracker {
   void Reset();
 
   bool Reaching() const { return reaching_; }
+  // What both speed thresholds are multiplied by now: 1 unless the tracker's noise has raised them.
+  double ThresholdScale() const { return threshold_scale_; }
   // The frames of the reach in progress, its first frame first; empty when not reaching.
   const std::deque<Frame>& Window() const { return window_; }
 
  private:
   double PalmSpeed() const;
   void EndReach();
+  bool NoiseMeasured() const;       // enough rest frames seen to start a reach
+  double MeasuredThresholdScale();  // of the rest frames' speeds so far
 
   OnsetConfig config_;
   std::deque<Frame> recent_;          // the last frames before an onset, to find where the reach began
   std::deque<double> recent_speeds_;  // smoothed palm speed of each frame in recent_
   std::deque<Frame> window_;
-  std::deque<Frame> history_;  // the last 2k frames, for the speed
+  std::deque<Frame> history_;       // the last 2k frames, for the speed
+  std::deque<double> rest_speeds_;  // the last `noise_frames` speeds outside a reach, for the noise
+  std::vector<double> median_scratch_;
+  double threshold_scale_ = 1;
   double last_speed_ = 0;
   bool reaching_ = false;
   int fast_run_ = 0, still_run_ = 0;

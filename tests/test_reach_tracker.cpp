@@ -1,0 +1,144 @@
+// The one causal onset detector: one reach per trial through the generator's tracker noise and dropouts, and
+// thresholds that follow a noisier tracker, so that its jitter at rest neither starts a reach nor keeps one
+// going.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "gazecast/core/kinematics.hpp"
+#include "gazecast/core/reach_tracker.hpp"
+#include "gazecast/core/rng.hpp"
+#include "gazecast/data/synth/generator.hpp"
+
+namespace gazecast {
+namespace {
+
+std::vector<Trial> Subject(int index) {
+  return synth::GenerateSubject(index, synth::SynthOptions{});
+}
+
+// The centred, offline estimate of where the reaching hand starts moving.
+int OfflineOnset(const Trial& t) {
+  const Side side = t.hands == HandsUsed::kLeft ? Side::kLeft : Side::kRight;
+  const auto speeds = Speeds(SmoothedPalmTrack(t, side), t.frame_rate);
+  return MotionOnsetFrame(speeds, ArgMax(speeds, 0, t.contact_frame + 1));
+}
+
+// Every coordinate of every tracked joint moved by Gaussian noise of `sd` metres, anew in every frame.
+Trial Jittered(Trial t, double sd, Rng& rng) {
+  for (Frame& f : t.frames)
+    for (int j = 0; j < 2 * kJointsPerHand; ++j)
+      if (f.tracked[j / kJointsPerHand])
+        for (int a = 0; a < 3; ++a) f.joints[3 * j + a] += rng.Normal(0, sd);
+  return t;
+}
+
+TEST(ReachTracker, FindsOneReachPerTrialThroughTrackerNoiseAndDropouts) {
+  int trials = 0, within = 0;
+  for (const Trial& t : Subject(1)) {
+    const auto spans = FindReaches(t.frames, OnsetConfig{});
+    ASSERT_FALSE(spans.empty()) << t.motion;
+    const int onset = DetectedOnset(t, OnsetConfig{});
+    ASSERT_GE(onset, 0);
+    const Side side = t.hands == HandsUsed::kLeft ? Side::kLeft : Side::kRight;
+    const auto speeds = Speeds(SmoothedPalmTrack(t, side), t.frame_rate);
+    const int offline = MotionOnsetFrame(speeds, ArgMax(speeds, 0, t.contact_frame + 1));
+    ++trials;
+    within += std::abs(onset - offline) <= 4;  // causal, so a few frames after the centred estimate
+    EXPECT_GE(onset, offline - 12) << t.motion << ": a false start long before the reach";
+  }
+  EXPECT_GE(within, trials * 9 / 10);
+
+  Trial lossy = Subject(1).front();  // the moving hand lost for 3 frames mid-reach: still one reach
+  const int onset = DetectedOnset(lossy, OnsetConfig{});
+  const int mid = (onset + lossy.contact_frame) / 2;
+  for (int i = mid; i < mid + 3; ++i) lossy.frames[i].tracked[1] = lossy.frames[i].tracked[0] = false;
+  const auto spans = FindReaches(lossy.frames, OnsetConfig{});
+  EXPECT_EQ(DetectedOnset(lossy, OnsetConfig{}), onset);
+  bool covers_contact = false;
+  for (const auto& s : spans) covers_contact |= s.first == onset && s.last >= lossy.contact_frame;
+  EXPECT_TRUE(covers_contact);
+}
+
+// 10 mm of jitter per joint and axis (the generator's tracker has 1-2 mm and a 1.5-3 mm wobble): at rest the
+// palm speed is then mostly above the rest threshold and often above the onset threshold.
+TEST(ReachTracker, ThresholdsFollowANoisierTrackerSoThatItsJitterStartsNoReach) {
+  OnsetConfig fixed;
+  fixed.noise_speed = 0;
+  const OnsetConfig following;
+  Rng rng(5);
+  int trials = 0, early_fixed = 0, early_following = 0, on_time_following = 0;
+  for (int subject : {1, 2}) {
+    for (const Trial& clean : Subject(subject)) {
+      const Trial noisy = Jittered(clean, 0.010, rng);
+      const int reference = OfflineOnset(clean), with_fixed = DetectedOnset(noisy, fixed),
+                with_following = DetectedOnset(noisy, following);
+      ++trials;
+      early_fixed += with_fixed >= 0 && with_fixed < reference - 4;
+      early_following += with_following >= 0 && with_following < reference - 4;
+      on_time_following += with_following >= reference - 4 && with_following <= reference + 6;
+    }
+  }
+  EXPECT_GT(early_fixed, trials / 2) << "the fixed thresholds should start most reaches on the jitter";
+  EXPECT_LT(early_following, trials / 4);
+  EXPECT_GT(on_time_following, trials * 3 / 4);
+}
+
+TEST(ReachTracker, OnTheGeneratorsTrackerTheThresholdsFollowingItsNoiseStartNoReachLater) {
+  OnsetConfig fixed;
+  fixed.noise_speed = 0;
+  int later = 0, trials = 0;
+  for (const Trial& t : Subject(3)) {
+    const int with_fixed = DetectedOnset(t, fixed), with_following = DetectedOnset(t, OnsetConfig{});
+    ASSERT_GE(with_following, 0) << t.motion;
+    ++trials;
+    later += with_following > std::max(with_fixed, OfflineOnset(t) + 6);
+  }
+  EXPECT_LE(later, trials / 30);
+}
+
+TEST(ReachTracker, ARestLongerThanTheNoiseWindowAtAQuieterLevelBringsTheThresholdsBack) {
+  // A hand jittering 14 mm at rest (palm speeds near 0.08 m/s), then still (1 mm): once the quiet frames
+  // fill the noise window, a slow reach at 0.18 m/s, under the raised onset threshold but over the fixed
+  // one, starts a reach again.
+  Rng rng(9);
+  ReachTracker tracker;
+  double t = 0;
+  auto add = [&](double sd, const Eigen::Vector3d& palm) {
+    Frame f;
+    f.t = t;
+    t += 1.0 / 30;
+    f.tracked[1] = true;
+    for (int j = 0; j < kJointsPerHand; ++j)
+      for (int a = 0; a < 3; ++a) f.joints[kHandDims + 3 * j + a] = palm[a] + rng.Normal(0, sd);
+    return tracker.Add(f);
+  };
+  double raised = 1;
+  for (int i = 0; i < 60; ++i) {
+    add(0.014, Eigen::Vector3d::Zero());
+    raised = std::max(raised, tracker.ThresholdScale());
+  }
+  EXPECT_GT(raised, 0.18 / OnsetConfig{}.onset_speed);
+  for (int i = 0; i < 30; ++i) add(0.001, Eigen::Vector3d::Zero());
+  EXPECT_EQ(tracker.ThresholdScale(), 1.0);
+  bool started = false;
+  for (int i = 0; i < 20 && !started; ++i)
+    started = add(0.001, Eigen::Vector3d(0.18 * i / 30, 0, 0)) == ReachTracker::Change::kStarted;
+  EXPECT_TRUE(started);
+}
+
+TEST(ReachTracker, TheNoiseSettingsTravelWithTheOthersAndAnOlderFileGetsTheDefaults) {
+  OnsetConfig c;
+  c.noise_speed = 0.07;
+  c.noise_frames = 21;
+  EXPECT_EQ(OnsetConfigFromJson(ToJson(c)), c);
+  nlohmann::json older = ToJson(OnsetConfig{});
+  older.erase("noise_speed");
+  older.erase("noise_frames");
+  EXPECT_EQ(OnsetConfigFromJson(older), OnsetConfig{});
+}
+
+}  // namespace
+}  // namespace gazecast
