@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 #include "gazecast/core/kinematics.hpp"
@@ -81,6 +82,9 @@ TEST(ReachTracker, ThresholdsFollowANoisierTrackerSoThatItsJitterStartsNoReach) 
       on_time_following += with_following >= reference - 4 && with_following <= reference + 6;
     }
   }
+  std::cout << trials << " trials with 10 mm jitter, onsets more than 4 frames before the clean one: fixed "
+            << early_fixed << ", following the noise " << early_following << "; following and on time "
+            << on_time_following << "\n";
   EXPECT_GT(early_fixed, trials / 2) << "the fixed thresholds should start most reaches on the jitter";
   EXPECT_LT(early_following, trials / 4);
   EXPECT_GT(on_time_following, trials * 3 / 4);
@@ -115,18 +119,38 @@ TEST(ReachTracker, ARestLongerThanTheNoiseWindowAtAQuieterLevelBringsTheThreshol
       for (int a = 0; a < 3; ++a) f.joints[kHandDims + 3 * j + a] = palm[a] + rng.Normal(0, sd);
     return tracker.Add(f);
   };
-  double raised = 1;
+  double raised = 0;
   for (int i = 0; i < 60; ++i) {
     add(0.014, Eigen::Vector3d::Zero());
-    raised = std::max(raised, tracker.ThresholdScale());
+    raised = std::max(raised, tracker.OnsetThreshold());
   }
-  EXPECT_GT(raised, 0.18 / OnsetConfig{}.onset_speed);
+  EXPECT_GT(raised, 0.18);
   for (int i = 0; i < 30; ++i) add(0.001, Eigen::Vector3d::Zero());
-  EXPECT_EQ(tracker.ThresholdScale(), 1.0);
+  EXPECT_EQ(tracker.OnsetThreshold(), OnsetConfig{}.onset_speed);
+  EXPECT_EQ(tracker.RestThreshold(), OnsetConfig{}.rest_speed);
   bool started = false;
   for (int i = 0; i < 20 && !started; ++i)
     started = add(0.001, Eigen::Vector3d(0.18 * i / 30, 0, 0)) == ReachTracker::Change::kStarted;
   EXPECT_TRUE(started);
+}
+
+// A yaw and a shift of the world change every palm speed in its last bits; no threshold may then flip.
+TEST(ReachTracker, ARigidMotionOfTheWorldMovesNoOnset) {
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.52, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d shift(0.15, -0.10, 0.75);
+  int trials = 0;
+  for (int subject : {1, 2, 3, 4}) {
+    for (const Trial& t : Subject(subject)) {
+      Trial moved = t;
+      for (Frame& f : moved.frames)
+        for (int j = 0; j < 2 * kJointsPerHand; ++j)
+          f.joints.segment<3>(3 * j) = turn * f.joints.segment<3>(3 * j) + shift;
+      ASSERT_EQ(DetectedOnset(moved, OnsetConfig{}), DetectedOnset(t, OnsetConfig{}))
+          << t.subject << " " << t.motion;
+      ++trials;
+    }
+  }
+  EXPECT_EQ(trials, 124);
 }
 
 TEST(ReachTracker, TheNoiseSettingsTravelWithTheOthersAndAnOlderFileGetsTheDefaults) {

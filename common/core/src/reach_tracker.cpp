@@ -89,12 +89,17 @@ bool ReachTracker::NoiseMeasured() const {
   return config_.noise_speed <= 0 || 2 * static_cast<int>(rest_speeds_.size()) >= config_.noise_frames;
 }
 
-double ReachTracker::MeasuredThresholdScale() {
-  if (config_.noise_speed <= 0 || !NoiseMeasured()) return 1;
+void ReachTracker::FollowNoise() {
+  onset_threshold_ = config_.onset_speed;
+  rest_threshold_ = config_.rest_speed;
+  if (config_.noise_speed <= 0 || !NoiseMeasured()) return;
   median_scratch_.assign(rest_speeds_.begin(), rest_speeds_.end());
   const auto middle = median_scratch_.begin() + static_cast<long>(median_scratch_.size() / 2);
   std::nth_element(median_scratch_.begin(), middle, median_scratch_.end());
-  return std::max(1.0, *middle / config_.noise_speed);
+  // Each threshold over noise_speed is one factor, so that a rest_speed equal to noise_speed compares a
+  // speed with the median itself: a frame at the median is then on the same side in any world frame.
+  onset_threshold_ = std::max(config_.onset_speed, *middle * (config_.onset_speed / config_.noise_speed));
+  rest_threshold_ = std::max(config_.rest_speed, *middle * (config_.rest_speed / config_.noise_speed));
 }
 
 void ReachTracker::Reset() {
@@ -102,7 +107,8 @@ void ReachTracker::Reset() {
   recent_.clear();
   recent_speeds_.clear();
   rest_speeds_.clear();
-  threshold_scale_ = 1;
+  onset_threshold_ = config_.onset_speed;
+  rest_threshold_ = config_.rest_speed;
   history_.clear();
   last_speed_ = 0;
 }
@@ -134,12 +140,12 @@ ReachTracker::Change ReachTracker::Add(const Frame& frame) {
     if (static_cast<int>(history_.size()) == 2 * config_.speed_smoothing) {
       rest_speeds_.push_back(speed);
       if (static_cast<int>(rest_speeds_.size()) > config_.noise_frames) rest_speeds_.pop_front();
-      threshold_scale_ = MeasuredThresholdScale();
+      FollowNoise();
     }
-    fast_run_ = NoiseMeasured() && speed > threshold_scale_ * config_.onset_speed ? fast_run_ + 1 : 0;
+    fast_run_ = NoiseMeasured() && speed > onset_threshold_ ? fast_run_ + 1 : 0;
     if (fast_run_ < config_.onset_frames) return ended;
     size_t start = recent_.size() - 1;  // walk back to the last frame that was still
-    while (start > 0 && recent_speeds_[start - 1] >= threshold_scale_ * config_.rest_speed) --start;
+    while (start > 0 && recent_speeds_[start - 1] >= rest_threshold_) --start;
     window_.assign(recent_.begin() + static_cast<long>(start), recent_.end());
     recent_.clear();
     recent_speeds_.clear();
@@ -149,7 +155,7 @@ ReachTracker::Change ReachTracker::Add(const Frame& frame) {
   } else {
     window_.push_back(frame);
   }
-  still_run_ = speed < threshold_scale_ * config_.rest_speed ? still_run_ + 1 : 0;
+  still_run_ = speed < rest_threshold_ ? still_run_ + 1 : 0;
   if (still_run_ >= config_.rest_frames || static_cast<int>(window_.size()) > config_.max_frames) {
     EndReach();
     return Change::kEnded;

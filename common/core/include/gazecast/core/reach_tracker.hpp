@@ -47,7 +47,8 @@ OnsetConfig AtFrameRate(const OnsetConfig& c, double rate);
 
 class ReachTracker {
  public:
-  explicit ReachTracker(const OnsetConfig& config = {}) : config_(config) {}
+  explicit ReachTracker(const OnsetConfig& config = {})
+      : config_(config), onset_threshold_(config.onset_speed), rest_threshold_(config.rest_speed) {}
 
   enum class Change { kNone, kStarted, kContinued, kEnded };
   // Takes the next frame (its t later than the previous one's).
@@ -55,16 +56,17 @@ class ReachTracker {
   void Reset();
 
   bool Reaching() const { return reaching_; }
-  // What both speed thresholds are multiplied by now: 1 unless the tracker's noise has raised them.
-  double ThresholdScale() const { return threshold_scale_; }
+  // The speeds that start a reach and count as still now: the config's unless the noise has raised them.
+  double OnsetThreshold() const { return onset_threshold_; }
+  double RestThreshold() const { return rest_threshold_; }
   // The frames of the reach in progress, its first frame first; empty when not reaching.
   const std::deque<Frame>& Window() const { return window_; }
 
  private:
   double PalmSpeed() const;
   void EndReach();
-  bool NoiseMeasured() const;       // enough rest frames seen to start a reach
-  double MeasuredThresholdScale();  // of the rest frames' speeds so far
+  bool NoiseMeasured() const;  // enough rest frames seen to start a reach
+  void FollowNoise();          // sets the thresholds from the rest frames' speeds so far
 
   OnsetConfig config_;
   std::deque<Frame> recent_;          // the last frames before an onset, to find where the reach began
@@ -73,7 +75,7 @@ class ReachTracker {
   std::deque<Frame> history_;       // the last 2k frames, for the speed
   std::deque<double> rest_speeds_;  // the last `noise_frames` speeds outside a reach, for the noise
   std::vector<double> median_scratch_;
-  double threshold_scale_ = 1;
+  double onset_threshold_, rest_threshold_;
   double last_speed_ = 0;
   bool reaching_ = false;
   int fast_run_ = 0, still_run_ = 0;
