@@ -47,6 +47,9 @@ def offset_gaze(trial, degrees):
             continue
         look = [x / distance for x in ray]
         along = sum(w * l for w, l in zip(way, look))
+        if abs(along) > 1 - 1e-9:  # looking along the drawn way: any direction across it will do
+            way = unit([look[1], -look[0], 0.0] if abs(look[2]) < 0.9 else [1.0, 0.0, 0.0])
+            along = sum(w * l for w, l in zip(way, look))
         across = unit([w - along * l for w, l in zip(way, look)])
         frame["gaze"] = [e + distance * (math.cos(turn) * l + math.sin(turn) * c)
                          for e, l, c in zip(eye, look, across)]

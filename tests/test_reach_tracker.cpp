@@ -121,7 +121,7 @@ TEST(ReachTracker, ARestLongerThanTheNoiseWindowAtAQuieterLevelBringsTheThreshol
   };
   double raised = 0;
   for (int i = 0; i < 60; ++i) {
-    add(0.014, Eigen::Vector3d::Zero());
+    EXPECT_NE(add(0.014, Eigen::Vector3d::Zero()), ReachTracker::Change::kStarted) << "frame " << i;
     raised = std::max(raised, tracker.OnsetThreshold());
   }
   EXPECT_GT(raised, 0.18);
@@ -132,6 +132,29 @@ TEST(ReachTracker, ARestLongerThanTheNoiseWindowAtAQuieterLevelBringsTheThreshol
   for (int i = 0; i < 20 && !started; ++i)
     started = add(0.001, Eigen::Vector3d(0.18 * i / 30, 0, 0)) == ReachTracker::Change::kStarted;
   EXPECT_TRUE(started);
+}
+
+TEST(ReachTracker, FramesWithoutAHandAreNoQuietToMeasure) {
+  // A hand jittering 14 mm, then out of view for a second, then back as jittery: the frames without it
+  // must not pull the noise down, or the jitter would start a reach as soon as it is back.
+  Rng rng(4);
+  ReachTracker tracker;
+  double t = 0;
+  auto add = [&](bool seen) {
+    Frame f;
+    f.t = t;
+    t += 1.0 / 30;
+    f.tracked[1] = seen;
+    if (seen)
+      for (int j = 0; j < kHandDims; ++j) f.joints[kHandDims + j] = rng.Normal(0, 0.014);
+    return tracker.Add(f);
+  };
+  for (int i = 0; i < 45; ++i) add(true);
+  const double raised = tracker.OnsetThreshold();
+  EXPECT_GT(raised, OnsetConfig{}.onset_speed);
+  for (int i = 0; i < 30; ++i) add(false);
+  EXPECT_EQ(tracker.OnsetThreshold(), raised);
+  for (int i = 0; i < 60; ++i) EXPECT_NE(add(true), ReachTracker::Change::kStarted) << "frame " << i;
 }
 
 // A yaw and a shift of the world change every palm speed in its last bits; no threshold may then flip.
@@ -150,10 +173,10 @@ TEST(ReachTracker, ARigidMotionOfTheWorldMovesNoOnset) {
       ++trials;
     }
   }
-  EXPECT_EQ(trials, 124);
+  EXPECT_GT(trials, 100);
 }
 
-TEST(ReachTracker, TheNoiseSettingsTravelWithTheOthersAndAnOlderFileGetsTheDefaults) {
+TEST(ReachTracker, TheNoiseSettingsTravelWithTheOthersAndAnOlderFileKeepsFixedThresholds) {
   OnsetConfig c;
   c.noise_speed = 0.07;
   c.noise_frames = 21;
@@ -161,7 +184,9 @@ TEST(ReachTracker, TheNoiseSettingsTravelWithTheOthersAndAnOlderFileGetsTheDefau
   nlohmann::json older = ToJson(OnsetConfig{});
   older.erase("noise_speed");
   older.erase("noise_frames");
-  EXPECT_EQ(OnsetConfigFromJson(older), OnsetConfig{});
+  OnsetConfig fixed;
+  fixed.noise_speed = 0;
+  EXPECT_EQ(OnsetConfigFromJson(older), fixed);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ OnsetConfig OnsetConfigFromJson(const nlohmann::json& j) {
   c.gap_reset_s = j.value("gap_reset_s", c.gap_reset_s);
   c.speed_smoothing = j.value("speed_smoothing", c.speed_smoothing);
   c.lookback_frames = j.value("lookback_frames", c.lookback_frames);
-  c.noise_speed = j.value("noise_speed", c.noise_speed);
+  c.noise_speed = j.value("noise_speed", 0.0);  // a file without it was trained with fixed thresholds
   c.noise_frames = j.value("noise_frames", c.noise_frames);
   c.frame_rate = j.value("frame_rate", c.frame_rate);
   if (!(c.frame_rate > 0 && c.frame_rate <= 1000))
@@ -60,7 +60,8 @@ OnsetConfig AtFrameRate(const OnsetConfig& c, double rate) {
   return out;
 }
 
-double ReachTracker::PalmSpeed() const {
+double ReachTracker::PalmSpeed(double* measured) const {
+  *measured = -1;
   const int k = config_.speed_smoothing;
   if (static_cast<int>(history_.size()) < 2 * k) return 0.0;
   const double dt = (history_.back().t - history_.front().t) / (2 * k - 1);
@@ -76,10 +77,12 @@ double ReachTracker::PalmSpeed() const {
       ++tracked;
       (i < k ? older : newer) += PalmPosition(f.joints, side);
     }
-    if (tracked == 2 * k)
+    if (tracked == 2 * k) {
       speed = std::max(speed, (newer - older).norm() / k / (k * dt));
-    else if (tracked > 0)
+      *measured = speed;
+    } else if (tracked > 0) {
       gap = true;
+    }
   }
   // While a hand is lost for a moment, the speed holds: a dropout neither starts nor ends a reach.
   return gap ? std::max(speed, last_speed_) : speed;
@@ -87,6 +90,11 @@ double ReachTracker::PalmSpeed() const {
 
 bool ReachTracker::NoiseMeasured() const {
   return config_.noise_speed <= 0 || 2 * static_cast<int>(rest_speeds_.size()) >= config_.noise_frames;
+}
+
+void ReachTracker::AddRestSpeed(double speed) {
+  rest_speeds_.push_back(speed);
+  if (static_cast<int>(rest_speeds_.size()) > config_.noise_frames) rest_speeds_.pop_front();
 }
 
 void ReachTracker::FollowNoise() {
@@ -103,12 +111,17 @@ void ReachTracker::FollowNoise() {
 }
 
 void ReachTracker::Reset() {
-  EndReach();
-  recent_.clear();
-  recent_speeds_.clear();
+  Restart();
   rest_speeds_.clear();
   onset_threshold_ = config_.onset_speed;
   rest_threshold_ = config_.rest_speed;
+}
+
+void ReachTracker::Restart() {
+  EndReach();
+  recent_.clear();
+  recent_speeds_.clear();
+  fast_speeds_.clear();
   history_.clear();
   last_speed_ = 0;
 }
@@ -122,13 +135,14 @@ void ReachTracker::EndReach() {
 ReachTracker::Change ReachTracker::Add(const Frame& frame) {
   const Frame* previous = reaching_ ? &window_.back() : (recent_.empty() ? nullptr : &recent_.back());
   Change ended = Change::kNone;
-  if (previous && frame.t - previous->t > config_.gap_reset_s) {  // a pause in the stream: start afresh
+  if (previous && frame.t - previous->t > config_.gap_reset_s) {  // a pause: afresh, the noise kept
     ended = reaching_ ? Change::kEnded : Change::kNone;
-    Reset();
+    Restart();
   }
   history_.push_back(frame);
   if (static_cast<int>(history_.size()) > 2 * config_.speed_smoothing) history_.pop_front();
-  const double speed = PalmSpeed();
+  double measured = -1;
+  const double speed = PalmSpeed(&measured);
   last_speed_ = speed;
 
   Change change = Change::kContinued;
@@ -137,13 +151,19 @@ ReachTracker::Change ReachTracker::Add(const Frame& frame) {
     recent_speeds_.push_back(speed);
     if (static_cast<int>(recent_.size()) > config_.lookback_frames)
       recent_.pop_front(), recent_speeds_.pop_front();
-    if (static_cast<int>(history_.size()) == 2 * config_.speed_smoothing) {
-      rest_speeds_.push_back(speed);
-      if (static_cast<int>(rest_speeds_.size()) > config_.noise_frames) rest_speeds_.pop_front();
+    // The noise is measured on frames outside a reach: a fast run's speeds count once it ends short of one.
+    if (NoiseMeasured() && speed > onset_threshold_) {
+      ++fast_run_;
+      if (measured >= 0) fast_speeds_.push_back(measured);
+    } else {
+      fast_run_ = 0;
+      for (double fast : fast_speeds_) AddRestSpeed(fast);
+      fast_speeds_.clear();
+      if (measured >= 0) AddRestSpeed(measured);
       FollowNoise();
     }
-    fast_run_ = NoiseMeasured() && speed > onset_threshold_ ? fast_run_ + 1 : 0;
     if (fast_run_ < config_.onset_frames) return ended;
+    fast_speeds_.clear();
     size_t start = recent_.size() - 1;  // walk back to the last frame that was still
     while (start > 0 && recent_speeds_[start - 1] >= rest_threshold_) --start;
     window_.assign(recent_.begin() + static_cast<long>(start), recent_.end());

@@ -11,10 +11,14 @@
 // in the stream (frames more than `gap_reset_s` apart). A tracker that jitters more than the thresholds
 // allow would start a reach at rest and never end it, so both thresholds follow its noise: they are
 // multiplied by the median speed of the last `noise_frames` frames outside a reach over `noise_speed`,
-// when that median is higher. No reach starts before half of those frames have been seen, at a stream's
-// start or after a pause: the noise is not known yet.
+// when that median is higher. The speeds measured are those of the hands seen throughout the speed's 2k
+// frames (none held), outside a reach and outside the fast run that starts one; a pause in the stream keeps
+// them, Reset does not. No reach starts before half of those frames have been seen: the noise is not known
+// yet. The thresholds stay as they are during a reach, so a tracker that gets noisier within a reach (an
+// occluded hand near the object) can keep it going until `max_frames`.
 #pragma once
 
+#include <algorithm>
 #include <deque>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -32,7 +36,7 @@ struct OnsetConfig {
   double gap_reset_s = 0.25;
   int speed_smoothing = 3;
   int lookback_frames = 12;
-  double noise_speed = 0.05;  // m/s; 0 keeps the thresholds fixed
+  double noise_speed = 0.045;  // m/s; 0 keeps the thresholds fixed
   int noise_frames = 15;
   double frame_rate = 30;  // Hz: the rate the frame counts above are at
 
@@ -48,12 +52,14 @@ OnsetConfig AtFrameRate(const OnsetConfig& c, double rate);
 class ReachTracker {
  public:
   explicit ReachTracker(const OnsetConfig& config = {})
-      : config_(config), onset_threshold_(config.onset_speed), rest_threshold_(config.rest_speed) {}
+      : config_(config), onset_threshold_(config.onset_speed), rest_threshold_(config.rest_speed) {
+    median_scratch_.reserve(static_cast<size_t>(std::max(0, config.noise_frames)));
+  }
 
   enum class Change { kNone, kStarted, kContinued, kEnded };
   // Takes the next frame (its t later than the previous one's).
   Change Add(const Frame& frame);
-  void Reset();
+  void Reset();  // everything, the noise measured too (a new stream)
 
   bool Reaching() const { return reaching_; }
   // The speeds that start a reach and count as still now: the config's unless the noise has raised them.
@@ -63,8 +69,11 @@ class ReachTracker {
   const std::deque<Frame>& Window() const { return window_; }
 
  private:
-  double PalmSpeed() const;
+  // `measured`: the speed of the hands seen in every frame, not held; negative when there is none.
+  double PalmSpeed(double* measured) const;
   void EndReach();
+  void Restart();  // Reset but the noise kept
+  void AddRestSpeed(double speed);
   bool NoiseMeasured() const;  // enough rest frames seen to start a reach
   void FollowNoise();          // sets the thresholds from the rest frames' speeds so far
 
@@ -73,7 +82,8 @@ class ReachTracker {
   std::deque<double> recent_speeds_;  // smoothed palm speed of each frame in recent_
   std::deque<Frame> window_;
   std::deque<Frame> history_;       // the last 2k frames, for the speed
-  std::deque<double> rest_speeds_;  // the last `noise_frames` speeds outside a reach, for the noise
+  std::deque<double> rest_speeds_;  // the last `noise_frames` measured speeds outside a reach
+  std::deque<double> fast_speeds_;  // of the fast run in progress: rest speeds if it ends short of a reach
   std::vector<double> median_scratch_;
   double onset_threshold_, rest_threshold_;
   double last_speed_ = 0;
