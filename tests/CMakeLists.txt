@@ -73,7 +73,7 @@ target_compile_definitions(test_qos_profiles PRIVATE GAZECAST_CONFIG_DIR="${PROJ
 # Trains small models for every split: minutes under the sanitizers.
 gazecast_test(test_eval_quick test_eval_quick.cpp TIMEOUT 900 LINK gazecast_eval)
 gazecast_test(test_input_pipeline test_input_pipeline.cpp LINK gazecast_server_core gazecast_eval)
-gazecast_test(test_reach_tracker test_reach_tracker.cpp LINK gazecast_data)
+gazecast_test(test_reach_tracker test_reach_tracker.cpp LINK gazecast_eval)
 gazecast_test(test_frame_rate test_frame_rate.cpp LINK gazecast_server_core gazecast_data)
 target_compile_definitions(test_frame_rate PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_input_pipeline PRIVATE GAZECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "gazecast/core/trial_io.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -133,8 +135,32 @@ TEST_F(CliTest, EvaluateMeasuresAModelOnAFolderBesideTheRules) {
   for (const char* file : {"table.md", "errors.png", "reliability.png"})
     EXPECT_GT(fs::file_size(fs::path(out) / file), 100u) << file;
   EXPECT_NE(ReadFile(fs::path(out) / "table.md").find("ECE"), std::string::npos);
+  const auto& onsets = j["onsets"];
+  EXPECT_EQ(onsets["reference"], data);
+  for (const char* tracker : {"model", "fixed_thresholds"}) {
+    const auto& a = onsets[tracker];
+    EXPECT_EQ(a["trials"], 31) << tracker;
+    EXPECT_EQ(
+        a["early"].get<int>() + a["on_time"].get<int>() + a["late"].get<int>() + a["not_found"].get<int>(),
+        31)
+        << tracker;
+    EXPECT_GT(a["on_time"].get<int>(), 31 * 3 / 4) << tracker;
+  }
+  EXPECT_NE(ReadFile(fs::path(out) / "table.md").find("## Onsets"), std::string::npos);
   const ProcessResult missing = Gazecast("evaluate " + model + " --data " + (dir_ / "nowhere").string());
   EXPECT_EQ(missing.exit_code, 2);
+
+  const fs::path partial = dir_ / "partial";  // a reference folder that lacks one of the trials
+  fs::create_directories(partial);
+  const auto files = gazecast::ListTrialFiles(data);
+  for (size_t i = 1; i < files.size(); ++i) fs::copy_file(files[i], partial / fs::path(files[i]).filename());
+  const ProcessResult unpaired = Gazecast("evaluate " + model + " --data " + data + " --onset-reference " +
+                                          partial.string() + " --frames 8");
+  EXPECT_EQ(unpaired.exit_code, 1);
+  EXPECT_NE(
+      unpaired.output.find("--onset-reference: no " + (partial / fs::path(files[0]).filename()).string()),
+      std::string::npos)
+      << unpaired.output;
 }
 
 }  // namespace

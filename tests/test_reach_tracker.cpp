@@ -12,19 +12,13 @@
 #include "gazecast/core/reach_tracker.hpp"
 #include "gazecast/core/rng.hpp"
 #include "gazecast/data/synth/generator.hpp"
+#include "gazecast/eval/onset_agreement.hpp"
 
 namespace gazecast {
 namespace {
 
 std::vector<Trial> Subject(int index) {
   return synth::GenerateSubject(index, synth::SynthOptions{});
-}
-
-// The centred, offline estimate of where the reaching hand starts moving.
-int OfflineOnset(const Trial& t) {
-  const Side side = t.hands == HandsUsed::kLeft ? Side::kLeft : Side::kRight;
-  const auto speeds = Speeds(SmoothedPalmTrack(t, side), t.frame_rate);
-  return MotionOnsetFrame(speeds, ArgMax(speeds, 0, t.contact_frame + 1));
 }
 
 // Every coordinate of every tracked joint moved by Gaussian noise of `sd` metres, anew in every frame.
@@ -36,6 +30,28 @@ Trial Jittered(Trial t, double sd, Rng& rng) {
   return t;
 }
 
+// A right hand alone at 30 Hz fed to a tracker: every joint at `palm` plus Gaussian noise of `sd` metres, or
+// the hand out of view.
+class RightHandStream {
+ public:
+  explicit RightHandStream(uint64_t seed) : rng_(seed) {}
+  ReachTracker::Change Add(double sd, const Eigen::Vector3d& palm, bool seen = true) {
+    Frame f;
+    f.t = t_;
+    t_ += 1.0 / 30;
+    f.tracked[1] = seen;
+    if (seen)
+      for (int j = 0; j < kJointsPerHand; ++j)
+        for (int a = 0; a < 3; ++a) f.joints[kHandDims + 3 * j + a] = palm[a] + rng_.Normal(0, sd);
+    return tracker.Add(f);
+  }
+  ReachTracker tracker;
+
+ private:
+  Rng rng_;
+  double t_ = 0;
+};
+
 TEST(ReachTracker, FindsOneReachPerTrialThroughTrackerNoiseAndDropouts) {
   int trials = 0, within = 0;
   for (const Trial& t : Subject(1)) {
@@ -43,9 +59,7 @@ TEST(ReachTracker, FindsOneReachPerTrialThroughTrackerNoiseAndDropouts) {
     ASSERT_FALSE(spans.empty()) << t.motion;
     const int onset = DetectedOnset(t, OnsetConfig{});
     ASSERT_GE(onset, 0);
-    const Side side = t.hands == HandsUsed::kLeft ? Side::kLeft : Side::kRight;
-    const auto speeds = Speeds(SmoothedPalmTrack(t, side), t.frame_rate);
-    const int offline = MotionOnsetFrame(speeds, ArgMax(speeds, 0, t.contact_frame + 1));
+    const int offline = OfflineOnset(t);
     ++trials;
     within += std::abs(onset - offline) <= 4;  // causal, so a few frames after the centred estimate
     EXPECT_GE(onset, offline - 12) << t.motion << ": a false start long before the reach";
@@ -70,24 +84,24 @@ TEST(ReachTracker, ThresholdsFollowANoisierTrackerSoThatItsJitterStartsNoReach) 
   fixed.noise_speed = 0;
   const OnsetConfig following;
   Rng rng(5);
-  int trials = 0, early_fixed = 0, early_following = 0, on_time_following = 0;
-  for (int subject : {1, 2}) {
-    for (const Trial& clean : Subject(subject)) {
-      const Trial noisy = Jittered(clean, 0.010, rng);
-      const int reference = OfflineOnset(clean), with_fixed = DetectedOnset(noisy, fixed),
-                with_following = DetectedOnset(noisy, following);
-      ++trials;
-      early_fixed += with_fixed >= 0 && with_fixed < reference - 4;
-      early_following += with_following >= 0 && with_following < reference - 4;
-      on_time_following += with_following >= reference - 4 && with_following <= reference + 6;
+  std::vector<Trial> clean, noisy;
+  for (int subject : {1, 2})
+    for (const Trial& t : Subject(subject)) {
+      clean.push_back(t);
+      noisy.push_back(Jittered(t, 0.010, rng));
     }
-  }
+  const auto with_fixed = eval::MeasureOnsets(noisy, clean, fixed),
+             with_following = eval::MeasureOnsets(noisy, clean, following);
+  const int trials = with_fixed.trials;
   std::cout << trials << " trials with 10 mm jitter, onsets more than 4 frames before the clean one: fixed "
-            << early_fixed << ", following the noise " << early_following << "; following and on time "
-            << on_time_following << "\n";
-  EXPECT_GT(early_fixed, trials / 2) << "the fixed thresholds should start most reaches on the jitter";
-  EXPECT_LT(early_following, trials / 4);
-  EXPECT_GT(on_time_following, trials * 3 / 4);
+            << with_fixed.early << ", following the noise " << with_following.early
+            << "; following and on time " << with_following.on_time << "\n";
+  EXPECT_GT(with_fixed.early, trials / 2) << "the fixed thresholds should start most reaches on the jitter";
+  EXPECT_LT(with_following.early, trials / 4);
+  EXPECT_GT(with_following.on_time, trials * 3 / 4);
+  const auto as_generated = eval::MeasureOnsets(clean, clean, following);
+  EXPECT_EQ(as_generated.trials, trials);
+  EXPECT_LT(as_generated.early + as_generated.late + as_generated.not_found, trials / 10);
 }
 
 TEST(ReachTracker, OnTheGeneratorsTrackerTheThresholdsFollowingItsNoiseStartNoReachLater) {
@@ -107,18 +121,9 @@ TEST(ReachTracker, ARestLongerThanTheNoiseWindowAtAQuieterLevelBringsTheThreshol
   // A hand jittering 14 mm at rest (palm speeds near 0.08 m/s), then still (1 mm): once the quiet frames
   // fill the noise window, a slow reach at 0.18 m/s, under the raised onset threshold but over the fixed
   // one, starts a reach again.
-  Rng rng(9);
-  ReachTracker tracker;
-  double t = 0;
-  auto add = [&](double sd, const Eigen::Vector3d& palm) {
-    Frame f;
-    f.t = t;
-    t += 1.0 / 30;
-    f.tracked[1] = true;
-    for (int j = 0; j < kJointsPerHand; ++j)
-      for (int a = 0; a < 3; ++a) f.joints[kHandDims + 3 * j + a] = palm[a] + rng.Normal(0, sd);
-    return tracker.Add(f);
-  };
+  RightHandStream hand(9);
+  const ReachTracker& tracker = hand.tracker;
+  auto add = [&](double sd, const Eigen::Vector3d& palm) { return hand.Add(sd, palm); };
   double raised = 0;
   for (int i = 0; i < 60; ++i) {
     EXPECT_NE(add(0.014, Eigen::Vector3d::Zero()), ReachTracker::Change::kStarted) << "frame " << i;
@@ -137,18 +142,9 @@ TEST(ReachTracker, ARestLongerThanTheNoiseWindowAtAQuieterLevelBringsTheThreshol
 TEST(ReachTracker, FramesWithoutAHandAreNoQuietToMeasure) {
   // A hand jittering 14 mm, then out of view for a second, then back as jittery: the frames without it
   // must not pull the noise down, or the jitter would start a reach as soon as it is back.
-  Rng rng(4);
-  ReachTracker tracker;
-  double t = 0;
-  auto add = [&](bool seen) {
-    Frame f;
-    f.t = t;
-    t += 1.0 / 30;
-    f.tracked[1] = seen;
-    if (seen)
-      for (int j = 0; j < kHandDims; ++j) f.joints[kHandDims + j] = rng.Normal(0, 0.014);
-    return tracker.Add(f);
-  };
+  RightHandStream hand(4);
+  const ReachTracker& tracker = hand.tracker;
+  auto add = [&](bool seen) { return hand.Add(0.014, Eigen::Vector3d::Zero(), seen); };
   for (int i = 0; i < 45; ++i) add(true);
   const double raised = tracker.OnsetThreshold();
   EXPECT_GT(raised, OnsetConfig{}.onset_speed);

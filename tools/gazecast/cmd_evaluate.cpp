@@ -1,5 +1,6 @@
 // gazecast evaluate: a model on every trial of a folder, the served forecast beside the learned one and the
 // simple rules, for users to measure the shipped model on their own recordings.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include "eval_plot.hpp"
 #include "gazecast/core/trial_io.hpp"
 #include "gazecast/eval/model_evaluation.hpp"
+#include "gazecast/eval/onset_agreement.hpp"
 #include "gazecast/model/model_file.hpp"
 #include "gazecast/predict/predictor_factory.hpp"
 
@@ -16,10 +18,70 @@ namespace gazecast::tool {
 namespace {
 
 struct EvaluateArgs {
-  std::string model = "default", data, out;
+  std::string model = "default", data, onset_reference, out;
   std::vector<int> frames = {8, 12, 16, 20, 24, 28, 32, 36, 40, 44};
   int lead = 0;
 };
+
+// The model's tracker, and with fixed thresholds when it follows the tracker's noise.
+struct Onsets {
+  std::string reference;  // folder
+  eval::OnsetAgreement model, fixed_thresholds;
+  bool follows_noise = false;
+};
+
+// The reference recording of each trial file of `data`: the file of the same name in `reference_dir`.
+std::vector<Trial> LoadReferences(const std::string& data, const std::string& reference_dir) {
+  std::vector<Trial> references;
+  for (const auto& file : ListTrialFiles(data)) {
+    const auto reference = std::filesystem::path(reference_dir) / std::filesystem::path(file).filename();
+    if (!std::filesystem::exists(reference))
+      throw std::invalid_argument("--onset-reference: no " + reference.string() + " for " + file);
+    references.push_back(ReadTrial(reference.string()));
+  }
+  return references;
+}
+
+Onsets MeasureOnsets(const std::vector<Trial>& trials, const std::vector<Trial>& references,
+                     const OnsetConfig& config, const std::string& reference_dir) {
+  Onsets o;
+  o.reference = reference_dir;
+  o.model = eval::MeasureOnsets(trials, references, config);
+  o.follows_noise = config.noise_speed > 0;
+  OnsetConfig fixed = config;
+  fixed.noise_speed = 0;
+  if (o.follows_noise) o.fixed_thresholds = eval::MeasureOnsets(trials, references, fixed);
+  return o;
+}
+
+nlohmann::json ToJson(const Onsets& o) {
+  nlohmann::json j = {{"reference", o.reference},
+                      {"early_frames", eval::OnsetTolerance{}.early},
+                      {"late_frames", eval::OnsetTolerance{}.late},
+                      {"model", eval::ToJson(o.model)}};
+  if (o.follows_noise) j["fixed_thresholds"] = eval::ToJson(o.fixed_thresholds);
+  return j;
+}
+
+std::string OnsetTable(const Onsets& o) {
+  const eval::OnsetTolerance tolerance;
+  std::string md = "\n## Onsets\n\nThe onset the tracker finds against the offline onset of " + o.reference +
+                   " (early: more than " + std::to_string(tolerance.early) +
+                   " frames before it at 30 Hz; late: more than " + std::to_string(tolerance.late) +
+                   " after it).\n\n| tracker | trials | early | on time | late | no reach | mean offset "
+                   "(frames) |\n| --- | "
+                   "---: | ---: | ---: | ---: | ---: | ---: |\n";
+  char buf[256];
+  auto row = [&](const char* name, const eval::OnsetAgreement& a) {
+    const double n = std::max(1, a.trials) / 100.0;
+    std::snprintf(buf, sizeof buf, "| %s | %d | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %+.2f |\n", name,
+                  a.trials, a.early / n, a.on_time / n, a.late / n, a.not_found / n, a.mean_offset_frames);
+    md += buf;
+  };
+  row(o.follows_noise ? "the model's (following the noise)" : "the model's (fixed thresholds)", o.model);
+  if (o.follows_noise) row("fixed thresholds", o.fixed_thresholds);
+  return md;
+}
 
 std::string Table(const eval::ModelEvaluation& e, const std::string& title) {
   std::string md = "# " + title + "\n\n" + std::to_string(e.trials) + " trials (" +
@@ -69,6 +131,10 @@ int Evaluate(const EvaluateArgs& a) {
   const std::vector<Trial> trials = LoadDataset(a.data);
   if (trials.empty()) throw std::invalid_argument(a.data + ": no trial files");
   const eval::ModelEvaluation e = eval::EvaluateModel(*m, trials, a.frames, a.lead);
+  const std::string reference_dir = a.onset_reference.empty() ? a.data : a.onset_reference;
+  const Onsets onsets =
+      MeasureOnsets(trials, a.onset_reference.empty() ? trials : LoadReferences(a.data, a.onset_reference),
+                    m->onset, reference_dir);
   std::string left_out;
   for (int n : a.frames)
     if (!e.methods.at("served").count(n)) left_out += " " + std::to_string(n);
@@ -79,6 +145,7 @@ int Evaluate(const EvaluateArgs& a) {
   nlohmann::json j = eval::ToJson(e);
   j["model"] = {{"file", file}, {"id", m->id}, {"variant", model::ToString(m->generator_config.fusion)}};
   j["data"] = a.data;
+  j["onsets"] = ToJson(onsets);
   const std::string title = "gazecast evaluate: " + m->id + " on " + a.data;
   if (a.out.empty()) {
     std::printf("%s\n", j.dump(2).c_str());
@@ -87,10 +154,11 @@ int Evaluate(const EvaluateArgs& a) {
   const std::filesystem::path out = a.out;
   std::filesystem::create_directories(out);
   std::ofstream(out / "results.json") << j.dump(2) << "\n";
-  std::ofstream(out / "table.md") << Table(e, title);
+  const std::string table = Table(e, title) + OnsetTable(onsets);
+  std::ofstream(out / "table.md") << table;
   WriteCurves(e.methods, title, (out / "errors.png").string());
   WriteReliabilityDiagram(e.calibration, (out / "reliability.png").string());
-  std::printf("%s", Table(e, title).c_str());
+  std::printf("%s", table.c_str());
   std::printf("wrote %s/{results.json,table.md,errors.png,reliability.png}\n", out.string().c_str());
   return 0;
 }
@@ -117,6 +185,10 @@ Command AddEvaluate(CLI::App& tool) {
   app->add_option("--lead", a->lead, "count input frames from this many frames before the detected onset")
       ->check(CLI::Range(0, 200))
       ->capture_default_str();
+  app->add_option("--onset-reference", a->onset_reference,
+                  "a folder of the same trial files as recorded before a sensor was degraded: onsets are "
+                  "measured against their offline onsets (default: --data's own)")
+      ->check(CLI::ExistingDirectory);
   app->add_option("--out", a->out, "output folder");
   return {app, [a](const std::string&) { return Evaluate(*a); }};
 }

@@ -70,6 +70,12 @@ int MotionOnsetFrame(const std::vector<double>& speeds, int peak_frame, double r
   return i;
 }
 
+int OfflineOnset(const Trial& trial) {
+  const Side side = trial.hands == HandsUsed::kLeft ? Side::kLeft : Side::kRight;
+  const auto speeds = Speeds(SmoothedPalmTrack(trial, side), trial.frame_rate);
+  return MotionOnsetFrame(speeds, ArgMax(speeds, 0, trial.contact_frame + 1));
+}
+
 const SceneObject* GazedObject(const std::vector<Frame>& frames, const std::vector<SceneObject>& objects) {
   const Frame* gazed = nullptr;
   for (const Frame& f : frames)

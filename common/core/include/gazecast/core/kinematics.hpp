@@ -19,6 +19,11 @@ std::vector<double> Speeds(const std::vector<Eigen::Vector3d>& track, double fra
 // peak, the first frame after the last one below `rest_speed`.
 int MotionOnsetFrame(const std::vector<double>& speeds, int peak_frame, double rest_speed = 0.08);
 
+// The centred, offline estimate of the frame at which a trial's reaching hand (the right one of a two-handed
+// trial) starts moving: MotionOnsetFrame of its smoothed palm speed, peaking before contact. It sees frames
+// after the onset, so the causal tracker finds the same reach a few frames later.
+int OfflineOnset(const Trial& trial);
+
 // The object nearest the newest valid gaze point of `frames`, or null (no valid gaze, no objects).
 const SceneObject* GazedObject(const std::vector<Frame>& frames, const std::vector<SceneObject>& objects);
 
