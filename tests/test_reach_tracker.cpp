@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 #include <vector>
 
 #include "gazecast/core/kinematics.hpp"
@@ -170,6 +171,48 @@ TEST(ReachTracker, ARigidMotionOfTheWorldMovesNoOnset) {
     }
   }
   EXPECT_GT(trials, 100);
+}
+
+// The same trial with its motion `frames` frames later (earlier when negative), the time stamps kept.
+Trial Delayed(const Trial& t, int frames) {
+  Trial d = t;
+  const int n = static_cast<int>(t.frames.size());
+  for (int i = 0; i < n; ++i) {
+    d.frames[i] = t.frames[std::clamp(i - frames, 0, n - 1)];
+    d.frames[i].t = t.frames[i].t;
+  }
+  d.contact_frame = std::clamp(t.contact_frame + frames, 0, n - 1);
+  return d;
+}
+
+// Each reference is its trial moved so that the detected onset is 4 or 5 frames before the reference's
+// offline one, or 6 or 7 after it: the edges of on time.
+TEST(ReachTracker, OnsetsAtTheEdgesOfOnTimeAreCountedOnTheRightSide) {
+  std::vector<Trial> trials = Subject(2);
+  trials.resize(8);
+  const OnsetConfig config;
+  const int offsets[] = {-4, -5, 6, 7};  // detected − reference
+  std::vector<Trial> references;
+  double offset_sum = 0;
+  for (size_t i = 0; i < trials.size(); ++i) {
+    const int own = DetectedOnset(trials[i], config) - OfflineOnset(trials[i]);
+    references.push_back(Delayed(trials[i], own - offsets[i % 4]));
+    ASSERT_EQ(DetectedOnset(trials[i], config) - OfflineOnset(references.back()), offsets[i % 4]) << i;
+    offset_sum += offsets[i % 4];
+  }
+  const auto a = eval::MeasureOnsets(trials, references, config);
+  EXPECT_EQ(a.trials, 8);
+  EXPECT_EQ(a.early, 2);
+  EXPECT_EQ(a.on_time, 4);
+  EXPECT_EQ(a.late, 2);
+  EXPECT_EQ(a.not_found, 0);
+  EXPECT_DOUBLE_EQ(a.mean_offset_frames, offset_sum / 8);
+
+  std::vector<Trial> shorter = references;
+  shorter[3].frames.pop_back();
+  EXPECT_THROW(eval::MeasureOnsets(trials, shorter, config), std::invalid_argument);
+  shorter.pop_back();
+  EXPECT_THROW(eval::MeasureOnsets(trials, shorter, config), std::invalid_argument);
 }
 
 TEST(ReachTracker, TheNoiseSettingsTravelWithTheOthersAndAnOlderFileKeepsFixedThresholds) {
