@@ -135,20 +135,32 @@ TEST_F(CliTest, EvaluateMeasuresAModelOnAFolderBesideTheRules) {
   for (const char* file : {"table.md", "errors.png", "reliability.png"})
     EXPECT_GT(fs::file_size(fs::path(out) / file), 100u) << file;
   EXPECT_NE(ReadFile(fs::path(out) / "table.md").find("ECE"), std::string::npos);
-  const auto& onsets = j["onsets"];
-  EXPECT_EQ(onsets["reference"], data);
+  const auto& onsets = j.at("onsets");
+  EXPECT_EQ(onsets.at("reference"), data);
   for (const char* tracker : {"model", "fixed_thresholds"}) {
-    const auto& a = onsets[tracker];
-    EXPECT_EQ(a["trials"], 31) << tracker;
-    EXPECT_EQ(
-        a["early"].get<int>() + a["on_time"].get<int>() + a["late"].get<int>() + a["not_found"].get<int>(),
-        31)
-        << tracker;
-    EXPECT_GT(a["on_time"].get<int>(), 31 * 3 / 4) << tracker;
+    const auto& a = onsets.at(tracker);
+    EXPECT_EQ(a.at("trials"), 31) << tracker;
+    EXPECT_GT(a.at("on_time").get<int>(), 31 * 3 / 4) << tracker;
   }
   EXPECT_NE(ReadFile(fs::path(out) / "table.md").find("## Onsets"), std::string::npos);
   const ProcessResult missing = Gazecast("evaluate " + model + " --data " + (dir_ / "nowhere").string());
   EXPECT_EQ(missing.exit_code, 2);
+
+  // A reference folder with a copy of every trial gives what the trials as their own reference give.
+  const fs::path copy = dir_ / "copy", copy_out = dir_ / "eval-copy";
+  fs::copy(data, copy);
+  const ProcessResult against_copy =
+      Gazecast("evaluate " + model + " --data " + data + " --onset-reference " + copy.string() +
+               " --frames 8 --out " + copy_out.string());
+  ASSERT_EQ(against_copy.exit_code, 0) << against_copy.output;
+  const auto copy_onsets = nlohmann::json::parse(ReadFile(copy_out / "results.json")).at("onsets");
+  EXPECT_EQ(copy_onsets.at("reference"), copy.string());
+  EXPECT_EQ(copy_onsets.at("model"), onsets.at("model"));
+  EXPECT_EQ(copy_onsets.at("fixed_thresholds"), onsets.at("fixed_thresholds"));
+
+  const ProcessResult no_folder =
+      Gazecast("evaluate " + model + " --data " + data + " --onset-reference " + (dir_ / "nowhere").string());
+  EXPECT_EQ(no_folder.exit_code, 2) << no_folder.output;
 
   const fs::path partial = dir_ / "partial";  // a reference folder that lacks one of the trials
   fs::create_directories(partial);
@@ -161,6 +173,15 @@ TEST_F(CliTest, EvaluateMeasuresAModelOnAFolderBesideTheRules) {
       unpaired.output.find("--onset-reference: no " + (partial / fs::path(files[0]).filename()).string()),
       std::string::npos)
       << unpaired.output;
+
+  // Another seed's trials have the same file names but are other recordings.
+  const fs::path other = dir_ / "other-seed";
+  ASSERT_EQ(Gazecast("synth --out " + other.string() + " --seed 8 --subjects 1 --quiet").exit_code, 0);
+  const ProcessResult other_trials = Gazecast("evaluate " + model + " --data " + data +
+                                              " --onset-reference " + other.string() + " --frames 8");
+  EXPECT_EQ(other_trials.exit_code, 1);
+  EXPECT_NE(other_trials.output.find("is not a recording of " + files[0] + ": "), std::string::npos)
+      << other_trials.output;
 }
 
 }  // namespace

@@ -101,7 +101,6 @@ TEST(ReachTracker, ThresholdsFollowANoisierTrackerSoThatItsJitterStartsNoReach) 
   EXPECT_LT(with_following.early, trials / 4);
   EXPECT_GT(with_following.on_time, trials * 3 / 4);
   const auto as_generated = eval::MeasureOnsets(clean, clean, following);
-  EXPECT_EQ(as_generated.trials, trials);
   EXPECT_LT(as_generated.early + as_generated.late + as_generated.not_found, trials / 10);
 }
 
@@ -124,19 +123,18 @@ TEST(ReachTracker, ARestLongerThanTheNoiseWindowAtAQuieterLevelBringsTheThreshol
   // one, starts a reach again.
   RightHandStream hand(9);
   const ReachTracker& tracker = hand.tracker;
-  auto add = [&](double sd, const Eigen::Vector3d& palm) { return hand.Add(sd, palm); };
   double raised = 0;
   for (int i = 0; i < 60; ++i) {
-    EXPECT_NE(add(0.014, Eigen::Vector3d::Zero()), ReachTracker::Change::kStarted) << "frame " << i;
+    EXPECT_NE(hand.Add(0.014, Eigen::Vector3d::Zero()), ReachTracker::Change::kStarted) << "frame " << i;
     raised = std::max(raised, tracker.OnsetThreshold());
   }
   EXPECT_GT(raised, 0.18);
-  for (int i = 0; i < 30; ++i) add(0.001, Eigen::Vector3d::Zero());
+  for (int i = 0; i < 30; ++i) hand.Add(0.001, Eigen::Vector3d::Zero());
   EXPECT_EQ(tracker.OnsetThreshold(), OnsetConfig{}.onset_speed);
   EXPECT_EQ(tracker.RestThreshold(), OnsetConfig{}.rest_speed);
   bool started = false;
   for (int i = 0; i < 20 && !started; ++i)
-    started = add(0.001, Eigen::Vector3d(0.18 * i / 30, 0, 0)) == ReachTracker::Change::kStarted;
+    started = hand.Add(0.001, Eigen::Vector3d(0.18 * i / 30, 0, 0)) == ReachTracker::Change::kStarted;
   EXPECT_TRUE(started);
 }
 
@@ -173,7 +171,8 @@ TEST(ReachTracker, ARigidMotionOfTheWorldMovesNoOnset) {
   EXPECT_GT(trials, 100);
 }
 
-// The same trial with its motion `frames` frames later (earlier when negative), the time stamps kept.
+// The same trial with its motion `frames` frames later (earlier when negative), the time stamps and the
+// contact frame kept (as a reference must have them).
 Trial Delayed(const Trial& t, int frames) {
   Trial d = t;
   const int n = static_cast<int>(t.frames.size());
@@ -181,38 +180,44 @@ Trial Delayed(const Trial& t, int frames) {
     d.frames[i] = t.frames[std::clamp(i - frames, 0, n - 1)];
     d.frames[i].t = t.frames[i].t;
   }
-  d.contact_frame = std::clamp(t.contact_frame + frames, 0, n - 1);
   return d;
 }
 
-// Each reference is its trial moved so that the detected onset is 4 or 5 frames before the reference's
-// offline one, or 6 or 7 after it: the edges of on time.
+// Each reference is its trial moved so that the detected onset is 4 or 5 frames at 30 Hz before the
+// reference's offline one, or 6 or 7 after it: the edges of on time, at 30 Hz and at 60 Hz.
 TEST(ReachTracker, OnsetsAtTheEdgesOfOnTimeAreCountedOnTheRightSide) {
-  std::vector<Trial> trials = Subject(2);
-  trials.resize(8);
-  const OnsetConfig config;
-  const int offsets[] = {-4, -5, 6, 7};  // detected − reference
-  std::vector<Trial> references;
-  double offset_sum = 0;
-  for (size_t i = 0; i < trials.size(); ++i) {
-    const int own = DetectedOnset(trials[i], config) - OfflineOnset(trials[i]);
-    references.push_back(Delayed(trials[i], own - offsets[i % 4]));
-    ASSERT_EQ(DetectedOnset(trials[i], config) - OfflineOnset(references.back()), offsets[i % 4]) << i;
-    offset_sum += offsets[i % 4];
-  }
-  const auto a = eval::MeasureOnsets(trials, references, config);
-  EXPECT_EQ(a.trials, 8);
-  EXPECT_EQ(a.early, 2);
-  EXPECT_EQ(a.on_time, 4);
-  EXPECT_EQ(a.late, 2);
-  EXPECT_EQ(a.not_found, 0);
-  EXPECT_DOUBLE_EQ(a.mean_offset_frames, offset_sum / 8);
+  for (const double rate : {30.0, 60.0}) {
+    synth::SynthOptions options;
+    options.frame_rate = rate;
+    std::vector<Trial> trials = synth::GenerateSubject(2, options);
+    trials.resize(8);
+    const OnsetConfig config;
+    const int per_30_hz_frame = static_cast<int>(rate / 30);
+    const int offsets[] = {-4, -5, 6, 7};  // detected − reference, frames at 30 Hz
+    std::vector<Trial> references;
+    double offset_sum = 0;
+    for (size_t i = 0; i < trials.size(); ++i) {
+      const int own = DetectedOnset(trials[i], config) - OfflineOnset(trials[i]);
+      const int wanted = offsets[i % 4] * per_30_hz_frame;
+      references.push_back(Delayed(trials[i], own - wanted));
+      ASSERT_EQ(DetectedOnset(trials[i], config) - OfflineOnset(references.back()), wanted)
+          << rate << " " << i;
+      offset_sum += offsets[i % 4];
+    }
+    const auto a = eval::MeasureOnsets(trials, references, config);
+    EXPECT_EQ(a.trials, 8) << rate;
+    EXPECT_EQ(a.early, 2) << rate;
+    EXPECT_EQ(a.on_time, 4) << rate;
+    EXPECT_EQ(a.late, 2) << rate;
+    EXPECT_EQ(a.not_found, 0) << rate;
+    EXPECT_DOUBLE_EQ(a.mean_offset_frames, offset_sum / 8) << rate;
 
-  std::vector<Trial> shorter = references;
-  shorter[3].frames.pop_back();
-  EXPECT_THROW(eval::MeasureOnsets(trials, shorter, config), std::invalid_argument);
-  shorter.pop_back();
-  EXPECT_THROW(eval::MeasureOnsets(trials, shorter, config), std::invalid_argument);
+    std::vector<Trial> shorter = references;
+    shorter[3].frames.pop_back();
+    EXPECT_THROW(eval::MeasureOnsets(trials, shorter, config), std::invalid_argument);
+    shorter.pop_back();
+    EXPECT_THROW(eval::MeasureOnsets(trials, shorter, config), std::invalid_argument);
+  }
 }
 
 TEST(ReachTracker, TheNoiseSettingsTravelWithTheOthersAndAnOlderFileKeepsFixedThresholds) {

@@ -23,63 +23,78 @@ struct EvaluateArgs {
   int lead = 0;
 };
 
-// The model's tracker, and with fixed thresholds when it follows the tracker's noise.
-struct Onsets {
+// The trials of `data` and their reference recordings, paired by file name: each file's namesake in
+// `reference_dir` (files only there are ignored), or the trial itself when `reference_dir` is empty.
+struct PairedTrials {
+  std::vector<Trial> trials, references;
+};
+PairedTrials LoadTrials(const std::string& data, const std::string& reference_dir) {
+  PairedTrials p;
+  for (const auto& file : ListTrialFiles(data)) {
+    p.trials.push_back(ReadTrial(file));
+    if (reference_dir.empty()) continue;
+    const auto reference = std::filesystem::path(reference_dir) / std::filesystem::path(file).filename();
+    if (!std::filesystem::is_regular_file(reference))
+      throw std::invalid_argument("--onset-reference: no " + reference.string() + " for " + file);
+    p.references.push_back(ReadTrial(reference.string()));
+    const std::string mismatch = eval::ReferenceMismatch(p.trials.back(), p.references.back());
+    if (!mismatch.empty())
+      throw std::invalid_argument("--onset-reference: " + reference.string() + " is not a recording of " +
+                                  file + ": " + mismatch);
+  }
+  if (p.trials.empty()) throw std::invalid_argument(data + ": no trial files");
+  if (reference_dir.empty()) p.references = p.trials;
+  return p;
+}
+
+// The model's tracker, and the same with fixed thresholds when it follows the tracker's noise.
+struct TrackerComparison {
   std::string reference;  // folder
+  eval::OnsetTolerance tolerance;
   eval::OnsetAgreement model, fixed_thresholds;
   bool follows_noise = false;
 };
 
-// The reference recording of each trial file of `data`: the file of the same name in `reference_dir`.
-std::vector<Trial> LoadReferences(const std::string& data, const std::string& reference_dir) {
-  std::vector<Trial> references;
-  for (const auto& file : ListTrialFiles(data)) {
-    const auto reference = std::filesystem::path(reference_dir) / std::filesystem::path(file).filename();
-    if (!std::filesystem::exists(reference))
-      throw std::invalid_argument("--onset-reference: no " + reference.string() + " for " + file);
-    references.push_back(ReadTrial(reference.string()));
-  }
-  return references;
-}
-
-Onsets MeasureOnsets(const std::vector<Trial>& trials, const std::vector<Trial>& references,
-                     const OnsetConfig& config, const std::string& reference_dir) {
-  Onsets o;
-  o.reference = reference_dir;
-  o.model = eval::MeasureOnsets(trials, references, config);
-  o.follows_noise = config.noise_speed > 0;
+TrackerComparison CompareTrackers(const PairedTrials& p, const OnsetConfig& config,
+                                  const std::string& reference) {
+  TrackerComparison c;
+  c.reference = reference;
+  c.model = eval::MeasureOnsets(p.trials, p.references, config, c.tolerance);
+  c.follows_noise = config.noise_speed > 0;
   OnsetConfig fixed = config;
   fixed.noise_speed = 0;
-  if (o.follows_noise) o.fixed_thresholds = eval::MeasureOnsets(trials, references, fixed);
-  return o;
+  if (c.follows_noise) c.fixed_thresholds = eval::MeasureOnsets(p.trials, p.references, fixed, c.tolerance);
+  return c;
 }
 
-nlohmann::json ToJson(const Onsets& o) {
-  nlohmann::json j = {{"reference", o.reference},
-                      {"early_frames", eval::OnsetTolerance{}.early},
-                      {"late_frames", eval::OnsetTolerance{}.late},
-                      {"model", eval::ToJson(o.model)}};
-  if (o.follows_noise) j["fixed_thresholds"] = eval::ToJson(o.fixed_thresholds);
+nlohmann::json ToJson(const TrackerComparison& c) {
+  nlohmann::json j = {{"reference", c.reference},
+                      {"early_frames", c.tolerance.early},
+                      {"late_frames", c.tolerance.late},
+                      {"tolerance_frame_rate_hz", c.tolerance.frame_rate},
+                      {"model", eval::ToJson(c.model)}};
+  if (c.follows_noise) j["fixed_thresholds"] = eval::ToJson(c.fixed_thresholds);
   return j;
 }
 
-std::string OnsetTable(const Onsets& o) {
-  const eval::OnsetTolerance tolerance;
-  std::string md = "\n## Onsets\n\nThe onset the tracker finds against the offline onset of " + o.reference +
-                   " (early: more than " + std::to_string(tolerance.early) +
-                   " frames before it at 30 Hz; late: more than " + std::to_string(tolerance.late) +
-                   " after it).\n\n| tracker | trials | early | on time | late | no reach | mean offset "
-                   "(frames) |\n| --- | "
-                   "---: | ---: | ---: | ---: | ---: | ---: |\n";
+std::string OnsetTable(const TrackerComparison& c) {
   char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "\n## Onsets\n\nThe onset the tracker finds against the offline onset of %s: early more than "
+                "%d frames before it, late more than %d after it (frames at %g Hz).\n\n",
+                c.reference.c_str(), c.tolerance.early, c.tolerance.late, c.tolerance.frame_rate);
+  std::string md = buf;
+  md += "| tracker | trials | early | on time | late | no reach | mean offset (frames) |\n";
+  md += "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   auto row = [&](const char* name, const eval::OnsetAgreement& a) {
-    const double n = std::max(1, a.trials) / 100.0;
+    const double trials_per_percent = std::max(1, a.trials) / 100.0;
     std::snprintf(buf, sizeof buf, "| %s | %d | %.1f %% | %.1f %% | %.1f %% | %.1f %% | %+.2f |\n", name,
-                  a.trials, a.early / n, a.on_time / n, a.late / n, a.not_found / n, a.mean_offset_frames);
+                  a.trials, a.early / trials_per_percent, a.on_time / trials_per_percent,
+                  a.late / trials_per_percent, a.not_found / trials_per_percent, a.mean_offset_frames);
     md += buf;
   };
-  row(o.follows_noise ? "the model's (following the noise)" : "the model's (fixed thresholds)", o.model);
-  if (o.follows_noise) row("fixed thresholds", o.fixed_thresholds);
+  row(c.follows_noise ? "the model's (following the noise)" : "the model's (fixed thresholds)", c.model);
+  if (c.follows_noise) row("fixed thresholds", c.fixed_thresholds);
   return md;
 }
 
@@ -128,13 +143,10 @@ std::string Table(const eval::ModelEvaluation& e, const std::string& title) {
 int Evaluate(const EvaluateArgs& a) {
   const std::string file = a.model == "default" ? DefaultModelFile() : a.model;
   const auto m = model::LoadModelForInference(file);
-  const std::vector<Trial> trials = LoadDataset(a.data);
-  if (trials.empty()) throw std::invalid_argument(a.data + ": no trial files");
-  const eval::ModelEvaluation e = eval::EvaluateModel(*m, trials, a.frames, a.lead);
-  const std::string reference_dir = a.onset_reference.empty() ? a.data : a.onset_reference;
-  const Onsets onsets =
-      MeasureOnsets(trials, a.onset_reference.empty() ? trials : LoadReferences(a.data, a.onset_reference),
-                    m->onset, reference_dir);
+  const PairedTrials paired = LoadTrials(a.data, a.onset_reference);
+  const eval::ModelEvaluation e = eval::EvaluateModel(*m, paired.trials, a.frames, a.lead);
+  const TrackerComparison onsets =
+      CompareTrackers(paired, m->onset, a.onset_reference.empty() ? a.data : a.onset_reference);
   std::string left_out;
   for (int n : a.frames)
     if (!e.methods.at("served").count(n)) left_out += " " + std::to_string(n);

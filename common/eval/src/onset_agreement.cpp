@@ -1,11 +1,37 @@
 #include "gazecast/eval/onset_agreement.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
-#include <string>
 
 #include "gazecast/core/kinematics.hpp"
 
 namespace gazecast::eval {
+
+std::string ReferenceMismatch(const Trial& trial, const Trial& reference) {
+  char buf[160];
+  if (trial.subject != reference.subject || trial.motion != reference.motion)
+    return "it is " + reference.subject + " " + reference.motion + ", not " + trial.subject + " " +
+           trial.motion;
+  if (trial.frames.size() != reference.frames.size() ||
+      !SameFrameRate(trial.frame_rate, reference.frame_rate)) {
+    std::snprintf(buf, sizeof buf, "it has %zu frames at %g Hz, not %zu at %g Hz", reference.frames.size(),
+                  reference.frame_rate, trial.frames.size(), trial.frame_rate);
+    return buf;
+  }
+  if (trial.contact_frame != reference.contact_frame)
+    return "its contact frame is " + std::to_string(reference.contact_frame) + ", not " +
+           std::to_string(trial.contact_frame);
+  constexpr double kStampTolerance = 1e-6;  // s
+  if (!trial.frames.empty() &&
+      (std::abs(trial.frames.front().t - reference.frames.front().t) > kStampTolerance ||
+       std::abs(trial.frames.back().t - reference.frames.back().t) > kStampTolerance)) {
+    std::snprintf(buf, sizeof buf, "its frames span %g to %g s, not %g to %g s", reference.frames.front().t,
+                  reference.frames.back().t, trial.frames.front().t, trial.frames.back().t);
+    return buf;
+  }
+  return "";
+}
 
 OnsetAgreement MeasureOnsets(const std::vector<Trial>& trials, const std::vector<Trial>& references,
                              const OnsetConfig& config, const OnsetTolerance& tolerance) {
@@ -16,23 +42,22 @@ OnsetAgreement MeasureOnsets(const std::vector<Trial>& trials, const std::vector
   double offset_sum = 0;
   for (size_t i = 0; i < trials.size(); ++i) {
     const Trial& t = trials[i];
-    const Trial& reference = references[i];
-    if (t.frames.size() != reference.frames.size() || t.frame_rate != reference.frame_rate)
-      throw std::invalid_argument(
-          "onsets: " + t.subject + " " + t.motion + " has " + std::to_string(t.frames.size()) +
-          " frames at " + std::to_string(t.frame_rate) + " Hz, its reference " +
-          std::to_string(reference.frames.size()) + " at " + std::to_string(reference.frame_rate) + " Hz");
+    const std::string mismatch = ReferenceMismatch(t, references[i]);
+    if (!mismatch.empty())
+      throw std::invalid_argument("onsets: the reference of trial " + std::to_string(i) + " (" + t.subject +
+                                  " " + t.motion + "): " + mismatch);
     ++a.trials;
     const int detected = DetectedOnset(t, config);
     if (detected < 0) {
       ++a.not_found;
       continue;
     }
-    const int offset = detected - OfflineOnset(reference);
-    offset_sum += offset;
-    if (offset < -FramesAtRate(tolerance.early, 30, t.frame_rate))
+    const double frames_per_tolerance_frame = t.frame_rate / tolerance.frame_rate;
+    const int offset = detected - OfflineOnset(references[i]);
+    offset_sum += offset / frames_per_tolerance_frame;
+    if (offset < -tolerance.early * frames_per_tolerance_frame)
       ++a.early;
-    else if (offset > FramesAtRate(tolerance.late, 30, t.frame_rate))
+    else if (offset > tolerance.late * frames_per_tolerance_frame)
       ++a.late;
     else
       ++a.on_time;
