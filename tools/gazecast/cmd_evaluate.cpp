@@ -183,8 +183,9 @@ Command AddEvaluate(CLI::App& tool) {
       "evaluate",
       "Measures a model on every trial of a folder (no subject filter): the served forecast, the learned one "
       "alone, constant velocity and the minimum-jerk reach to the gazed object, on windows counted as the "
-      "server "
-      "counts them, and the served target's calibration. With --out: DIR/results.json, DIR/table.md, "
+      "server counts them; the served target's calibration; and where the reach tracker finds each onset "
+      "against the offline estimate (early, on time, late), with the model's tracker and with fixed "
+      "thresholds. With --out: DIR/results.json, DIR/table.md, "
       "DIR/errors.png (Figure 4 style) and DIR/reliability.png; else the JSON on stdout.");
   app->add_option("MODEL", a->model, "a model file, or default (the shipped model)")->capture_default_str();
   app->add_option("--data", a->data, "a data set folder of *.trial.json")
@@ -197,9 +198,10 @@ Command AddEvaluate(CLI::App& tool) {
   app->add_option("--lead", a->lead, "count input frames from this many frames before the detected onset")
       ->check(CLI::Range(0, 200))
       ->capture_default_str();
-  app->add_option("--onset-reference", a->onset_reference,
-                  "a folder of the same trial files as recorded before a sensor was degraded: onsets are "
-                  "measured against their offline onsets (default: --data's own)")
+  app->add_option(
+         "--onset-reference", a->onset_reference,
+         "a folder of the same trial files as recorded before a sensor was degraded: onsets are "
+         "measured against their offline onsets; files only there are ignored (default: --data's own)")
       ->check(CLI::ExistingDirectory);
   app->add_option("--out", a->out, "output folder");
   return {app, [a](const std::string&) { return Evaluate(*a); }};
