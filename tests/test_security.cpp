@@ -130,8 +130,11 @@ TEST_P(SecurityTest, TheDemoPathWorks) {
   ChildProcess server = Server();
   ChildProcess logger(Bin("gazecast-logger"), Args({"--out", Path("log.jsonl")}), Path("logger.txt"));
   ChildProcess robot(Bin("gazecast-robot"), Args({}), Path("robot.txt"));
+  // The player waits for the server and the logger, which read the sensor topics; the robot reads only
+  // forecasts and can match the server after the first reaches. With 3 trials per device it still sees
+  // both devices' later ones.
   ChildProcess player(Bin("gazecast-player"),
-                      Args({"--synth-subjects", "1", "--trials", "1", "--devices", "2", "--speed", "3",
+                      Args({"--synth-subjects", "1", "--trials", "3", "--devices", "2", "--speed", "3",
                             "--readers", "2", "--wait-for-server", "60"}),
                       Path("player.txt"));
   ASSERT_EQ(player.Wait(90), 0) << player.Output();
